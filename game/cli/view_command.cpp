@@ -1,0 +1,84 @@
+#include "view_command.hpp"
+
+#include "context.hpp"
+#include "headless.hpp"
+#include "shader_library.hpp"
+#include "windowed.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace sw::game {
+
+void addViewCommand(CLI::App& app, ViewOptions& options) {
+    CLI::App* view = app.add_subcommand("view", "Render a glTF 2.0 model (.gltf or .glb)");
+    view->add_option("file", options.file, "the model to render")->required();
+    view->add_flag("--headless", options.headless, "render offscreen, without a window");
+    view->add_option("--screenshot", options.screenshot, "write the last frame to this PNG (implies --headless)");
+    view->add_option("--width", options.width, "image width in pixels")->check(CLI::Range(16u, 8192u));
+    view->add_option("--height", options.height, "image height in pixels")->check(CLI::Range(16u, 8192u));
+    view->add_option("--frames", options.frames, "frames to render (headless default 1; windowed: until closed)");
+    view->add_option("--device", options.device, "use the first Vulkan device whose name contains this text");
+    view->add_flag("--validation,!--no-validation", options.validation,
+                   "enable the Khronos validation layer (default: on when SW_VALIDATION=1); any message fails the run");
+    view->add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
+    view->add_option("--resize-cycles", options.resizeCycles, "test aid: resize the window N times while rendering");
+    view->add_option("--cache-dir", options.cacheDir, "SPIR-V and pipeline cache folder (default: XDG cache)");
+}
+
+namespace {
+// A run with validation on fails on any message, so tests and CI catch them.
+int reportValidation(const vk::Context& context) {
+    if (context.validationMessages() == 0) return 0;
+    std::fprintf(stderr, "error: %d validation message(s)\n", context.validationMessages());
+    return 3;
+}
+} // namespace
+
+int runView(const ViewOptions& options) {
+    const scene::Scene scene = scene::loadGltf(options.file);
+    const bool headless = options.headless || !options.screenshot.empty() || !render::displayAvailable();
+
+    vk::ContextOptions contextOptions;
+    contextOptions.validation = options.validation;
+    contextOptions.deviceName = options.device;
+    contextOptions.cacheDirectory =
+        options.cacheDir.empty() ? shader::SpirvCache::defaultDirectory() : std::filesystem::path(options.cacheDir);
+    if (!headless) {
+        render::WindowSystem windows; // GLFW stays untouched on the headless path
+        contextOptions.instanceExtensions = windows.requiredInstanceExtensions();
+        contextOptions.swapchain = true;
+        vk::Context context(contextOptions);
+        render::Window window(context.instance().get(), options.width, options.height, "Sweet Water - " + options.file);
+        render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
+        render::RendererOptions rendererOptions;
+        rendererOptions.width = options.width;
+        rendererOptions.height = options.height;
+        render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
+        const auto result = render::runWindowLoop(windows, window, context, renderer,
+                                                  {options.width, options.height, options.frames, options.vsync,
+                                                   options.resizeCycles});
+        std::printf("%s: presented %u frame(s), recreated the swapchain %u time(s)\n", options.file.c_str(),
+                    result.framesPresented, result.swapchainRecreations);
+        return reportValidation(context);
+    }
+
+    vk::Context context(contextOptions);
+    render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
+    render::RendererOptions rendererOptions;
+    rendererOptions.width = options.width;
+    rendererOptions.height = options.height;
+    render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
+    const auto result = render::renderHeadless(context, renderer, options.frames ? options.frames : 1);
+    if (!options.screenshot.empty()) render::writePng(options.screenshot, result.image);
+
+    std::printf("%s: %ux%u on %s, %u frame(s), %.2f ms/frame (CPU wall), draws %u (culled %u), shadow draws %u\n",
+                options.file.c_str(), options.width, options.height, context.device().properties().deviceName,
+                options.frames ? options.frames : 1, result.cpuMsPerFrame, result.statistics.drawsSubmitted,
+                result.statistics.drawsCulled, result.statistics.shadowDraws);
+    for (const auto& pass : result.passTimes) std::printf("  gpu %-8s %.3f ms\n", pass.name.c_str(), pass.milliseconds);
+    if (!options.screenshot.empty()) std::printf("  wrote %s\n", options.screenshot.c_str());
+    return reportValidation(context);
+}
+
+} // namespace sw::game

@@ -1,0 +1,26 @@
+#pragma once
+// `sweetwater view FILE`: render any glTF model, in a window or headless to a PNG.
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace sw::game {
+
+struct ViewOptions {
+    std::string file;
+    bool headless = false;
+    std::string screenshot;
+    uint32_t width = 1280;
+    uint32_t height = 720;
+    uint32_t frames = 0; // 0: until the window closes (windowed), 1 (headless)
+    std::string device;
+    bool validation = false;
+    bool vsync = true;
+    std::string cacheDir;
+    uint32_t resizeCycles = 0;
+};
+
+void addViewCommand(CLI::App& app, ViewOptions& options);
+int runView(const ViewOptions& options);
+
+} // namespace sw::game

@@ -1,0 +1,5 @@
+add_library(sw_shader_compiler STATIC shader_compiler.cpp spirv_cache.cpp)
+target_include_directories(sw_shader_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sw_shader_compiler
+  PUBLIC sw_warnings
+  PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt)

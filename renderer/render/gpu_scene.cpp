@@ -1,0 +1,216 @@
+#include "gpu_scene.hpp"
+
+#include "check.hpp"
+#include "mipmaps.hpp"
+#include "shared_types.h"
+
+#include <cstring>
+
+namespace sw::render {
+namespace {
+
+VkSamplerAddressMode toVk(scene::Wrap wrap) {
+    switch (wrap) {
+    case scene::Wrap::Repeat: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    case scene::Wrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case scene::Wrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    }
+    return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+}
+
+VkFilter toVk(scene::Filter filter) { return filter == scene::Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
+
+template <typename T> std::span<const std::byte> bytesOf(const std::vector<T>& v) {
+    return std::as_bytes(std::span<const T>(v.data(), v.size()));
+}
+
+} // namespace
+
+vk::Sampler createSampler(const vk::Device& device, const scene::Sampler& desc, float maxLod, const std::string& name) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = toVk(desc.magFilter);
+    info.minFilter = toVk(desc.minFilter);
+    info.mipmapMode = desc.mipFilter == scene::Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    info.addressModeU = toVk(desc.wrapU);
+    info.addressModeV = toVk(desc.wrapV);
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    info.maxLod = desc.useMipmaps ? maxLod : 0.0f;
+    VkSampler sampler = VK_NULL_HANDLE;
+    vk::check(vkCreateSampler(device.get(), &info, nullptr, &sampler), "vkCreateSampler");
+    device.setName(sampler, name);
+    return vk::Sampler(device.get(), sampler);
+}
+
+GpuScene::GpuScene(vk::Context& context, const SceneLayouts& layouts, const scene::Scene& scene) : context_(context) {
+    uploadGeometry(scene);
+    createDefaultTextures();
+    for (size_t i = 0; i < scene.samplers.size(); ++i)
+        samplers_.push_back(createSampler(context.device(), scene.samplers[i], VK_LOD_CLAMP_NONE, "sampler " + std::to_string(i)));
+    samplers_.push_back(createSampler(context.device(), scene::Sampler{}, VK_LOD_CLAMP_NONE, "default sampler"));
+    createMaterials(scene, layouts);
+    context.uploader().flush();
+}
+
+void GpuScene::uploadGeometry(const scene::Scene& scene) {
+    std::vector<scene::Vertex> vertices;
+    std::vector<uint32_t> indices;
+    struct Range { uint32_t firstIndex, indexCount; int32_t vertexOffset; int material; scene::Bounds bounds; };
+    std::vector<std::vector<Range>> meshRanges(scene.meshes.size());
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+        for (const auto& primitive : scene.meshes[m].primitives) {
+            if (primitive.indices.empty()) continue;
+            meshRanges[m].push_back({static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(primitive.indices.size()),
+                                     static_cast<int32_t>(vertices.size()), primitive.material, primitive.bounds});
+            vertices.insert(vertices.end(), primitive.vertices.begin(), primitive.vertices.end());
+            indices.insert(indices.end(), primitive.indices.begin(), primitive.indices.end());
+        }
+
+    const uint32_t defaultMaterial = static_cast<uint32_t>(scene.materials.size());
+    bool first = true;
+    for (const auto& node : scene.nodes) {
+        if (node.mesh < 0) continue;
+        for (const Range& range : meshRanges[static_cast<size_t>(node.mesh)]) {
+            Draw draw;
+            draw.firstIndex = range.firstIndex;
+            draw.indexCount = range.indexCount;
+            draw.vertexOffset = range.vertexOffset;
+            draw.material = range.material >= 0 ? static_cast<uint32_t>(range.material) : defaultMaterial;
+            draw.doubleSided = range.material >= 0 && scene.materials[static_cast<size_t>(range.material)].doubleSided;
+            draw.world = node.world;
+            // World bounds of the transformed box: its 8 corners.
+            glm::vec3 lo(1e30f), hi(-1e30f);
+            for (int c = 0; c < 8; ++c) {
+                const glm::vec3 corner((c & 1) ? range.bounds.max.x : range.bounds.min.x,
+                                       (c & 2) ? range.bounds.max.y : range.bounds.min.y,
+                                       (c & 4) ? range.bounds.max.z : range.bounds.min.z);
+                const glm::vec3 p = glm::vec3(node.world * glm::vec4(corner, 1.0f));
+                lo = glm::min(lo, p);
+                hi = glm::max(hi, p);
+            }
+            draw.worldBounds = {lo, hi};
+            bounds_ = first ? draw.worldBounds : scene::Bounds{glm::min(bounds_.min, lo), glm::max(bounds_.max, hi)};
+            first = false;
+            draws_.push_back(draw);
+        }
+    }
+    if (vertices.empty()) {
+        vertices.resize(1);
+        indices.resize(3, 0);
+    }
+    const auto& device = context_.device();
+    vertices_ = vk::GpuBuffer(device, context_.allocator(), vertices.size() * sizeof(scene::Vertex),
+                              VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              vk::MemoryUse::DeviceLocal, "scene vertices");
+    indices_ = vk::GpuBuffer(device, context_.allocator(), indices.size() * sizeof(uint32_t),
+                             VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                             vk::MemoryUse::DeviceLocal, "scene indices");
+    context_.uploader().toBuffer(vertices_, bytesOf(vertices));
+    context_.uploader().toBuffer(indices_, bytesOf(indices));
+}
+
+void GpuScene::createDefaultTextures() {
+    auto solid = [&](vk::GpuImage& image, VkFormat format, std::array<uint8_t, 4> texel, const char* name) {
+        vk::ImageDesc desc;
+        desc.format = format;
+        desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        image = vk::GpuImage(context_.device(), context_.allocator(), desc, name);
+        const std::span<const std::byte> level = std::as_bytes(std::span<const uint8_t>(texel.data(), 4));
+        // The uploader copies the bytes at once, so the local array may go out of scope.
+        context_.uploader().toImage(image, std::span<const std::span<const std::byte>>(&level, 1));
+    };
+    solid(white_, VK_FORMAT_R8G8B8A8_SRGB, {255, 255, 255, 255}, "default white");
+    solid(flatNormal_, VK_FORMAT_R8G8B8A8_UNORM, {128, 128, 255, 255}, "default flat normal");
+}
+
+const vk::GpuImage& GpuScene::textureImage(const scene::Scene& scene, int texture, bool srgb) {
+    const int image = scene.textures[static_cast<size_t>(texture)].image;
+    auto key = std::make_pair(image, srgb);
+    if (auto it = images_.find(key); it != images_.end()) return it->second;
+    const scene::Image& source = scene.images[static_cast<size_t>(image)];
+    const MipChain chain = buildMipChain(source.rgba8, source.width, source.height, srgb);
+    vk::ImageDesc desc;
+    desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+    desc.width = source.width;
+    desc.height = source.height;
+    desc.mipLevels = static_cast<uint32_t>(chain.levels.size());
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    auto [it, inserted] = images_.emplace(
+        key, vk::GpuImage(context_.device(), context_.allocator(), desc,
+                          "image " + std::to_string(image) + " " + source.name + (srgb ? " (sRGB)" : "")));
+    std::vector<std::span<const std::byte>> levels;
+    for (const auto& level : chain.levels) levels.push_back(bytesOf(level));
+    context_.uploader().toImage(it->second, levels);
+    return it->second;
+}
+
+VkSampler GpuScene::sampler(const scene::Scene& scene, int texture) {
+    const int index = texture >= 0 ? scene.textures[static_cast<size_t>(texture)].sampler : -1;
+    return index >= 0 ? samplers_[static_cast<size_t>(index)].get() : samplers_.back().get();
+}
+
+void GpuScene::createMaterials(const scene::Scene& scene, const SceneLayouts& layouts) {
+    const auto& device = context_.device();
+    const uint32_t count = static_cast<uint32_t>(scene.materials.size()) + 1; // + the default material
+    const VkDeviceSize alignment = device.properties().limits.minUniformBufferOffsetAlignment;
+    const VkDeviceSize stride = (sizeof(gpu::MaterialUniforms) + alignment - 1) / alignment * alignment;
+
+    std::vector<std::byte> uniforms(stride * count);
+    for (uint32_t i = 0; i < count; ++i) {
+        const scene::Material m = i < scene.materials.size() ? scene.materials[i] : scene::Material{};
+        gpu::MaterialUniforms u{};
+        u.baseColorFactor = m.baseColorFactor;
+        u.emissiveNormalScale = glm::vec4(m.emissiveFactor, m.normalScale);
+        u.params = glm::vec4(m.specularStrength, m.shininess, m.alphaMode == scene::AlphaMode::Mask ? m.alphaCutoff : 0.0f, 0.0f);
+        std::memcpy(uniforms.data() + stride * i, &u, sizeof u);
+    }
+    materialUniforms_ = vk::GpuBuffer(device, context_.allocator(), uniforms.size(),
+                                      VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                      vk::MemoryUse::DeviceLocal, "material uniforms");
+    context_.uploader().toBuffer(materialUniforms_, uniforms);
+
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
+                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 3}};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = count;
+    poolInfo.poolSizeCount = 2;
+    poolInfo.pPoolSizes = sizes;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    vk::check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
+    pool_ = vk::DescriptorPool(device.get(), pool);
+    device.setName(pool, "material descriptor pool");
+
+    std::vector<VkDescriptorSetLayout> setLayouts(count, layouts.material.get());
+    materialSets_.resize(count);
+    VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocInfo.descriptorPool = pool;
+    allocInfo.descriptorSetCount = count;
+    allocInfo.pSetLayouts = setLayouts.data();
+    vk::check(vkAllocateDescriptorSets(device.get(), &allocInfo, materialSets_.data()), "vkAllocateDescriptorSets");
+
+    for (uint32_t i = 0; i < count; ++i) {
+        const scene::Material m = i < scene.materials.size() ? scene.materials[i] : scene::Material{};
+        auto imageInfo = [&](int texture, bool srgb, const vk::GpuImage& fallback) {
+            if (texture < 0) return VkDescriptorImageInfo{samplers_.back().get(), fallback.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            return VkDescriptorImageInfo{sampler(scene, texture), textureImage(scene, texture, srgb).view(),
+                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        };
+        const VkDescriptorBufferInfo bufferInfo{materialUniforms_.get(), stride * i, sizeof(gpu::MaterialUniforms)};
+        const VkDescriptorImageInfo images[3] = {imageInfo(m.baseColorTexture, true, white_),
+                                                 imageInfo(m.normalTexture, false, flatNormal_),
+                                                 imageInfo(m.emissiveTexture, true, white_)};
+        VkWriteDescriptorSet writes[4]{};
+        for (uint32_t w = 0; w < 4; ++w) {
+            writes[w].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+            writes[w].dstSet = materialSets_[i];
+            writes[w].dstBinding = w;
+            writes[w].descriptorCount = 1;
+            writes[w].descriptorType = w == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+            if (w == 0) writes[w].pBufferInfo = &bufferInfo;
+            else writes[w].pImageInfo = &images[w - 1];
+        }
+        vkUpdateDescriptorSets(device.get(), 4, writes, 0, nullptr);
+        device.setName(materialSets_[i], i < scene.materials.size() ? "material " + m.name : "default material");
+    }
+}
+
+} // namespace sw::render

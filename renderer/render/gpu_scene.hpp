@@ -1,0 +1,53 @@
+#pragma once
+// A loaded scene on the GPU: one vertex and one index buffer for all meshes, textures
+// with mip chains, samplers, material uniforms and their descriptor sets, and the
+// flat list of draws (one per primitive instance) with world bounds for culling.
+#include "layouts.hpp"
+#include "resources.hpp"
+#include "scene.hpp"
+
+#include <map>
+
+namespace sw::render {
+
+struct Draw {
+    uint32_t firstIndex = 0;
+    uint32_t indexCount = 0;
+    int32_t vertexOffset = 0;
+    uint32_t material = 0; // index into materialSets (the last one is the default material)
+    glm::mat4 world{1.0f};
+    scene::Bounds worldBounds;
+    bool doubleSided = false;
+};
+
+class GpuScene {
+public:
+    GpuScene(vk::Context& context, const SceneLayouts& layouts, const scene::Scene& scene);
+
+    const std::vector<Draw>& draws() const { return draws_; }
+    VkBuffer vertexBuffer() const { return vertices_.get(); }
+    VkBuffer indexBuffer() const { return indices_.get(); }
+    VkDescriptorSet materialSet(uint32_t material) const { return materialSets_[material]; }
+    scene::Bounds bounds() const { return bounds_; }
+
+private:
+    const vk::GpuImage& textureImage(const scene::Scene& scene, int texture, bool srgb);
+    VkSampler sampler(const scene::Scene& scene, int texture);
+    void uploadGeometry(const scene::Scene& scene);
+    void createDefaultTextures();
+    void createMaterials(const scene::Scene& scene, const SceneLayouts& layouts);
+
+    vk::Context& context_;
+    vk::GpuBuffer vertices_, indices_, materialUniforms_;
+    std::vector<Draw> draws_;
+    scene::Bounds bounds_;
+    std::map<std::pair<int, bool>, vk::GpuImage> images_; // (scene image, sRGB) -> GPU image
+    std::vector<vk::Sampler> samplers_;                  // per scene sampler, then the default
+    vk::GpuImage white_, flatNormal_;
+    vk::DescriptorPool pool_;
+    std::vector<VkDescriptorSet> materialSets_;
+};
+
+vk::Sampler createSampler(const vk::Device& device, const scene::Sampler& desc, float maxLod, const std::string& name);
+
+} // namespace sw::render

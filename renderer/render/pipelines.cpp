@@ -1,0 +1,120 @@
+#include "pipelines.hpp"
+
+#include "check.hpp"
+#include "scene.hpp"
+
+#include <cstddef>
+
+namespace sw::render {
+namespace {
+
+struct PipelineDesc {
+    VkShaderModule vertex = VK_NULL_HANDLE;
+    VkShaderModule fragment = VK_NULL_HANDLE; // none: depth only
+    bool fullVertex = true;                   // all attributes, or positions only
+    VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
+    bool depthBias = false;
+    VkFormat color = VK_FORMAT_UNDEFINED;
+    VkFormat depth = VK_FORMAT_UNDEFINED;
+    const char* name = "";
+};
+
+vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const PipelineDesc& desc) {
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    uint32_t stageCount = 0;
+    stages[stageCount++] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT,
+                            desc.vertex, "main", nullptr};
+    if (desc.fragment)
+        stages[stageCount++] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
+                                VK_SHADER_STAGE_FRAGMENT_BIT, desc.fragment, "main", nullptr};
+
+    const VkVertexInputBindingDescription binding{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    const VkVertexInputAttributeDescription attributes[] = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
+        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
+        {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)},
+        {3, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)},
+    };
+    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vertexInput.vertexBindingDescriptionCount = 1;
+    vertexInput.pVertexBindingDescriptions = &binding;
+    vertexInput.vertexAttributeDescriptionCount = desc.fullVertex ? 4 : 1;
+    vertexInput.pVertexAttributeDescriptions = attributes;
+
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = desc.cull;
+    // The projection flips Y for Vulkan, which keeps glTF's counter-clockwise front faces.
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+    raster.depthBiasEnable = desc.depthBias;
+    raster.depthBiasConstantFactor = 1.25f;
+    raster.depthBiasSlopeFactor = 1.75f;
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = VK_TRUE;
+    depth.depthWriteEnable = VK_TRUE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    VkPipelineColorBlendAttachmentState blendAttachment{};
+    blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                                     VK_COLOR_COMPONENT_A_BIT;
+    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blend.attachmentCount = desc.color != VK_FORMAT_UNDEFINED ? 1 : 0;
+    blend.pAttachments = &blendAttachment;
+    const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamicStates;
+
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = desc.color != VK_FORMAT_UNDEFINED ? 1 : 0;
+    rendering.pColorAttachmentFormats = &desc.color;
+    rendering.depthAttachmentFormat = desc.depth;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    info.pNext = &rendering;
+    info.stageCount = stageCount;
+    info.pStages = stages;
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blend;
+    info.pDynamicState = &dynamic;
+    info.layout = layouts.pipeline.get();
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    vk::check(vkCreateGraphicsPipelines(context.device().get(), context.pipelineCache().get(), 1, &info, nullptr, &pipeline),
+              "vkCreateGraphicsPipelines");
+    context.device().setName(pipeline, desc.name);
+    return vk::Pipeline(context.device().get(), pipeline);
+}
+
+} // namespace
+
+ScenePipelines createScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
+                                    const TargetFormats& formats, const std::vector<shader::Define>& defines) {
+    const VkShaderModule litVertex = shaders.get({"lit.vert", shader::Stage::Vertex, defines}).module.get();
+    const VkShaderModule litFragment = shaders.get({"lit.frag", shader::Stage::Fragment, defines}).module.get();
+    const VkShaderModule shadowVertex = shaders.get({"shadow.vert", shader::Stage::Vertex, defines}).module.get();
+
+    ScenePipelines pipelines;
+    PipelineDesc lit{litVertex, litFragment, true, VK_CULL_MODE_BACK_BIT, false, formats.color, formats.depth, "lit (culled)"};
+    pipelines.litCulled = build(context, layouts, lit);
+    lit.cull = VK_CULL_MODE_NONE;
+    lit.name = "lit (double-sided)";
+    pipelines.litDoubleSided = build(context, layouts, lit);
+    pipelines.shadow = build(context, layouts,
+                             {shadowVertex, VK_NULL_HANDLE, false, VK_CULL_MODE_NONE, true, VK_FORMAT_UNDEFINED,
+                              formats.shadow, "shadow"});
+    return pipelines;
+}
+
+} // namespace sw::render

@@ -1,0 +1,253 @@
+#include "scene_renderer.hpp"
+
+#include "barrier.hpp"
+#include "check.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace sw::render {
+namespace {
+
+// The first depth format that can be both rendered and sampled with a compare; linear
+// filtering only where the format supports it (lavapipe 22.3 crashes when it is assumed).
+VkFormat pickDepthFormat(const vk::Device& device, VkFormatFeatureFlags needs) {
+    for (VkFormat format : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D16_UNORM, VK_FORMAT_X8_D24_UNORM_PACK32})
+        if (device.supportsFormat(format, needs)) return format;
+    throw std::runtime_error(std::string(device.properties().deviceName) + ": no usable depth format");
+}
+
+} // namespace
+
+SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const scene::Scene& scene,
+                             const RendererOptions& options)
+    : context_(context), scene_(scene), options_(options),
+      formats_{VK_FORMAT_R8G8B8A8_SRGB,
+               pickDepthFormat(context.device(), VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT),
+               pickDepthFormat(context.device(),
+                               VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)},
+      layouts_(context.device()), gpuScene_(context, layouts_, scene),
+      pipelines_(createScenePipelines(context, shaders, layouts_, formats_, options.defines)) {
+    const auto& device = context.device();
+    if (!device.supportsFormat(formats_.color, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
+        throw std::runtime_error(std::string(device.properties().deviceName) + ": R8G8B8A8_SRGB cannot be rendered");
+    createTargets();
+    const bool linearCompare = device.supportsFormat(formats_.shadow, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = info.minFilter = linearCompare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+    info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+    info.compareEnable = VK_TRUE;
+    info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    VkSampler sampler = VK_NULL_HANDLE;
+    vk::check(vkCreateSampler(device.get(), &info, nullptr, &sampler), "vkCreateSampler");
+    shadowSampler_ = vk::Sampler(device.get(), sampler);
+    device.setName(sampler, "shadow compare sampler");
+    createFrameResources();
+}
+
+void SceneRenderer::createTargets() {
+    const auto& device = context_.device();
+    vk::ImageDesc color;
+    color.format = formats_.color;
+    color.width = options_.width;
+    color.height = options_.height;
+    color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    color_ = vk::GpuImage(device, context_.allocator(), color, "scene colour");
+    vk::ImageDesc depth = color;
+    depth.format = formats_.depth;
+    depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
+    depth_ = vk::GpuImage(device, context_.allocator(), depth, "scene depth");
+    if (!shadowMap_.get()) {
+        vk::ImageDesc shadow = depth;
+        shadow.format = formats_.shadow;
+        shadow.width = shadow.height = options_.shadowMapSize;
+        shadow.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+        shadowMap_ = vk::GpuImage(device, context_.allocator(), shadow, "sun shadow map");
+    }
+}
+
+void SceneRenderer::resize(uint32_t width, uint32_t height) {
+    options_.width = width;
+    options_.height = height;
+    createTargets(); // the caller has waited for the frames that used the old ones
+}
+
+void SceneRenderer::createFrameResources() {
+    const auto& device = context_.device();
+    const uint32_t count = options_.framesInFlight;
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
+                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = count;
+    poolInfo.poolSizeCount = 2;
+    poolInfo.pPoolSizes = sizes;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    vk::check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
+    framePool_ = vk::DescriptorPool(device.get(), pool);
+    std::vector<VkDescriptorSetLayout> setLayouts(count, layouts_.frame.get());
+    frameSets_.resize(count);
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = pool;
+    alloc.descriptorSetCount = count;
+    alloc.pSetLayouts = setLayouts.data();
+    vk::check(vkAllocateDescriptorSets(device.get(), &alloc, frameSets_.data()), "vkAllocateDescriptorSets");
+    for (uint32_t i = 0; i < count; ++i) {
+        frameUniforms_.emplace_back(device, context_.allocator(), sizeof(gpu::FrameUniforms),
+                                    VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::HostUpload,
+                                    "frame uniforms " + std::to_string(i));
+        const VkDescriptorBufferInfo buffer{frameUniforms_.back().get(), 0, sizeof(gpu::FrameUniforms)};
+        const VkDescriptorImageInfo image{shadowSampler_.get(), shadowMap_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkWriteDescriptorSet writes[2]{};
+        writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 0, 0, 1,
+                     VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &buffer, nullptr};
+        writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 1, 0, 1,
+                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &image, nullptr, nullptr};
+        vkUpdateDescriptorSets(device.get(), 2, writes, 0, nullptr);
+        device.setName(frameSets_[i], "frame set " + std::to_string(i));
+    }
+}
+
+void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
+    const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
+    const View view = sceneView(scene_, gpuScene_.bounds(), aspect);
+    gpu::FrameUniforms uniforms = frameUniforms(scene_, gpuScene_.bounds(), view);
+    uniforms.shadowParams = glm::vec4(0.0015f, 1.0f / static_cast<float>(options_.shadowMapSize), 1.0f, 0.0f);
+    const vk::GpuBuffer& buffer = frameUniforms_[slotIndex];
+    std::memcpy(buffer.mapped(), &uniforms, sizeof uniforms);
+    buffer.flush(context_.device());
+
+    stats_ = {};
+    const VkDescriptorSet frameSet = frameSets_[slotIndex];
+    slot.timer->begin(slot.cmd, "shadow");
+    recordShadowPass(slot.cmd, uniforms, frameSet);
+    slot.timer->end(slot.cmd);
+    slot.timer->begin(slot.cmd, "lit");
+    recordLitPass(slot.cmd, uniforms, frameSet);
+    slot.timer->end(slot.cmd);
+}
+
+void SceneRenderer::drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial) {
+    gpu::DrawConstants constants{};
+    constants.model = draw.world;
+    constants.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(draw.world))));
+    vkCmdPushConstants(cmd, layouts_.pipeline.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof constants, &constants);
+    if (bindMaterial) {
+        const VkDescriptorSet set = gpuScene_.materialSet(draw.material);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 1, 1, &set, 0, nullptr);
+    }
+    vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, draw.vertexOffset, 0);
+}
+
+void SceneRenderer::recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet) {
+    const auto& device = context_.device();
+    vk::DebugLabel label(device, cmd, "shadow pass");
+    const vk::ImageState attachment{VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
+    // The previous frame sampled the map in its lit pass: wait for that before overwriting it.
+    vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE}, attachment);
+
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = shadowMap_.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, {options_.shadowMapSize, options_.shadowMapSize}};
+    rendering.layerCount = 1;
+    rendering.pDepthAttachment = &depth;
+    device.fn().cmdBeginRendering(cmd, &rendering);
+    const VkViewport viewport{0, 0, static_cast<float>(options_.shadowMapSize), static_cast<float>(options_.shadowMapSize), 0, 1};
+    const VkRect2D scissor{{0, 0}, {options_.shadowMapSize, options_.shadowMapSize}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 0, nullptr);
+    const VkBuffer vertexBuffer = gpuScene_.vertexBuffer();
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
+    vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+    for (const Draw& draw : gpuScene_.draws()) {
+        if (!boxInFrustum(uniforms.lightViewProjection, draw.worldBounds)) continue;
+        drawMesh(cmd, draw, false);
+        stats_.shadowDraws++;
+    }
+    device.fn().cmdEndRendering(cmd);
+    vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, attachment,
+                     {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+}
+
+void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet) {
+    const auto& device = context_.device();
+    vk::DebugLabel label(device, cmd, "lit pass");
+    // Colour was last read by the previous frame's copy or blit; depth was last written by its lit pass.
+    vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE},
+                     {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    const vk::ImageState depthAttachment{VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                                         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                                             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
+    vk::imageBarrier(device, cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                     {VK_IMAGE_LAYOUT_UNDEFINED, depthAttachment.stage, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+                     depthAttachment);
+
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = color_.view();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color = {{0.020f, 0.024f, 0.030f, 1.0f}};
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, {options_.width, options_.height}};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    device.fn().cmdBeginRendering(cmd, &rendering);
+    const VkViewport viewport{0, 0, static_cast<float>(options_.width), static_cast<float>(options_.height), 0, 1};
+    const VkRect2D scissor{{0, 0}, {options_.width, options_.height}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 0, nullptr);
+    const VkBuffer vertexBuffer = gpuScene_.vertexBuffer();
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
+    vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+    VkPipeline bound = VK_NULL_HANDLE;
+    for (const Draw& draw : gpuScene_.draws()) {
+        if (!boxInFrustum(uniforms.viewProjection, draw.worldBounds)) {
+            stats_.drawsCulled++;
+            continue;
+        }
+        const VkPipeline pipeline = draw.doubleSided ? pipelines_.litDoubleSided.get() : pipelines_.litCulled.get();
+        if (pipeline != bound) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            bound = pipeline;
+        }
+        drawMesh(cmd, draw, true);
+        stats_.drawsSubmitted++;
+    }
+    device.fn().cmdEndRendering(cmd);
+    vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                     {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+                     {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                      VK_ACCESS_2_TRANSFER_READ_BIT});
+}
+
+} // namespace sw::render

@@ -1,0 +1,61 @@
+#pragma once
+// Records one frame of a scene: the sun's shadow pass, then the lit pass into an
+// offscreen colour target that headless readback and the swapchain blit both read.
+#include "gpu_scene.hpp"
+#include "pipelines.hpp"
+#include "view.hpp"
+
+#include "frame_ring.hpp"
+
+namespace sw::render {
+
+struct RendererOptions {
+    uint32_t width = 1280;
+    uint32_t height = 720;
+    uint32_t shadowMapSize = 2048;
+    uint32_t framesInFlight = 2;
+    std::vector<shader::Define> defines; // the variant's features (later: the tier)
+};
+
+struct FrameStatistics {
+    uint32_t drawsSubmitted = 0;
+    uint32_t drawsCulled = 0;
+    uint32_t shadowDraws = 0;
+};
+
+class SceneRenderer {
+public:
+    SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const scene::Scene& scene, const RendererOptions& options);
+
+    // Records the frame into slot.cmd. Afterwards the colour target is in
+    // TRANSFER_SRC_OPTIMAL, ready for a copy or blit in the same command buffer.
+    void record(vk::FrameSlot& slot, uint32_t slotIndex);
+    void resize(uint32_t width, uint32_t height);
+
+    const vk::GpuImage& colorTarget() const { return color_; }
+    const FrameStatistics& statistics() const { return stats_; }
+    const TargetFormats& formats() const { return formats_; }
+
+private:
+    void createTargets();
+    void createFrameResources();
+    void recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet);
+    void recordLitPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet);
+    void drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial);
+
+    vk::Context& context_;
+    const scene::Scene& scene_;
+    RendererOptions options_;
+    TargetFormats formats_;
+    SceneLayouts layouts_;
+    GpuScene gpuScene_;
+    ScenePipelines pipelines_;
+    vk::GpuImage color_, depth_, shadowMap_;
+    vk::Sampler shadowSampler_;
+    std::vector<vk::GpuBuffer> frameUniforms_; // one per frame in flight
+    vk::DescriptorPool framePool_;
+    std::vector<VkDescriptorSet> frameSets_;
+    FrameStatistics stats_;
+};
+
+} // namespace sw::render

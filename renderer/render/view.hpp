@@ -1,0 +1,26 @@
+#pragma once
+// The camera and lights of a frame, derived from the scene: its own camera and
+// KHR_lights_punctual lights when it has them, an automatic framing and a default sun otherwise.
+#include "scene.hpp"
+#include "shared_types.h"
+
+namespace sw::render {
+
+struct View {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f}; // Vulkan clip space: depth 0..1, Y down
+    glm::vec3 position{0.0f};
+};
+
+View sceneView(const scene::Scene& scene, const scene::Bounds& bounds, float aspect);
+
+// Fills everything in FrameUniforms except the shadow parameters' validity.
+gpu::FrameUniforms frameUniforms(const scene::Scene& scene, const scene::Bounds& bounds, const View& view);
+
+// An orthographic projection from the sun that encloses the bounds.
+glm::mat4 sunViewProjection(const glm::vec3& towardsSun, const scene::Bounds& bounds);
+
+// Conservative test of a world-space box against a view-projection's frustum.
+bool boxInFrustum(const glm::mat4& viewProjection, const scene::Bounds& box);
+
+} // namespace sw::render

@@ -1,0 +1,80 @@
+#include "window.hpp"
+
+#include "check.hpp"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include <cstdlib>
+#include <stdexcept>
+
+namespace sw::render {
+
+bool displayAvailable() {
+    const char* x11 = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    return (x11 && *x11) || (wayland && *wayland);
+}
+
+WindowSystem::WindowSystem() {
+    if (!glfwInit()) {
+        const char* message = nullptr;
+        glfwGetError(&message);
+        throw std::runtime_error(std::string("cannot open a window: ") + (message ? message : "glfwInit failed"));
+    }
+    if (!glfwVulkanSupported()) {
+        glfwTerminate();
+        throw std::runtime_error("cannot open a window: GLFW finds no Vulkan loader");
+    }
+}
+
+WindowSystem::~WindowSystem() { glfwTerminate(); }
+
+std::vector<const char*> WindowSystem::requiredInstanceExtensions() const {
+    uint32_t count = 0;
+    const char** names = glfwGetRequiredInstanceExtensions(&count);
+    if (!names) throw std::runtime_error("cannot open a window: no Vulkan surface extension for this display");
+    return std::vector<const char*>(names, names + count);
+}
+
+void WindowSystem::poll() const { glfwPollEvents(); }
+void WindowSystem::waitEvents() const { glfwWaitEvents(); }
+
+Window::Window(VkInstance instance, uint32_t width, uint32_t height, const std::string& title) : instance_(instance) {
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+    window_ = glfwCreateWindow(static_cast<int>(width), static_cast<int>(height), title.c_str(), nullptr, nullptr);
+    if (!window_) throw std::runtime_error("cannot create a window");
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetFramebufferSizeCallback(window_, onFramebufferSize);
+    vk::check(glfwCreateWindowSurface(instance, window_, nullptr, &surface_), "glfwCreateWindowSurface");
+}
+
+Window::~Window() {
+    if (surface_) vkDestroySurfaceKHR(instance_, surface_, nullptr);
+    if (window_) glfwDestroyWindow(window_);
+}
+
+VkExtent2D Window::framebufferSize() const {
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &width, &height);
+    return {static_cast<uint32_t>(width), static_cast<uint32_t>(height)};
+}
+
+bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
+
+void Window::requestSize(uint32_t width, uint32_t height) {
+    glfwSetWindowSize(window_, static_cast<int>(width), static_cast<int>(height));
+}
+
+bool Window::takeResized() {
+    const bool resized = resized_;
+    resized_ = false;
+    return resized;
+}
+
+void Window::onFramebufferSize(GLFWwindow* window, int, int) {
+    static_cast<Window*>(glfwGetWindowUserPointer(window))->resized_ = true;
+}
+
+} // namespace sw::render

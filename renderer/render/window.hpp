@@ -1,0 +1,49 @@
+#pragma once
+// The windowed presentation path through GLFW. Nothing here runs on the headless path:
+// GLFW 3.3 has no null platform and would fail without a display.
+#include <vulkan/vulkan.h>
+
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace sw::render {
+
+// True when an X11 or Wayland display is named in the environment (GLFW is not touched).
+bool displayAvailable();
+
+class WindowSystem {
+public:
+    WindowSystem();  // glfwInit; throws with GLFW's message when it fails
+    ~WindowSystem(); // glfwTerminate
+    WindowSystem(const WindowSystem&) = delete;
+    WindowSystem& operator=(const WindowSystem&) = delete;
+    std::vector<const char*> requiredInstanceExtensions() const;
+    void poll() const;
+    void waitEvents() const;
+};
+
+class Window {
+public:
+    Window(VkInstance instance, uint32_t width, uint32_t height, const std::string& title);
+    ~Window();
+    Window(const Window&) = delete;
+    Window& operator=(const Window&) = delete;
+
+    VkSurfaceKHR surface() const { return surface_; }
+    VkExtent2D framebufferSize() const;
+    bool shouldClose() const;
+    void requestSize(uint32_t width, uint32_t height);
+    // True once after the framebuffer changed size.
+    bool takeResized();
+
+private:
+    static void onFramebufferSize(GLFWwindow* window, int width, int height);
+    VkInstance instance_;
+    GLFWwindow* window_ = nullptr;
+    VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+    bool resized_ = false;
+};
+
+} // namespace sw::render

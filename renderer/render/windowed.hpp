@@ -1,0 +1,24 @@
+#pragma once
+// The windowed loop: render into the offscreen target, blit to the swapchain image,
+// present; recreate on resize, SUBOPTIMAL or OUT_OF_DATE; sleep while minimised.
+#include "scene_renderer.hpp"
+#include "window.hpp"
+
+namespace sw::render {
+
+struct WindowedOptions {
+    uint32_t width = 1280, height = 720;
+    uint32_t frames = 0;       // 0: until the window is closed
+    bool vsync = true;
+    uint32_t resizeCycles = 0; // test aid: resize the window this many times while rendering
+};
+
+struct WindowedResult {
+    uint32_t framesPresented = 0;
+    uint32_t swapchainRecreations = 0;
+};
+
+WindowedResult runWindowLoop(const WindowSystem& windows, Window& window, vk::Context& context, SceneRenderer& renderer,
+                             const WindowedOptions& options);
+
+} // namespace sw::render

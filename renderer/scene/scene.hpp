@@ -1,0 +1,140 @@
+#pragma once
+// A glTF 2.0 scene as CPU data, validated and ready for upload. No Vulkan here.
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sw::scene {
+
+// Thrown for any file that fails to load; what() names the file and the element,
+// e.g. "model.gltf: accessors[3]: count 120 exceeds bufferView 1 (96 bytes)".
+class LoadError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct Vertex {
+    glm::vec3 position{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f}; // xyz tangent, w bitangent sign
+    glm::vec2 uv{0.0f};
+};
+
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+};
+
+struct Primitive {
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices; // always a triangle list after loading
+    int material = -1;             // -1: the default material
+    Bounds bounds;
+};
+
+struct Mesh {
+    std::string name;
+    std::vector<Primitive> primitives;
+};
+
+struct Image {
+    std::string name;
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<uint8_t> rgba8; // width * height * 4
+};
+
+enum class Filter { Nearest, Linear };
+enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+
+struct Sampler {
+    Filter magFilter = Filter::Linear;
+    Filter minFilter = Filter::Linear;
+    Filter mipFilter = Filter::Linear;
+    bool useMipmaps = true;
+    Wrap wrapU = Wrap::Repeat;
+    Wrap wrapV = Wrap::Repeat;
+};
+
+struct Texture {
+    int image = -1;
+    int sampler = -1; // -1: the default sampler
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+struct Material {
+    std::string name;
+    glm::vec4 baseColorFactor{1.0f};
+    int baseColorTexture = -1; // index into Scene::textures
+    int normalTexture = -1;
+    float normalScale = 1.0f;
+    int emissiveTexture = -1;
+    glm::vec3 emissiveFactor{0.0f};
+    float specularStrength = 0.5f; // from extras.specularStrength, else derived from roughness/metallic
+    float shininess = 32.0f;       // Blinn-Phong exponent, from extras.shininess, else derived from roughness
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
+};
+
+struct Camera {
+    std::string name;
+    bool perspective = true;
+    float yfov = 0.8f;          // radians, perspective
+    float aspectRatio = 0.0f;   // 0: use the target's
+    float znear = 0.1f;
+    float zfar = 0.0f;          // 0: infinite
+    float xmag = 1.0f, ymag = 1.0f; // orthographic
+};
+
+enum class LightType { Directional, Point, Spot };
+
+struct Light {
+    std::string name;
+    LightType type = LightType::Directional;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f; // 0: infinite
+    float innerConeAngle = 0.0f;
+    float outerConeAngle = 0.7853982f;
+};
+
+struct Node {
+    std::string name;
+    glm::mat4 local{1.0f};
+    glm::mat4 world{1.0f}; // filled by the loader from the hierarchy
+    int parent = -1;
+    std::vector<int> children;
+    int mesh = -1;
+    int camera = -1;
+    int light = -1;
+    std::string extrasJson; // the node's "extras" as JSON text, "" when absent
+};
+
+struct Scene {
+    std::string sourcePath;
+    std::vector<Mesh> meshes;
+    std::vector<Image> images;
+    std::vector<Sampler> samplers;
+    std::vector<Texture> textures;
+    std::vector<Material> materials;
+    std::vector<Camera> cameras;
+    std::vector<Light> lights;
+    std::vector<Node> nodes;
+    std::vector<int> roots; // nodes of the default scene
+
+    // World-space bounds of every mesh instance in the default scene.
+    Bounds worldBounds() const;
+    // First node (depth-first from the roots) that carries a camera, if any.
+    std::optional<int> firstCameraNode() const;
+};
+
+// Loads .gltf or .glb; throws LoadError naming the file and the first problem found.
+Scene loadGltf(const std::string& path);
+
+} // namespace sw::scene

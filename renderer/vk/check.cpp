@@ -1,0 +1,24 @@
+#include "check.hpp"
+
+namespace sw::vk {
+
+const char* resultName(VkResult result) {
+    switch (result) {
+#define SW_CASE(x) case x: return #x;
+        SW_CASE(VK_SUCCESS) SW_CASE(VK_NOT_READY) SW_CASE(VK_TIMEOUT) SW_CASE(VK_EVENT_SET) SW_CASE(VK_EVENT_RESET)
+        SW_CASE(VK_INCOMPLETE) SW_CASE(VK_ERROR_OUT_OF_HOST_MEMORY) SW_CASE(VK_ERROR_OUT_OF_DEVICE_MEMORY)
+        SW_CASE(VK_ERROR_INITIALIZATION_FAILED) SW_CASE(VK_ERROR_DEVICE_LOST) SW_CASE(VK_ERROR_MEMORY_MAP_FAILED)
+        SW_CASE(VK_ERROR_LAYER_NOT_PRESENT) SW_CASE(VK_ERROR_EXTENSION_NOT_PRESENT)
+        SW_CASE(VK_ERROR_FEATURE_NOT_PRESENT) SW_CASE(VK_ERROR_INCOMPATIBLE_DRIVER)
+        SW_CASE(VK_ERROR_TOO_MANY_OBJECTS) SW_CASE(VK_ERROR_FORMAT_NOT_SUPPORTED) SW_CASE(VK_ERROR_FRAGMENTED_POOL)
+        SW_CASE(VK_ERROR_UNKNOWN) SW_CASE(VK_ERROR_OUT_OF_POOL_MEMORY) SW_CASE(VK_ERROR_SURFACE_LOST_KHR)
+        SW_CASE(VK_ERROR_NATIVE_WINDOW_IN_USE_KHR) SW_CASE(VK_SUBOPTIMAL_KHR) SW_CASE(VK_ERROR_OUT_OF_DATE_KHR)
+#undef SW_CASE
+    default: return "VkResult(unknown)";
+    }
+}
+
+VulkanError::VulkanError(const std::string& what, VkResult result)
+    : std::runtime_error(what + " failed: " + resultName(result)), result_(result) {}
+
+} // namespace sw::vk

@@ -1,0 +1,27 @@
+#pragma once
+// One-shot command submission for uploads and readbacks: record, submit, wait.
+#include "device.hpp"
+
+#include <functional>
+
+namespace sw::vk {
+
+class OneShotCommands {
+public:
+    explicit OneShotCommands(const Device& device);
+    // Records `record` into a fresh command buffer, submits it to the graphics queue and waits.
+    void run(const std::function<void(VkCommandBuffer)>& record);
+
+private:
+    const Device& device_;
+    CommandPool pool_;
+    Fence fence_;
+};
+
+VkCommandBuffer allocateCommandBuffer(const Device& device, VkCommandPool pool, const std::string& name);
+CommandPool createCommandPool(const Device& device, uint32_t family, VkCommandPoolCreateFlags flags,
+                              const std::string& name);
+Fence createFence(const Device& device, bool signalled, const std::string& name);
+Semaphore createSemaphore(const Device& device, const std::string& name);
+
+} // namespace sw::vk

@@ -1,0 +1,18 @@
+#include "context.hpp"
+
+namespace sw::vk {
+
+Context::Context(const ContextOptions& options) {
+    instance_ = std::make_unique<Instance>(InstanceOptions{options.validation, options.instanceExtensions});
+    device_ = std::make_unique<Device>(*instance_, DeviceOptions{options.deviceName, options.swapchain});
+    allocator_ = std::make_unique<Allocator>(*device_);
+    pipelineCache_ = std::make_unique<PipelineCache>(
+        *device_, options.cacheDirectory.empty() ? std::filesystem::path{} : options.cacheDirectory / "pipelines.bin");
+    uploader_ = std::make_unique<Uploader>(*device_, *allocator_);
+}
+
+Context::~Context() {
+    if (device_) vkDeviceWaitIdle(device_->get());
+}
+
+} // namespace sw::vk

@@ -1,0 +1,43 @@
+#pragma once
+// Everything a renderer needs from Vulkan, created in dependency order and
+// destroyed in reverse: instance, device, allocator, pipeline cache, uploader.
+#include "device.hpp"
+#include "instance.hpp"
+#include "memory.hpp"
+#include "pipeline_cache.hpp"
+#include "upload.hpp"
+
+#include <filesystem>
+#include <memory>
+
+namespace sw::vk {
+
+struct ContextOptions {
+    bool validation = false;
+    std::string deviceName;
+    std::vector<const char*> instanceExtensions; // surface extensions when windowed
+    bool swapchain = false;
+    std::filesystem::path cacheDirectory; // pipeline cache lives here; empty: memory only
+};
+
+class Context {
+public:
+    explicit Context(const ContextOptions& options);
+    ~Context();
+
+    const Instance& instance() const { return *instance_; }
+    const Device& device() const { return *device_; }
+    Allocator& allocator() { return *allocator_; }
+    PipelineCache& pipelineCache() { return *pipelineCache_; }
+    Uploader& uploader() { return *uploader_; }
+    int validationMessages() const { return instance_->messages().total(); }
+
+private:
+    std::unique_ptr<Instance> instance_;
+    std::unique_ptr<Device> device_;
+    std::unique_ptr<Allocator> allocator_;
+    std::unique_ptr<PipelineCache> pipelineCache_;
+    std::unique_ptr<Uploader> uploader_;
+};
+
+} // namespace sw::vk

@@ -1,0 +1,68 @@
+#include "frame_ring.hpp"
+
+#include "check.hpp"
+
+namespace sw::vk {
+
+FrameRing::FrameRing(const Device& device, uint32_t framesInFlight, uint32_t maxPasses) : device_(device) {
+    slots_.resize(framesInFlight);
+    for (uint32_t i = 0; i < framesInFlight; ++i) {
+        const std::string suffix = " " + std::to_string(i);
+        FrameSlot& slot = slots_[i];
+        slot.pool = createCommandPool(device, device.graphicsQueue().family, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
+                                      "frame pool" + suffix);
+        slot.cmd = allocateCommandBuffer(device, slot.pool.get(), "frame commands" + suffix);
+        slot.inFlight = createFence(device, true, "frame fence" + suffix);
+        slot.imageAvailable = createSemaphore(device, "image available" + suffix);
+        slot.renderFinished = createSemaphore(device, "render finished" + suffix);
+        slot.timer = std::make_unique<GpuTimer>(device, maxPasses, "frame timestamps" + suffix);
+    }
+    current_ = framesInFlight - 1;
+}
+
+FrameSlot& FrameRing::begin() {
+    current_ = (current_ + 1) % size();
+    FrameSlot& slot = slots_[current_];
+    VkFence fence = slot.inFlight.get();
+    check(vkWaitForFences(device_.get(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    if (slot.submitted) lastTimes_ = slot.timer->read();
+    check(vkResetFences(device_.get(), 1, &fence), "vkResetFences");
+    check(vkResetCommandPool(device_.get(), slot.pool.get(), 0), "vkResetCommandPool");
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    check(vkBeginCommandBuffer(slot.cmd, &begin), "vkBeginCommandBuffer");
+    slot.timer->reset(slot.cmd);
+    return slot;
+}
+
+void FrameRing::submit(FrameSlot& slot, VkSemaphore wait, VkPipelineStageFlags2 waitStage, VkSemaphore signal) {
+    check(vkEndCommandBuffer(slot.cmd), "vkEndCommandBuffer");
+    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmdInfo.commandBuffer = slot.cmd;
+    VkSemaphoreSubmitInfo waitInfo{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    waitInfo.semaphore = wait;
+    waitInfo.stageMask = waitStage;
+    VkSemaphoreSubmitInfo signalInfo{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    signalInfo.semaphore = signal;
+    signalInfo.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmdInfo;
+    submit.waitSemaphoreInfoCount = wait ? 1 : 0;
+    submit.pWaitSemaphoreInfos = &waitInfo;
+    submit.signalSemaphoreInfoCount = signal ? 1 : 0;
+    submit.pSignalSemaphoreInfos = &signalInfo;
+    check(device_.fn().queueSubmit2(device_.graphicsQueue().queue, 1, &submit, slot.inFlight.get()), "vkQueueSubmit2");
+    slot.submitted = true;
+}
+
+void FrameRing::waitAll() {
+    for (auto& slot : slots_) {
+        VkFence fence = slot.inFlight.get();
+        check(vkWaitForFences(device_.get(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    }
+    // The newest completed frame is the current slot.
+    if (slots_[current_].submitted) lastTimes_ = slots_[current_].timer->read();
+}
+
+} // namespace sw::vk

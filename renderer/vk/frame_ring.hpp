@@ -1,0 +1,45 @@
+#pragma once
+// Frames in flight: each slot has its own command buffer, fence, semaphores and GPU
+// timer, so the CPU records frame N+1 while the GPU still runs frame N.
+#include "commands.hpp"
+#include "gpu_timer.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace sw::vk {
+
+struct FrameSlot {
+    CommandPool pool;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    Fence inFlight;
+    Semaphore imageAvailable; // used by the windowed path
+    Semaphore renderFinished;
+    std::unique_ptr<GpuTimer> timer;
+    bool submitted = false;
+};
+
+class FrameRing {
+public:
+    FrameRing(const Device& device, uint32_t framesInFlight, uint32_t maxPasses);
+
+    // Waits for the slot's previous use, reads its timings, resets it, begins recording.
+    FrameSlot& begin();
+    // Ends recording and submits; waits on `wait` (at `waitStage`) and signals `signal` when given.
+    void submit(FrameSlot& slot, VkSemaphore wait = VK_NULL_HANDLE,
+                VkPipelineStageFlags2 waitStage = VK_PIPELINE_STAGE_2_NONE, VkSemaphore signal = VK_NULL_HANDLE);
+    void waitAll();
+
+    uint32_t index() const { return current_; }
+    uint32_t size() const { return static_cast<uint32_t>(slots_.size()); }
+    // Timings of the most recently completed frame.
+    const std::vector<PassTime>& lastTimes() const { return lastTimes_; }
+
+private:
+    const Device& device_;
+    std::vector<FrameSlot> slots_;
+    uint32_t current_ = 0;
+    std::vector<PassTime> lastTimes_;
+};
+
+} // namespace sw::vk

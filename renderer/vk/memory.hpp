@@ -1,0 +1,60 @@
+#pragma once
+// Device memory sub-allocated from large blocks (one vkAllocateMemory per block, never
+// per resource or draw). Host-visible blocks stay mapped for their whole life.
+#include "device.hpp"
+
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace sw::vk {
+
+struct Allocation {
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize offset = 0;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr; // non-null for host-visible memory
+    uint32_t block = 0;
+    bool valid() const { return memory != VK_NULL_HANDLE; }
+};
+
+struct AllocatorStats {
+    uint32_t blocks = 0;
+    uint32_t liveAllocations = 0;
+    VkDeviceSize reservedBytes = 0;
+    VkDeviceSize usedBytes = 0;
+    uint64_t deviceAllocations = 0; // vkAllocateMemory calls so far
+};
+
+class Allocator {
+public:
+    explicit Allocator(const Device& device, VkDeviceSize blockSize = VkDeviceSize{64} << 20);
+    ~Allocator();
+    Allocator(const Allocator&) = delete;
+    Allocator& operator=(const Allocator&) = delete;
+
+    Allocation allocate(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags required,
+                        VkMemoryPropertyFlags preferred = 0);
+    void free(const Allocation& allocation);
+    AllocatorStats stats() const;
+
+private:
+    struct Block {
+        VkDeviceMemory memory = VK_NULL_HANDLE;
+        VkDeviceSize size = 0;
+        uint32_t memoryType = 0;
+        void* mapped = nullptr;
+        std::map<VkDeviceSize, VkDeviceSize> freeRanges; // offset -> size, coalesced on free
+        uint32_t live = 0;
+    };
+    uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const;
+    bool tryAllocate(Block& block, VkDeviceSize size, VkDeviceSize alignment, VkDeviceSize& offset);
+
+    const Device& device_;
+    VkDeviceSize blockSize_;
+    VkDeviceSize granularity_;
+    std::vector<Block> blocks_;
+    uint64_t deviceAllocations_ = 0;
+};
+
+} // namespace sw::vk

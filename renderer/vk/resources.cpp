@@ -1,0 +1,144 @@
+#include "resources.hpp"
+
+#include "check.hpp"
+
+#include <utility>
+
+namespace sw::vk {
+namespace {
+
+VkMemoryPropertyFlags requiredFlags(MemoryUse use) {
+    switch (use) {
+    case MemoryUse::DeviceLocal: return 0;
+    case MemoryUse::HostUpload:
+    case MemoryUse::HostReadback: return VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+    }
+    return 0;
+}
+
+VkMemoryPropertyFlags preferredFlags(MemoryUse use) {
+    switch (use) {
+    case MemoryUse::DeviceLocal: return VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+    case MemoryUse::HostUpload: return VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    case MemoryUse::HostReadback: return VK_MEMORY_PROPERTY_HOST_CACHED_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    }
+    return 0;
+}
+
+} // namespace
+
+GpuBuffer::GpuBuffer(const Device& device, Allocator& allocator, VkDeviceSize size, VkBufferUsageFlags usage,
+                     MemoryUse use, const std::string& name)
+    : allocator_(&allocator), size_(size) {
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = size;
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VkBuffer handle = VK_NULL_HANDLE;
+    check(vkCreateBuffer(device.get(), &info, nullptr, &handle), "vkCreateBuffer");
+    buffer_ = Buffer(device.get(), handle);
+    device.setName(handle, name);
+    VkMemoryRequirements requirements;
+    vkGetBufferMemoryRequirements(device.get(), handle, &requirements);
+    allocation_ = allocator.allocate(requirements, requiredFlags(use), preferredFlags(use));
+    check(vkBindBufferMemory(device.get(), handle, allocation_.memory, allocation_.offset), "vkBindBufferMemory");
+}
+
+GpuBuffer::GpuBuffer(GpuBuffer&& other) noexcept
+    : buffer_(std::move(other.buffer_)), allocation_(std::exchange(other.allocation_, {})),
+      allocator_(std::exchange(other.allocator_, nullptr)), size_(std::exchange(other.size_, 0)) {}
+
+GpuBuffer& GpuBuffer::operator=(GpuBuffer&& other) noexcept {
+    if (this != &other) {
+        buffer_.reset();
+        if (allocator_) allocator_->free(allocation_);
+        buffer_ = std::move(other.buffer_);
+        allocation_ = std::exchange(other.allocation_, {});
+        allocator_ = std::exchange(other.allocator_, nullptr);
+        size_ = std::exchange(other.size_, 0);
+    }
+    return *this;
+}
+
+GpuBuffer::~GpuBuffer() {
+    buffer_.reset();
+    if (allocator_) allocator_->free(allocation_);
+    allocator_ = nullptr;
+}
+
+void GpuBuffer::flush(const Device& device) const {
+    VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+    range.memory = allocation_.memory;
+    const VkDeviceSize atom = device.properties().limits.nonCoherentAtomSize;
+    range.offset = allocation_.offset / atom * atom;
+    range.size = VK_WHOLE_SIZE;
+    check(vkFlushMappedMemoryRanges(device.get(), 1, &range), "vkFlushMappedMemoryRanges");
+}
+
+void GpuBuffer::invalidate(const Device& device) const {
+    VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+    range.memory = allocation_.memory;
+    const VkDeviceSize atom = device.properties().limits.nonCoherentAtomSize;
+    range.offset = allocation_.offset / atom * atom;
+    range.size = VK_WHOLE_SIZE;
+    check(vkInvalidateMappedMemoryRanges(device.get(), 1, &range), "vkInvalidateMappedMemoryRanges");
+}
+
+GpuImage::GpuImage(const Device& device, Allocator& allocator, const ImageDesc& desc, const std::string& name)
+    : allocator_(&allocator), desc_(desc) {
+    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    info.imageType = VK_IMAGE_TYPE_2D;
+    info.format = desc.format;
+    info.extent = {desc.width, desc.height, 1};
+    info.mipLevels = desc.mipLevels;
+    info.arrayLayers = 1;
+    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = desc.usage;
+    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImage handle = VK_NULL_HANDLE;
+    check(vkCreateImage(device.get(), &info, nullptr, &handle), "vkCreateImage");
+    image_ = Image(device.get(), handle);
+    device.setName(handle, name);
+    VkMemoryRequirements requirements;
+    vkGetImageMemoryRequirements(device.get(), handle, &requirements);
+    allocation_ = allocator.allocate(requirements, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    check(vkBindImageMemory(device.get(), handle, allocation_.memory, allocation_.offset), "vkBindImageMemory");
+
+    VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    viewInfo.image = handle;
+    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.format = desc.format;
+    viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, 1};
+    VkImageView view = VK_NULL_HANDLE;
+    check(vkCreateImageView(device.get(), &viewInfo, nullptr, &view), "vkCreateImageView");
+    view_ = ImageView(device.get(), view);
+    device.setName(view, name + " view");
+}
+
+GpuImage::GpuImage(GpuImage&& other) noexcept
+    : image_(std::move(other.image_)), view_(std::move(other.view_)), allocation_(std::exchange(other.allocation_, {})),
+      allocator_(std::exchange(other.allocator_, nullptr)), desc_(other.desc_) {}
+
+GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
+    if (this != &other) {
+        release();
+        image_ = std::move(other.image_);
+        view_ = std::move(other.view_);
+        allocation_ = std::exchange(other.allocation_, {});
+        allocator_ = std::exchange(other.allocator_, nullptr);
+        desc_ = other.desc_;
+    }
+    return *this;
+}
+
+GpuImage::~GpuImage() { release(); }
+
+void GpuImage::release() {
+    view_.reset();
+    image_.reset();
+    if (allocator_) allocator_->free(allocation_);
+    allocator_ = nullptr;
+}
+
+} // namespace sw::vk

@@ -1,0 +1,68 @@
+#pragma once
+// Buffers and images that own their memory through the block allocator.
+#include "memory.hpp"
+
+#include <string>
+
+namespace sw::vk {
+
+enum class MemoryUse { DeviceLocal, HostUpload, HostReadback };
+
+class GpuBuffer {
+public:
+    GpuBuffer() = default;
+    GpuBuffer(const Device& device, Allocator& allocator, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use,
+              const std::string& name);
+    GpuBuffer(GpuBuffer&& other) noexcept;
+    GpuBuffer& operator=(GpuBuffer&& other) noexcept;
+    GpuBuffer(const GpuBuffer&) = delete;
+    GpuBuffer& operator=(const GpuBuffer&) = delete;
+    ~GpuBuffer();
+
+    VkBuffer get() const { return buffer_.get(); }
+    VkDeviceSize size() const { return size_; }
+    void* mapped() const { return allocation_.mapped; }
+    // Host-visible memory may be non-coherent on real GPUs.
+    void flush(const Device& device) const;
+    void invalidate(const Device& device) const;
+
+private:
+    Buffer buffer_;
+    Allocation allocation_;
+    Allocator* allocator_ = nullptr;
+    VkDeviceSize size_ = 0;
+};
+
+struct ImageDesc {
+    VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+    uint32_t width = 1, height = 1;
+    uint32_t mipLevels = 1;
+    VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+};
+
+class GpuImage {
+public:
+    GpuImage() = default;
+    GpuImage(const Device& device, Allocator& allocator, const ImageDesc& desc, const std::string& name);
+    GpuImage(GpuImage&& other) noexcept;
+    GpuImage& operator=(GpuImage&& other) noexcept;
+    GpuImage(const GpuImage&) = delete;
+    GpuImage& operator=(const GpuImage&) = delete;
+    ~GpuImage();
+
+    VkImage get() const { return image_.get(); }
+    VkImageView view() const { return view_.get(); }
+    const ImageDesc& desc() const { return desc_; }
+    VkExtent2D extent() const { return {desc_.width, desc_.height}; }
+
+private:
+    void release();
+    Image image_;
+    ImageView view_;
+    Allocation allocation_;
+    Allocator* allocator_ = nullptr;
+    ImageDesc desc_;
+};
+
+} // namespace sw::vk

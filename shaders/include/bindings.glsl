@@ -1,0 +1,15 @@
+// Descriptor layout shared by the lit and shadow pipelines.
+#ifndef SW_BINDINGS_GLSL
+#define SW_BINDINGS_GLSL
+#include "shared_types.h"
+
+layout(set = 0, binding = 0, std140) uniform FrameBlock { FrameUniforms frame; };
+layout(set = 0, binding = 1) uniform sampler2DShadow shadowMap;
+
+layout(set = 1, binding = 0, std140) uniform MaterialBlock { MaterialUniforms material; };
+layout(set = 1, binding = 1) uniform sampler2D baseColorTexture;
+layout(set = 1, binding = 2) uniform sampler2D normalTexture;
+layout(set = 1, binding = 3) uniform sampler2D emissiveTexture;
+
+layout(push_constant, std430) uniform DrawBlock { DrawConstants draw; };
+#endif

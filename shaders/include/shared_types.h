@@ -1,0 +1,53 @@
+// Included by C++ and GLSL alike, so the uniform layouts cannot drift apart.
+// std140: only vec4, mat4 and scalars packed into vec4s.
+#ifndef SW_SHARED_TYPES_H
+#define SW_SHARED_TYPES_H
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+namespace sw::gpu {
+using vec4 = glm::vec4;
+using mat4 = glm::mat4;
+using uint = uint32_t;
+#define SW_STRUCT(name) struct alignas(16) name
+#else
+#define SW_STRUCT(name) struct name
+#endif
+
+#define SW_MAX_POINT_LIGHTS 4
+
+SW_STRUCT(PointLight) {
+    vec4 positionRange;   // xyz world position, w range (0: unlimited)
+    vec4 colorIntensity;  // rgb linear colour, w intensity
+    vec4 directionCone;   // xyz spot direction (towards where it shines), w cos(outer cone); -2 for point lights
+    vec4 coneScale;       // x 1/(cos inner - cos outer), yzw unused
+};
+
+SW_STRUCT(FrameUniforms) {
+    mat4 viewProjection;
+    mat4 lightViewProjection;  // world -> shadow map clip space
+    vec4 cameraPosition;       // xyz, w unused
+    vec4 sunDirection;         // xyz unit vector towards the light, w intensity
+    vec4 sunColor;             // rgb linear
+    vec4 ambientColor;         // rgb linear
+    vec4 shadowParams;         // x depth bias, y 1/shadow map size, z 1 when the shadow map is valid
+    vec4 lightCount;           // x number of point lights in use
+    PointLight pointLights[SW_MAX_POINT_LIGHTS];
+};
+
+SW_STRUCT(MaterialUniforms) {
+    vec4 baseColorFactor;
+    vec4 emissiveNormalScale;  // rgb emissive factor, w normal scale
+    vec4 params;               // x specular strength, y shininess, z alpha cutoff (0: opaque), w unused
+};
+
+SW_STRUCT(DrawConstants) {
+    mat4 model;
+    mat4 normalMatrix; // inverse transpose of the model's upper 3x3, in a mat4 for std430 simplicity
+};
+
+#ifdef __cplusplus
+} // namespace sw::gpu
+#undef SW_STRUCT
+#endif
+#endif
