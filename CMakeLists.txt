@@ -27,6 +27,8 @@ find_package(TinyGLTF CONFIG REQUIRED)
 
 # Where the program finds shaders and assets when run from the build tree.
 set(SW_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
+# The shared specs and sample assets sit beside the repository, here and in CI.
+set(SW_SHARED_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "the shared/ folder")
 
 if(SW_BUILD_TIERS)
   add_subdirectory(tiers)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 namespace sw::shader {
@@ -104,20 +105,24 @@ private:
     std::vector<std::filesystem::path> dirs_;
 };
 
-// glslang writes "ERROR: file:line: 'x' : message"; we print "file:line: 'x' : message".
+// glslang writes "ERROR: file:line: 'x' : message" and follows a real error with the
+// errors it causes; we keep the first message for each source line, as "file:line: ...".
 std::string formatLog(const std::string& log, const std::string& fileName) {
     std::istringstream in(log);
     std::string line, out;
+    std::set<std::string> linesSeen;
     while (std::getline(in, line)) {
-        if (line.empty()) continue;
-        if (line.rfind("ERROR: ", 0) == 0) line = line.substr(7);
-        else if (line.rfind("WARNING: ", 0) == 0) continue;
-        if (line.find("compilation terminated") != std::string::npos) continue;
-        if (line.find("errors generated") != std::string::npos) continue;
-        if (line.rfind(fileName, 0) != 0 && line.find(':') == std::string::npos) line = fileName + ": " + line;
+        if (line.rfind("ERROR: ", 0) != 0) continue;
+        line = line.substr(7);
+        if (line.find("compilation errors") != std::string::npos || line.find("compilation terminated") != std::string::npos)
+            continue;
+        const size_t second = line.find(':', line.find(':') + 1);
+        const std::string where = line.substr(0, second);
+        if (!linesSeen.insert(where).second) continue;
+        while (!line.empty() && line.back() == ' ') line.pop_back();
         out += line + "\n";
     }
-    if (out.empty()) out = fileName + ": compilation failed\n";
+    if (out.empty()) out = fileName + ": compilation failed: " + log + "\n";
     out.pop_back();
     return out;
 }

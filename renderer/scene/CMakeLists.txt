@@ -1,0 +1,23 @@
+# sw_scene: glTF 2.0 files to sw::scene::Scene (CPU data only, no Vulkan).
+add_library(sw_scene STATIC
+  gltf_loader.cpp       # loadGltf: the order of the conversion steps
+  gltf_document.cpp     # file bytes, GLB header, tinygltf invocation, file access policy
+  image_loading.cpp     # bounds-checked image decoding, conversion to RGBA8
+  accessor_reader.cpp   # accessor/bufferView validation and reading (incl. sparse)
+  mesh_conversion.cpp   # primitives: attributes, indices, topology
+  vertex_generation.cpp # flat/smooth normals, tangents
+  material_conversion.cpp # images, samplers, textures, materials
+  scene_graph.cpp       # nodes, cameras, lights, hierarchy, default scene
+  extras_json.cpp       # tinygltf::Value to JSON text
+  load_context.cpp      # error messages
+  scene.cpp             # Scene::worldBounds, firstCameraNode
+)
+target_include_directories(sw_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# tinygltf's default image loader lives in libtinygltf, which links stb_image;
+# we call stbi_info_from_memory ourselves to refuse huge images before decoding.
+find_library(SW_STB_LIBRARY NAMES stb REQUIRED)
+
+target_link_libraries(sw_scene
+  PUBLIC sw_warnings glm::glm
+  PRIVATE TinyGLTF::TinyGLTF ${SW_STB_LIBRARY})

@@ -1,0 +1,31 @@
+#pragma once
+// Reads accessors into plain arrays after checking every byte they touch lies in
+// its buffer view and buffer, with 64-bit overflow-checked size arithmetic.
+#include "load_context.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sw::scene::detail {
+
+// An accessor without a buffer view reads as zeros (glTF 2.0 §3.6.2.1); its count is
+// then not backed by file bytes, so it is capped to keep a hostile count from
+// allocating without limit.
+constexpr uint64_t kMaxElementsWithoutStorage = uint64_t{1} << 24;
+
+enum class ComponentRule {
+    FloatOnly,                  // POSITION, NORMAL, TANGENT
+    FloatOrNormalizedUnsigned,  // TEXCOORD_n: float, or normalized unsigned byte/short
+};
+
+// Returns count * components floats, normalised integers mapped to [0,1] / [-1,1].
+// `user` names the referencing element for messages about the index itself,
+// e.g. "meshes[0].primitives[1].attributes.NORMAL".
+std::vector<float> readFloatAccessor(const LoadContext& context, int accessorIndex, const std::string& user,
+                                     int requiredType, ComponentRule rule);
+
+// Scalar unsigned byte/short/int indices.
+std::vector<uint32_t> readIndexAccessor(const LoadContext& context, int accessorIndex, const std::string& user);
+
+} // namespace sw::scene::detail

@@ -1,0 +1,30 @@
+#pragma once
+// Image decoding: a tinygltf image callback that bounds-checks before decoding,
+// and the conversion of whatever stb_image produced into RGBA8.
+#include "scene.hpp"
+
+#include <tiny_gltf.h>
+
+#include <string>
+
+namespace sw::scene::detail {
+
+// Largest image we decode. stb_image itself accepts 2^24 per side, which would let
+// a 100-byte file ask for terabytes.
+constexpr int kMaxImageSide = 16384;
+constexpr uint64_t kMaxImagePixels = uint64_t{1} << 26; // 64 Mpixel, 256 MiB as RGBA8
+
+struct ImageLoadState {
+    const tinygltf::Model* model = nullptr; // the model being parsed: its buffers are filled before images
+    std::string failure;                    // "images[i]: ..." of the first image that failed
+};
+
+// Signature of tinygltf::LoadImageDataFunction; user_data is an ImageLoadState.
+bool loadImageChecked(tinygltf::Image* image, int imageIndex, std::string* err, std::string* warn, int requiredWidth,
+                      int requiredHeight, const unsigned char* bytes, int size, void* userData);
+
+// Converts a decoded tinygltf image (1-4 channels, 8 or 16 bits) to RGBA8.
+// Returns false when the pixel data does not match the declared size.
+bool convertToRgba8(const tinygltf::Image& source, Image& target, std::string& problem);
+
+} // namespace sw::scene::detail

@@ -1,0 +1,13 @@
+#include "load_context.hpp"
+
+namespace sw::scene::detail {
+
+void LoadContext::fail(const std::string& element, const std::string& problem) const {
+    throw LoadError(file + ": " + element + ": " + problem);
+}
+
+std::string elementName(const char* array, std::size_t index) {
+    return std::string(array) + "[" + std::to_string(index) + "]";
+}
+
+} // namespace sw::scene::detail

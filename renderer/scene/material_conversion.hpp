@@ -1,0 +1,16 @@
+#pragma once
+// Images, samplers, textures and materials, with every cross reference checked.
+#include "load_context.hpp"
+
+#include <string>
+
+namespace sw::scene::detail {
+
+// `parseWarnings` is tinygltf's warning text: it explains why an external image
+// has no pixels (tinygltf only warns when the file is missing).
+std::vector<Image> convertImages(const LoadContext& context, const std::string& parseWarnings);
+std::vector<Sampler> convertSamplers(const LoadContext& context);
+std::vector<Texture> convertTextures(const LoadContext& context);
+std::vector<Material> convertMaterials(const LoadContext& context);
+
+} // namespace sw::scene::detail

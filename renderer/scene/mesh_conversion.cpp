@@ -1,0 +1,181 @@
+#include "mesh_conversion.hpp"
+
+#include "accessor_reader.hpp"
+#include "vertex_generation.hpp"
+
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace sw::scene::detail {
+namespace {
+
+enum class Topology { List, Strip, Fan };
+
+std::optional<Topology> triangleTopology(int mode) {
+    switch (mode) {
+    case -1: // tinygltf's "absent"; glTF's default is TRIANGLES
+    case TINYGLTF_MODE_TRIANGLES: return Topology::List;
+    case TINYGLTF_MODE_TRIANGLE_STRIP: return Topology::Strip;
+    case TINYGLTF_MODE_TRIANGLE_FAN: return Topology::Fan;
+    default: return std::nullopt;
+    }
+}
+
+bool isPointOrLineMode(int mode) {
+    return mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
+           mode == TINYGLTF_MODE_LINE_STRIP;
+}
+
+std::vector<uint32_t> toTriangleList(const LoadContext& context, const std::string& element,
+                                     const std::vector<uint32_t>& order, Topology topology) {
+    const std::size_t n = order.size();
+    if (topology == Topology::List) {
+        if (n % 3 != 0) context.fail(element, "TRIANGLES with " + std::to_string(n) + " indices, not a multiple of 3");
+        return order;
+    }
+    if (n < 3) context.fail(element, "triangle strip/fan with only " + std::to_string(n) + " vertices");
+    std::vector<uint32_t> list;
+    list.reserve((n - 2) * 3);
+    for (std::size_t i = 0; i + 2 < n; ++i) {
+        if (topology == Topology::Strip) {
+            // glTF 2.0 §3.7.2.1: triangle i is {v_i, v_{i+(1+i%2)}, v_{i+(2-i%2)}},
+            // alternating so every triangle keeps the first one's winding.
+            list.insert(list.end(), {order[i], order[i + 1 + i % 2], order[i + 2 - i % 2]});
+        } else {
+            list.insert(list.end(), {order[i + 1], order[i + 2], order[0]});
+        }
+    }
+    return list;
+}
+
+std::optional<int> attributeAccessor(const tinygltf::Primitive& primitive, const char* name) {
+    const auto it = primitive.attributes.find(name);
+    if (it == primitive.attributes.end()) return std::nullopt;
+    return it->second;
+}
+
+// Reads an optional attribute and checks it has one element per position.
+std::vector<float> readMatchingAttribute(const LoadContext& context, const std::string& element,
+                                         std::optional<int> accessor, const char* name, int type,
+                                         ComponentRule rule, std::size_t vertexCount, std::size_t components) {
+    if (!accessor) return {};
+    const std::string user = element + ".attributes." + name;
+    std::vector<float> values = readFloatAccessor(context, *accessor, user, type, rule);
+    if (values.size() / components != vertexCount) {
+        context.fail(elementName("accessors", static_cast<std::size_t>(*accessor)),
+                     "count " + std::to_string(values.size() / components) + " for " + user +
+                         " differs from the POSITION count " + std::to_string(vertexCount));
+    }
+    return values;
+}
+
+std::optional<Primitive> convertPrimitive(const LoadContext& context, const tinygltf::Primitive& source,
+                                          const std::string& element) {
+    const auto topology = triangleTopology(source.mode);
+    if (!topology) {
+        if (isPointOrLineMode(source.mode)) return std::nullopt;
+        context.fail(element, "unknown mode " + std::to_string(source.mode));
+    }
+
+    const auto positionAccessor = attributeAccessor(source, "POSITION");
+    if (!positionAccessor) context.fail(element, "has no POSITION attribute");
+    const std::vector<float> positions = readFloatAccessor(context, *positionAccessor, element + ".attributes.POSITION",
+                                                           TINYGLTF_TYPE_VEC3, ComponentRule::FloatOnly);
+    const std::size_t vertexCount = positions.size() / 3;
+    if (vertexCount > std::numeric_limits<uint32_t>::max()) {
+        context.fail(element, std::to_string(vertexCount) + " vertices do not fit 32-bit indices");
+    }
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        if (!std::isfinite(positions[i])) {
+            context.fail(elementName("accessors", static_cast<std::size_t>(*positionAccessor)),
+                         "POSITION element " + std::to_string(i / 3) + " is not finite");
+        }
+    }
+
+    const std::vector<float> normals =
+        readMatchingAttribute(context, element, attributeAccessor(source, "NORMAL"), "NORMAL", TINYGLTF_TYPE_VEC3,
+                              ComponentRule::FloatOnly, vertexCount, 3);
+    const std::vector<float> tangents =
+        readMatchingAttribute(context, element, attributeAccessor(source, "TANGENT"), "TANGENT", TINYGLTF_TYPE_VEC4,
+                              ComponentRule::FloatOnly, vertexCount, 4);
+    const std::vector<float> uvs =
+        readMatchingAttribute(context, element, attributeAccessor(source, "TEXCOORD_0"), "TEXCOORD_0",
+                              TINYGLTF_TYPE_VEC2, ComponentRule::FloatOrNormalizedUnsigned, vertexCount, 2);
+
+    Primitive primitive;
+    if (source.material >= 0 || source.material < -1) {
+        if (source.material < 0 || static_cast<std::size_t>(source.material) >= context.model->materials.size()) {
+            context.fail(element, "material " + std::to_string(source.material) + " out of range (" +
+                                      std::to_string(context.model->materials.size()) + " materials)");
+        }
+    }
+    primitive.material = source.material;
+
+    std::vector<uint32_t> order;
+    if (source.indices >= 0) {
+        order = readIndexAccessor(context, source.indices, element + ".indices");
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            if (order[i] >= vertexCount) {
+                context.fail(elementName("accessors", static_cast<std::size_t>(source.indices)),
+                             "index " + std::to_string(order[i]) + " at position " + std::to_string(i) +
+                                 " >= vertex count " + std::to_string(vertexCount) + " of " + element);
+            }
+        }
+    } else if (source.indices < -1) {
+        context.fail(element, "indices accessor " + std::to_string(source.indices) + " out of range");
+    } else {
+        order.resize(vertexCount);
+        for (std::size_t i = 0; i < vertexCount; ++i) order[i] = static_cast<uint32_t>(i);
+    }
+    primitive.indices = toTriangleList(context, element, order, *topology);
+
+    primitive.vertices.resize(vertexCount);
+    for (std::size_t v = 0; v < vertexCount; ++v) {
+        Vertex& vertex = primitive.vertices[v];
+        vertex.position = {positions[v * 3], positions[v * 3 + 1], positions[v * 3 + 2]};
+        if (!normals.empty()) vertex.normal = {normals[v * 3], normals[v * 3 + 1], normals[v * 3 + 2]};
+        if (!tangents.empty()) {
+            vertex.tangent = {tangents[v * 4], tangents[v * 4 + 1], tangents[v * 4 + 2], tangents[v * 4 + 3]};
+        }
+        if (!uvs.empty()) vertex.uv = {uvs[v * 2], uvs[v * 2 + 1]};
+    }
+
+    // glTF 2.0 §3.7.2.1: without normals, tangents are ignored too.
+    const bool haveNormals = !normals.empty();
+    if (!haveNormals) generateFlatNormals(primitive);
+    if (!haveNormals || tangents.empty()) generateTangents(primitive, !uvs.empty());
+
+    if (!primitive.vertices.empty()) {
+        primitive.bounds.min = primitive.bounds.max = primitive.vertices.front().position;
+        for (const Vertex& vertex : primitive.vertices) {
+            primitive.bounds.min = glm::min(primitive.bounds.min, vertex.position);
+            primitive.bounds.max = glm::max(primitive.bounds.max, vertex.position);
+        }
+    }
+    return primitive;
+}
+
+} // namespace
+
+std::vector<Mesh> convertMeshes(const LoadContext& context) {
+    std::vector<Mesh> meshes;
+    meshes.reserve(context.model->meshes.size());
+    for (std::size_t m = 0; m < context.model->meshes.size(); ++m) {
+        const auto& source = context.model->meshes[m];
+        Mesh mesh;
+        mesh.name = source.name;
+        for (std::size_t p = 0; p < source.primitives.size(); ++p) {
+            const std::string element = elementName("meshes", m) + "." + elementName("primitives", p);
+            if (auto primitive = convertPrimitive(context, source.primitives[p], element)) {
+                mesh.primitives.push_back(std::move(*primitive));
+            }
+        }
+        meshes.push_back(std::move(mesh));
+    }
+    return meshes;
+}
+
+} // namespace sw::scene::detail

@@ -1,0 +1,13 @@
+#pragma once
+// glTF meshes to Scene meshes: attributes read and validated, every topology
+// turned into a triangle list, missing normals and tangents generated.
+#include "load_context.hpp"
+
+namespace sw::scene::detail {
+
+// Points and lines (modes 0-3) are skipped without error: the renderer draws
+// triangles only, and a file mixing lines (e.g. a wireframe helper) with real
+// geometry should still load. Such a mesh may end up with no primitives.
+std::vector<Mesh> convertMeshes(const LoadContext& context);
+
+} // namespace sw::scene::detail

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# End-to-end checks of the sweetwater command line. Usage: cli_test.sh CASE SWEETWATER SOURCE_ROOT SHARED_ROOT
+set -uo pipefail
+case_name=$1 sweetwater=$2 source_root=$3 shared_root=$4
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+samples="$shared_root/assets/gltf-samples"
+
+fail() { echo "FAIL: $*"; exit 1; }
+
+# Runs sweetwater and expects: exit status $1, stderr one line matching $2.
+expect_error() {
+  local want_status=$1 pattern=$2; shift 2
+  "$sweetwater" "$@" >"$work/out" 2>"$work/err"
+  local status=$?
+  [ "$status" -lt 128 ] || fail "$* crashed (status $status): $(cat "$work/err")"
+  [ "$status" -eq "$want_status" ] || fail "$* exited $status, expected $want_status: $(cat "$work/err")"
+  grep -Eq "$pattern" "$work/err" || fail "$* printed '$(cat "$work/err")', expected /$pattern/"
+  local lines; lines=$(grep -c . "$work/err")
+  [ "$lines" -le 2 ] || fail "$* printed $lines lines of errors, expected one clear message: $(cat "$work/err")"
+  echo "ok: $* -> $status: $(head -n1 "$work/err")"
+}
+
+case "$case_name" in
+help)
+  "$sweetwater" --help >"$work/out" || fail "--help exited non-zero"
+  "$sweetwater" view --help >>"$work/out" || fail "view --help exited non-zero"
+  for option in --headless --screenshot --width --height --frames --device --validation --vsync; do
+    grep -q -- "$option" "$work/out" || fail "--help does not list $option"
+  done
+  echo "ok: help lists every option" ;;
+bad-flags)
+  expect_error 2 "bogus" view "$samples/Box.gltf" --bogus
+  expect_error 2 "width" view "$samples/Box.gltf" --width 3
+  expect_error 2 "file is required|file" view ;;
+bad-files)
+  printf '{"asset": {"version": "2.0"}, "meshes": [' >"$work/truncated.gltf"
+  printf 'glTX\x02\x00\x00\x00\x0c\x00\x00\x00' >"$work/bad-magic.glb"
+  : >"$work/empty.gltf"
+  sed 's/"count": 24/"count": 2400/' "$samples/Box.gltf" >"$work/out-of-range.gltf"
+  grep -q '"count": 2400' "$work/out-of-range.gltf" || fail "could not mutate Box.gltf (its layout changed?)"
+  for file in truncated.gltf bad-magic.glb empty.gltf out-of-range.gltf missing.gltf; do
+    expect_error 1 "^error: .*$file" view "$work/$file" --headless
+  done ;;
+bad-shader)
+  cp -r "$source_root/shaders" "$work/shaders"
+  sed -i 's/vec3 color = frame.ambientColor.rgb \* base.rgb;/vec3 color = undefinedThing;/' "$work/shaders/lit.frag"
+  grep -q undefinedThing "$work/shaders/lit.frag" || fail "could not break lit.frag (its text changed?)"
+  line=$(grep -n undefinedThing "$work/shaders/lit.frag" | cut -d: -f1)
+  SW_SOURCE_ROOT="$work" SW_CACHE_DIR="$work/cache" expect_error 1 "lit\.frag:$line: .*undefinedThing" \
+    view "$samples/Box.gltf" --headless ;;
+screenshot)
+  "$sweetwater" view "$samples/BoxTextured.gltf" --screenshot "$work/shot.png" --width 200 --height 150 --frames 2 \
+    >"$work/out" 2>"$work/err" || fail "exited $?: $(cat "$work/err")"
+  [ -s "$work/shot.png" ] || fail "no PNG written"
+  head -c 8 "$work/shot.png" | od -An -tx1 | grep -q "89 50 4e 47" || fail "the file is not a PNG"
+  grep -q "gpu shadow" "$work/out" && grep -q "gpu lit" "$work/out" || fail "no per-pass GPU times: $(cat "$work/out")"
+  echo "ok: $(head -n1 "$work/out")" ;;
+window-resize)
+  command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
+  # 100 resizes while rendering, validation on: no message, no crash.
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" view "$samples/BoxTextured.gltf" --frames 330 \
+    --resize-cycles 100 --no-vsync --width 320 --height 240 >"$work/out" 2>"$work/err"
+  status=$?
+  [ "$status" -eq 0 ] || fail "exited $status: $(tail -n 20 "$work/err")"
+  recreated=$(sed -n 's/.*recreated the swapchain \([0-9]*\) time.*/\1/p' "$work/out")
+  [ -n "$recreated" ] && [ "$recreated" -ge 100 ] || fail "swapchain recreated ${recreated:-0} times, expected >= 100: $(cat "$work/out")"
+  echo "ok: $(cat "$work/out")" ;;
+*) fail "unknown case $case_name" ;;
+esac
