@@ -11,6 +11,9 @@ file(CHMOD ${CMAKE_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNE
 add_custom_target(sw_sanitized_tests)
 
 foreach(area compiler tiers scene vk render cli)
+  if(area STREQUAL "tiers" AND NOT SW_BUILD_TIERS)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

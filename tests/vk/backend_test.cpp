@@ -1,0 +1,100 @@
+// The Vulkan backend on the real device (lavapipe in CI), validation layer on.
+#include "context.hpp"
+#include "resources.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace sw::vk;
+
+namespace {
+
+ContextOptions validated(fs::path cache = {}) {
+    ContextOptions options;
+    options.validation = true;
+    options.cacheDirectory = std::move(cache);
+    return options;
+}
+
+TEST(Allocator, SubAllocatesManyBuffersFromOneBlock) {
+    Context context(validated());
+    const auto before = context.allocator().stats().deviceAllocations;
+    std::vector<GpuBuffer> buffers;
+    for (int i = 0; i < 200; ++i)
+        buffers.emplace_back(context.device(), context.allocator(), 4096 + i * 16, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                             MemoryUse::DeviceLocal, "buffer " + std::to_string(i));
+    EXPECT_LE(context.allocator().stats().deviceAllocations - before, 1u);
+    EXPECT_EQ(context.allocator().stats().liveAllocations, 200u);
+    buffers.clear();
+    EXPECT_EQ(context.allocator().stats().liveAllocations, 0u);
+    EXPECT_EQ(context.allocator().stats().usedBytes, 0u) << "freed ranges coalesce back to whole blocks";
+    EXPECT_EQ(context.validationMessages(), 0);
+}
+
+TEST(Allocator, LargeResourceGetsItsOwnBlockAndMappedMemoryWorks) {
+    Context context(validated());
+    GpuBuffer big(context.device(), context.allocator(), VkDeviceSize{80} << 20, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                  MemoryUse::HostUpload, "big");
+    ASSERT_NE(big.mapped(), nullptr);
+    static_cast<uint8_t*>(big.mapped())[big.size() - 1] = 7;
+    EXPECT_GE(context.allocator().stats().reservedBytes, VkDeviceSize{80} << 20);
+    EXPECT_EQ(context.validationMessages(), 0);
+}
+
+TEST(Allocator, MovedBufferFreesOnce) {
+    Context context(validated());
+    GpuBuffer a(context.device(), context.allocator(), 1024, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUse::HostUpload, "a");
+    GpuBuffer b = std::move(a);
+    EXPECT_EQ(a.get(), VkBuffer(VK_NULL_HANDLE));
+    EXPECT_NE(b.get(), VkBuffer(VK_NULL_HANDLE));
+    EXPECT_EQ(context.allocator().stats().liveAllocations, 1u);
+}
+
+TEST(PipelineCache, SavedAndReloadedForTheSameDeviceOnly) {
+    const fs::path dir = fs::temp_directory_path() / "sw-pipeline-cache-test";
+    fs::remove_all(dir);
+    { Context context(validated(dir)); EXPECT_FALSE(context.pipelineCache().loadedFromDisk()); }
+    ASSERT_TRUE(fs::exists(dir / "pipelines.bin"));
+    { Context context(validated(dir)); EXPECT_TRUE(context.pipelineCache().loadedFromDisk()); }
+    // Another driver version in our header: the blob must not be handed to the driver.
+    {
+        std::fstream file(dir / "pipelines.bin", std::ios::in | std::ios::out | std::ios::binary);
+        file.seekp(12); // magic, vendorID, deviceID, then driverVersion
+        const uint32_t other = 0xdeadbeef;
+        file.write(reinterpret_cast<const char*>(&other), sizeof other);
+    }
+    { Context context(validated(dir)); EXPECT_FALSE(context.pipelineCache().loadedFromDisk()); }
+    fs::remove_all(dir);
+}
+
+TEST(Device, UnknownDeviceNameIsAClearError) {
+    ContextOptions options = validated();
+    options.deviceName = "no such device 12345";
+    try {
+        Context context(options);
+        FAIL() << "expected an error";
+    } catch (const std::runtime_error& error) {
+        EXPECT_NE(std::string(error.what()).find("no such device 12345"), std::string::npos) << error.what();
+        EXPECT_NE(std::string(error.what()).find("devices present"), std::string::npos) << error.what();
+    }
+}
+
+TEST(Device, ValidationMessagesAreCounted) {
+    Context context(validated());
+    ASSERT_TRUE(context.instance().validationEnabled());
+    // A deliberate misuse: a zero-sized buffer is invalid usage, so the messenger must see it.
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = 0;
+    info.usage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    ::testing::internal::CaptureStderr();
+    const VkResult result = vkCreateBuffer(context.device().get(), &info, nullptr, &buffer);
+    const std::string printed = ::testing::internal::GetCapturedStderr();
+    if (result == VK_SUCCESS) vkDestroyBuffer(context.device().get(), buffer, nullptr);
+    EXPECT_GE(context.validationMessages(), 1);
+    EXPECT_NE(printed.find("[vulkan error]"), std::string::npos);
+}
+
+} // namespace
