@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace sw::game {
 
@@ -23,6 +24,7 @@ void addViewCommand(CLI::App& app, ViewOptions& options) {
                    "enable the Khronos validation layer (default: on when SW_VALIDATION=1); any message fails the run");
     view->add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
     view->add_option("--resize-cycles", options.resizeCycles, "test aid: resize the window N times while rendering");
+    view->add_option("--summary", options.summary, "write a JSON summary of a headless run to this file");
     view->add_option("--cache-dir", options.cacheDir, "SPIR-V and pipeline cache folder (default: XDG cache)");
 }
 
@@ -32,6 +34,35 @@ int reportValidation(const vk::Context& context) {
     if (context.validationMessages() == 0) return 0;
     std::fprintf(stderr, "error: %d validation message(s)\n", context.validationMessages());
     return 3;
+}
+std::string jsonEscape(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) continue;
+        out += c;
+    }
+    return out;
+}
+
+void writeSummary(const ViewOptions& options, const vk::Context& context, const render::HeadlessResult& result) {
+    const std::string temp = options.summary + ".part";
+    FILE* file = std::fopen(temp.c_str(), "w");
+    if (!file) throw std::runtime_error(options.summary + ": cannot write the summary");
+    std::fprintf(file, "{\n  \"file\": \"%s\",\n  \"device\": \"%s\",\n  \"width\": %u,\n  \"height\": %u,\n",
+                 jsonEscape(options.file).c_str(), context.device().properties().deviceName, options.width, options.height);
+    std::fprintf(file, "  \"frames\": %u,\n  \"ms_per_frame\": %.3f,\n  \"draws\": %u,\n  \"draws_culled\": %u,\n",
+                 options.frames ? options.frames : 1, result.cpuMsPerFrame, result.statistics.drawsSubmitted,
+                 result.statistics.drawsCulled);
+    std::fprintf(file, "  \"gpu_ms\": {");
+    for (size_t i = 0; i < result.passTimes.size(); ++i)
+        std::fprintf(file, "%s\"%s\": %.3f", i ? ", " : "", result.passTimes[i].name.c_str(), result.passTimes[i].milliseconds);
+    std::fprintf(file, "},\n  \"screenshot\": \"%s\",\n  \"validation_messages\": %d\n}\n",
+                 jsonEscape(options.screenshot).c_str(),
+                 context.validationMessages());
+    const bool ok = std::fclose(file) == 0;
+    if (!ok || std::rename(temp.c_str(), options.summary.c_str()) != 0)
+        throw std::runtime_error(options.summary + ": cannot write the summary");
 }
 } // namespace
 
@@ -78,6 +109,10 @@ int runView(const ViewOptions& options) {
                 result.statistics.drawsCulled, result.statistics.shadowDraws);
     for (const auto& pass : result.passTimes) std::printf("  gpu %-8s %.3f ms\n", pass.name.c_str(), pass.milliseconds);
     if (!options.screenshot.empty()) std::printf("  wrote %s\n", options.screenshot.c_str());
+    if (!options.summary.empty()) {
+        writeSummary(options, context, result);
+        std::printf("  wrote %s\n", options.summary.c_str());
+    }
     return reportValidation(context);
 }
 

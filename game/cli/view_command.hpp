@@ -18,6 +18,7 @@ struct ViewOptions {
     bool vsync = true;
     std::string cacheDir;
     uint32_t resizeCycles = 0;
+    std::string summary; // JSON summary of a headless run
 };
 
 void addViewCommand(CLI::App& app, ViewOptions& options);
