@@ -7,6 +7,20 @@ set(SW_TEST_ENV "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime;SW_CACHE_DIR=${
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
+# gtest_discover_tests with the test environment. Its PROPERTIES cannot carry a list
+# (CMake 3.25 keeps only the first entry, "\;" or not), so a script that ctest runs
+# once the discovered names are known sets ENVIRONMENT on each. Extra arguments go to
+# gtest_discover_tests.
+function(sw_discover_tests target prefix)
+  gtest_discover_tests(${target} TEST_PREFIX "${prefix}." DISCOVERY_TIMEOUT 60 ${ARGN})
+  set(script ${CMAKE_CURRENT_BINARY_DIR}/${target}_environment.cmake)
+  file(WRITE ${script}
+    "foreach(test_name IN LISTS ${target}_TESTS)\n"
+    "  set_tests_properties(\"\${test_name}\" PROPERTIES ENVIRONMENT [==[${SW_TEST_ENV}]==])\n"
+    "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
+endfunction()
+
 # The ASan + UBSan build (ci/test) builds only what this target gathers: the parsers of untrusted input.
 add_custom_target(sw_sanitized_tests)
 

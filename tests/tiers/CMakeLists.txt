@@ -20,10 +20,13 @@ gtest_discover_tests(sw_tiers_tests
 set(tierc_expect ${CMAKE_CURRENT_SOURCE_DIR}/tierc_expect.cmake)
 set(tier_shaders ${SW_SOURCE_ROOT}/shaders/tests/tiers)
 function(tierc_test name expected_exit)
-  cmake_parse_arguments(ARG "" "MATCH;JSON_KEYS" "ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "" "MATCH" "ARGS;JSON_KEYS" ${ARGN})
+  # Lists travel as space- and comma-separated strings: a ';' would split the command.
+  string(JOIN " " arguments ${ARG_ARGS})
+  string(REPLACE ";" "," keys "${ARG_JSON_KEYS}")
   add_test(NAME tiers.tierc.${name}
-    COMMAND ${CMAKE_COMMAND} -DTIERC=$<TARGET_FILE:tierc> "-DARGS=${ARG_ARGS}" -DEXPECTED_EXIT=${expected_exit}
-            "-DMATCH=${ARG_MATCH}" "-DJSON_KEYS=${ARG_JSON_KEYS}" -P ${tierc_expect})
+    COMMAND ${CMAKE_COMMAND} -DTIERC=$<TARGET_FILE:tierc> "-DARGS=${arguments}" -DEXPECTED_EXIT=${expected_exit}
+            "-DMATCH=${ARG_MATCH}" "-DJSON_KEYS=${keys}" -P ${tierc_expect})
   set_tests_properties(tiers.tierc.${name} PROPERTIES ENVIRONMENT "${SW_TEST_ENV}")
 endfunction()
 
@@ -48,3 +51,7 @@ tierc_test(json_keys 0 ARGS check --tier ps2.0 --json ${tier_shaders}/falloff.fr
 tierc_test(json_exceeds 1 ARGS check --tier ps1.1 --json ${tier_shaders}/falloff.frag
   MATCH "\"rule\": \"function normalize\"")
 tierc_test(report_variants 0 ARGS report --root ${SW_SOURCE_ROOT} MATCH "all fit their tiers")
+tierc_test(report_exceeds 1 ARGS report --root ${SW_SOURCE_ROOT} --variants ${tier_shaders}/over_budget_variants.txt
+  MATCH "shaders/tests/tiers/mad_chain.frag:19 \\[ps1.1\\] 9 arithmetic slots, at most 8")
+tierc_test(report_bad_variants_file 2 ARGS report --root ${SW_SOURCE_ROOT} --variants ${tier_shaders}/README.txt
+  MATCH "README.txt:1: ")

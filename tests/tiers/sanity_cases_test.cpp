@@ -194,3 +194,32 @@ TEST(VertexTexture, AcceptedAtVs30) {
 
 } // namespace
 } // namespace sw::tiers::test
+
+namespace sw::tiers::test {
+namespace {
+
+// Compute has no Direct3D 9 model: it is parsed and counted, never rejected for budget.
+TEST(ComputeStage, CountedButNotHeldToAPixelBudget) {
+    const std::string source = R"(#version 450
+layout(local_size_x = 64) in;
+layout(set = 0, binding = 0) buffer Data { vec4 values[]; };
+shared vec4 cache[64];
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    cache[gl_LocalInvocationIndex] = values[i] * 2.0;
+    barrier();
+    values[i] = cache[(gl_LocalInvocationIndex + 1u) % 64u];
+}
+)";
+    for (Tier tier : kAllTiers) {
+        const Report report = analyzeGlsl(source, Stage::Compute, tier);
+        EXPECT_EQ(report.model, "cs");
+        EXPECT_EQ(report.verdict(), Verdict::Fits) << describe(report);
+        EXPECT_GT(report.integerOps, 0u);
+        ASSERT_FALSE(report.notes.empty()) << "the barrier has no slot cost and must be noted";
+        EXPECT_NE(report.notes.front().find("has no slot cost"), std::string::npos);
+    }
+}
+
+} // namespace
+} // namespace sw::tiers::test

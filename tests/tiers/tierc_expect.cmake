@@ -1,6 +1,6 @@
 # Runs tierc with ARGS and checks its exit status (EXPECTED_EXIT), that its output
 # matches the regex MATCH, and, with JSON_KEYS, that stdout is one JSON object with
-# exactly those keys.
+# exactly those keys (comma-separated).
 separate_arguments(arguments UNIX_COMMAND "${ARGS}")
 execute_process(COMMAND ${TIERC} ${arguments}
   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -12,6 +12,7 @@ if(MATCH AND NOT "${out}${err}" MATCHES "${MATCH}")
   message(FATAL_ERROR "output does not match '${MATCH}'")
 endif()
 if(JSON_KEYS)
+  string(REPLACE "," ";" JSON_KEYS "${JSON_KEYS}")
   string(JSON type ERROR_VARIABLE json_error TYPE "${out}")
   if(json_error OR NOT type STREQUAL "OBJECT")
     message(FATAL_ERROR "stdout is no JSON object: ${json_error}")
