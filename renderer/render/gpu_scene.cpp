@@ -190,7 +190,9 @@ void GpuScene::createMaterials(const scene::Scene& scene, const SceneLayouts& la
     for (uint32_t i = 0; i < count; ++i) {
         const scene::Material m = i < scene.materials.size() ? scene.materials[i] : scene::Material{};
         auto imageInfo = [&](int texture, bool srgb, const vk::GpuImage& fallback) {
-            if (texture < 0) return VkDescriptorImageInfo{samplers_.back().get(), fallback.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            // A texture may lack an image (an extension would have supplied it): use the fallback.
+            if (texture < 0 || scene.textures[static_cast<size_t>(texture)].image < 0)
+                return VkDescriptorImageInfo{samplers_.back().get(), fallback.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             return VkDescriptorImageInfo{sampler(scene, texture), textureImage(scene, texture, srgb).view(),
                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         };
