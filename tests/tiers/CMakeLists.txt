@@ -11,10 +11,10 @@ add_executable(sw_tiers_tests
   variants_file_test.cpp)
 target_link_libraries(sw_tiers_tests PRIVATE sw_tiers sw_tierc_core sw_shader_compiler GTest::gtest_main sw_warnings)
 target_compile_definitions(sw_tiers_tests PRIVATE SW_TIERS_TEST_SHADERS="${SW_SOURCE_ROOT}/shaders/tests/tiers")
-gtest_discover_tests(sw_tiers_tests
-  TEST_PREFIX "tiers."
-  DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "${SW_TEST_ENV}")
+# Sanitized: the malformed and fuzzed SPIR-V cases (and the rest) run again under
+# ASan + UBSan (ci/test).
+sw_discover_tests(sw_tiers_tests tiers PROPERTIES LABELS sanitized)
+add_dependencies(sw_sanitized_tests sw_tiers_tests tierc)
 
 # tierc end to end: exit status, JSON keys, and every listed variant fits.
 set(tierc_expect ${CMAKE_CURRENT_SOURCE_DIR}/tierc_expect.cmake)
@@ -27,7 +27,7 @@ function(tierc_test name expected_exit)
   add_test(NAME tiers.tierc.${name}
     COMMAND ${CMAKE_COMMAND} -DTIERC=$<TARGET_FILE:tierc> "-DARGS=${arguments}" -DEXPECTED_EXIT=${expected_exit}
             "-DMATCH=${ARG_MATCH}" "-DJSON_KEYS=${keys}" -P ${tierc_expect})
-  set_tests_properties(tiers.tierc.${name} PROPERTIES ENVIRONMENT "${SW_TEST_ENV}")
+  set_tests_properties(tiers.tierc.${name} PROPERTIES ENVIRONMENT "${SW_TEST_ENV}" LABELS sanitized)
 endfunction()
 
 tierc_test(exit_fits 0 ARGS check --tier ps2.0 ${tier_shaders}/falloff.frag

@@ -126,7 +126,14 @@ TEST(MalformedSpirv, GarbageAfterTheFunction) {
 TEST(MalformedSpirv, FuzzedWordsNeverCrash) {
     const auto start = std::chrono::steady_clock::now();
     std::mt19937 random(20240601u); // fixed: a failure reproduces
-    const std::vector<uint32_t>& valid = validModule();
+    // Seeds covering loops, phis, discard, uniform blocks and a vertex shader.
+    std::vector<std::vector<uint32_t>> seeds{validModule()};
+    for (const char* file : {"uniform_loop.frag", "alpha_test.frag", "dependent_reads.frag", "displacement.vert"}) {
+        shader::CompileOptions options;
+        options.stage = shader::stageFromPath(file);
+        seeds.push_back(shader::compileSource(shader::readTextFile(testShaderPath(file)), file, options));
+    }
+    const std::vector<uint32_t>& valid = seeds.front();
     auto randomWord = [&]() -> uint32_t {
         switch (random() % 4) {
         case 0: return random();                                   // anything
@@ -147,7 +154,7 @@ TEST(MalformedSpirv, FuzzedWordsNeverCrash) {
                 }
             }
     };
-    for (int i = 0; i < 300; ++i) { // pure garbage, some with a valid header
+    for (int i = 0; i < 1000; ++i) { // pure garbage, some with a valid header
         std::vector<uint32_t> words(random() % 48);
         for (uint32_t& word : words) word = randomWord();
         if (words.size() >= 5 && i % 2 == 0) {
@@ -157,8 +164,8 @@ TEST(MalformedSpirv, FuzzedWordsNeverCrash) {
         }
         run(words);
     }
-    for (int i = 0; i < 1500; ++i) { // a valid module with 1 to 4 words changed
-        std::vector<uint32_t> words = valid;
+    for (int i = 0; i < 5000; ++i) { // a valid module with 1 to 4 words changed
+        std::vector<uint32_t> words = seeds[static_cast<size_t>(i) % seeds.size()];
         const int changes = 1 + static_cast<int>(random() % 4);
         for (int c = 0; c < changes; ++c) {
             const size_t at = 5 + random() % (words.size() - 5);

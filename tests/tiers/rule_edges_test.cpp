@@ -314,6 +314,23 @@ TEST(RuleEdges, VertexFlowControl) {
     EXPECT_EQ(analyzeGlsl(loop, Stage::Vertex, Tier::PS30).verdict(), Verdict::Fits);
 }
 
+// `count` samplers read by a vertex shader with explicit LOD.
+std::string vertexSamplers(uint32_t count) {
+    std::string source = "#version 450\nlayout(location = 0) in vec4 position;\n";
+    for (uint32_t i = 0; i < count; ++i)
+        source += "layout(set = 0, binding = " + std::to_string(i) + ") uniform sampler2D s" + std::to_string(i) + ";\n";
+    source += "void main() {\n    vec4 r = position;\n";
+    for (uint32_t i = 0; i < count; ++i) source += "    r += textureLod(s" + std::to_string(i) + ", position.xy, 0.0);\n";
+    return source + "    gl_Position = r;\n}\n";
+}
+
+TEST(RuleEdges, VertexTextureReads) {
+    for (Tier tier : {Tier::PS11, Tier::PS20})
+        expectEdge(vertexSamplers(0), vertexSamplers(1), Stage::Vertex, tier, "texture reads", 0);
+    const uint32_t limit = vertex(Tier::PS30).samplers;
+    expectEdge(vertexSamplers(limit), vertexSamplers(limit + 1), Stage::Vertex, Tier::PS30, "samplers", limit);
+}
+
 TEST(RuleEdges, StorageBuffers) {
     const std::string none = header(Stage::Fragment) + "layout(location = 0) in vec4 a;\nvoid main() {\n" +
                              writeResult(Stage::Fragment, "a") + "}\n";

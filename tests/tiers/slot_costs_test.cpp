@@ -50,6 +50,28 @@ TEST(SlotCosts, FreeModifiers) {
     EXPECT_EQ(slotsOf("clamp(a + b, 0.25, 0.75)").arithmetic, 3u) << "add + max + min";
 }
 
+TEST(SlotCosts, StructCopyFromABlockIsFree) {
+    // A block struct copied to a local one (dynamic index) stays an OpCopyLogical.
+    const std::string source = R"(#version 450
+layout(location = 0) out vec4 colour;
+struct Light { vec4 position; vec4 colour; };
+layout(set = 0, binding = 0) uniform Lights { Light lights[4]; int pick; };
+void main() {
+    Light light = lights[pick];
+    colour = light.position + light.colour;
+}
+)";
+    const std::vector<uint32_t> spirv = compileGlsl(source, Stage::Fragment);
+    bool hasCopyLogical = false;
+    for (size_t at = 5; at < spirv.size() && (spirv[at] >> 16) != 0; at += spirv[at] >> 16)
+        hasCopyLogical = hasCopyLogical || (spirv[at] & 0xFFFF) == spv::OpCopyLogical;
+    EXPECT_TRUE(hasCopyLogical) << "the case this test is for";
+    const Report report = analyze(spirv, Stage::Fragment, Tier::PS20);
+    EXPECT_EQ(report.verdict(), Verdict::Fits) << describe(report);
+    EXPECT_EQ(report.slots.arithmetic, 1u);
+    EXPECT_EQ(report.uniformVectors, 9u) << "8 for the light array, 1 for pick";
+}
+
 TEST(SlotCosts, LerpIsOneSlotInPs11AndTwoAfter) {
     EXPECT_EQ(slotsOf("mix(a, b, c)", Tier::PS11).arithmetic, 1u);
     EXPECT_EQ(slotsOf("mix(a, b, c)", Tier::PS20).arithmetic, 2u);
