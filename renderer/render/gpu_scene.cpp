@@ -77,18 +77,9 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
             draw.material = range.material >= 0 ? static_cast<uint32_t>(range.material) : defaultMaterial;
             draw.doubleSided = range.material >= 0 && scene.materials[static_cast<size_t>(range.material)].doubleSided;
             draw.world = node.world;
-            // World bounds of the transformed box: its 8 corners.
-            glm::vec3 lo(1e30f), hi(-1e30f);
-            for (int c = 0; c < 8; ++c) {
-                const glm::vec3 corner((c & 1) ? range.bounds.max.x : range.bounds.min.x,
-                                       (c & 2) ? range.bounds.max.y : range.bounds.min.y,
-                                       (c & 4) ? range.bounds.max.z : range.bounds.min.z);
-                const glm::vec3 p = glm::vec3(node.world * glm::vec4(corner, 1.0f));
-                lo = glm::min(lo, p);
-                hi = glm::max(hi, p);
-            }
-            draw.worldBounds = {lo, hi};
-            bounds_ = first ? draw.worldBounds : scene::Bounds{glm::min(bounds_.min, lo), glm::max(bounds_.max, hi)};
+            draw.worldBounds = scene::transformBounds(range.bounds, node.world);
+            bounds_ = first ? draw.worldBounds
+                            : scene::Bounds{glm::min(bounds_.min, draw.worldBounds.min), glm::max(bounds_.max, draw.worldBounds.max)};
             first = false;
             draws_.push_back(draw);
         }

@@ -25,6 +25,19 @@ void forEachNodeDepthFirst(const Scene& scene, Visit&& visit) {
 
 } // namespace
 
+Bounds transformBounds(const Bounds& local, const glm::mat4& transform) {
+    glm::vec3 lo(std::numeric_limits<float>::max());
+    glm::vec3 hi(std::numeric_limits<float>::lowest());
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p((corner & 1) ? local.max.x : local.min.x, (corner & 2) ? local.max.y : local.min.y,
+                          (corner & 4) ? local.max.z : local.min.z);
+        const glm::vec3 world = glm::vec3(transform * glm::vec4(p, 1.0f));
+        lo = glm::min(lo, world);
+        hi = glm::max(hi, world);
+    }
+    return {lo, hi};
+}
+
 Bounds Scene::worldBounds() const {
     glm::vec3 lo(std::numeric_limits<float>::max());
     glm::vec3 hi(std::numeric_limits<float>::lowest());
@@ -34,17 +47,10 @@ Bounds Scene::worldBounds() const {
         if (node.mesh < 0 || static_cast<std::size_t>(node.mesh) >= meshes.size()) return false;
         for (const Primitive& primitive : meshes[static_cast<std::size_t>(node.mesh)].primitives) {
             if (primitive.vertices.empty()) continue;
-            // The eight corners of the local box, transformed: exact for the box, a
-            // conservative bound for the mesh.
-            for (int corner = 0; corner < 8; ++corner) {
-                const glm::vec3 local((corner & 1) ? primitive.bounds.max.x : primitive.bounds.min.x,
-                                      (corner & 2) ? primitive.bounds.max.y : primitive.bounds.min.y,
-                                      (corner & 4) ? primitive.bounds.max.z : primitive.bounds.min.z);
-                const glm::vec3 world = glm::vec3(node.world * glm::vec4(local, 1.0f));
-                lo = glm::min(lo, world);
-                hi = glm::max(hi, world);
-                any = true;
-            }
+            const Bounds world = transformBounds(primitive.bounds, node.world);
+            lo = glm::min(lo, world.min);
+            hi = glm::max(hi, world.max);
+            any = true;
         }
         return false;
     });

@@ -29,6 +29,10 @@ struct Bounds {
     glm::vec3 max{0.0f};
 };
 
+// The box around `local` transformed by `transform` (its 8 corners): exact for the box,
+// a conservative bound for what it encloses.
+Bounds transformBounds(const Bounds& local, const glm::mat4& transform);
+
 struct Primitive {
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices; // always a triangle list after loading
