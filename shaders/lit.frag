@@ -1,61 +1,74 @@
 #version 460
-// Per-pixel Blinn-Phong with a tangent-space normal map, one shadowed sun and a few
-// unshadowed point or spot lights. Output is linear; the sRGB target encodes it.
+// The lit surface at each tier, each as close to the ps3.0 image as its budget allows:
+//   TIER 30: per-pixel Blinn-Phong with a normal map, a 4-tap shadow and point/spot lights.
+//   TIER 20: the same for the sun alone, without branches (ps2.0 has no flow control).
+//   TIER 11: per-vertex sun light, one hardware shadow compare, base texture (8 slots).
+// Output is linear; the sRGB target encodes it.
 #include "include/bindings.glsl"
 
-layout(location = 0) in vec3 inWorldPosition;
-layout(location = 1) in vec3 inNormal;
+layout(location = 0) in vec3 inWorldPosition; // TIER 11: the sun's light at the vertex
+layout(location = 1) in vec3 inNormal;        // TIER 11: ambient light
+#if TIER != 11
 layout(location = 2) in vec4 inTangent;
+#endif
 layout(location = 3) in vec2 inUv;
-layout(location = 4) in vec4 inShadowCoord;
+layout(location = 4) in vec4 inShadowCoord;   // TIER 11: shadow map uv and depth
 
 layout(location = 0) out vec4 outColor;
 
+#if TIER == 11
+void main() {
+    vec4 base = material.baseColorFactor * texture(baseColorTexture, inUv);
+    float lit = texture(shadowMap, inShadowCoord.xyz);
+    outColor = vec4(base.rgb * (inNormal + inWorldPosition * lit), base.a);
+}
+#else
+
+// 2x2 hardware-compare taps; outside the map the border compares as lit.
 float sunShadow() {
-    if (frame.shadowParams.z < 0.5) return 1.0;
     vec3 coord = inShadowCoord.xyz / inShadowCoord.w;
     vec2 uv = coord.xy * 0.5 + 0.5;
-    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || coord.z > 1.0) return 1.0;
-    // 2x2 hardware-compare taps: smooth enough at this tier, one fetch each.
     float texel = frame.shadowParams.y;
-    float depth = coord.z - frame.shadowParams.x;
-    float lit = 0.0;
-    lit += texture(shadowMap, vec3(uv + vec2(-0.5, -0.5) * texel, depth));
+    float depth = min(coord.z, 1.0) - frame.shadowParams.x;
+    float lit = texture(shadowMap, vec3(uv + vec2(-0.5, -0.5) * texel, depth));
     lit += texture(shadowMap, vec3(uv + vec2(0.5, -0.5) * texel, depth));
     lit += texture(shadowMap, vec3(uv + vec2(-0.5, 0.5) * texel, depth));
     lit += texture(shadowMap, vec3(uv + vec2(0.5, 0.5) * texel, depth));
-    return lit * 0.25;
+    return mix(1.0, lit * 0.25, frame.shadowParams.z);
 }
 
 vec3 blinnPhong(vec3 n, vec3 v, vec3 l, vec3 radiance, vec3 albedo) {
     float diffuse = max(dot(n, l), 0.0);
     vec3 h = normalize(l + v);
-    float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), material.params.y) * material.params.x : 0.0;
+    // step() keeps the highlight off surfaces facing away, without a branch.
+    float specular = pow(max(dot(n, h), 0.0), material.params.y) * material.params.x * step(0.0, dot(n, l));
     return radiance * (albedo * diffuse + vec3(specular));
 }
 
 void main() {
     vec4 base = material.baseColorFactor * texture(baseColorTexture, inUv);
-    if (material.params.z > 0.0 && base.a < material.params.z) discard;
+    if (base.a < material.params.z) discard; // params.z is 0 for opaque materials: never taken
 
+    // Sampled outside any branch: implicit-LOD sampling needs uniform control flow.
+    vec3 m = texture(normalTexture, inUv).xyz * 2.0 - 1.0;
+    m.xy *= material.emissiveNormalScale.w;
     vec3 n = normalize(inNormal);
-    vec3 t = inTangent.xyz - n * dot(n, inTangent.xyz);
-    if (dot(t, t) > 1e-8) {
-        t = normalize(t);
-        vec3 b = cross(n, t) * (inTangent.w < 0.0 ? -1.0 : 1.0);
-        vec3 m = texture(normalTexture, inUv).xyz * 2.0 - 1.0;
-        m.xy *= material.emissiveNormalScale.w;
-        n = normalize(mat3(t, b, n) * m);
-    }
-    if (!gl_FrontFacing) n = -n;
+    // Tangents come orthogonal from the loader; interpolation only bends them slightly.
+    vec3 t = normalize(inTangent.xyz);
+    vec3 b = cross(n, t) * inTangent.w;
+    n = normalize(mat3(t, b, n) * m);
+    n *= gl_FrontFacing ? 1.0 : -1.0; // a scalar select, not a branch
 
     vec3 v = normalize(frame.cameraPosition.xyz - inWorldPosition);
     vec3 color = frame.ambientColor.rgb * base.rgb;
     color += blinnPhong(n, v, frame.sunDirection.xyz, frame.sunColor.rgb * frame.sunDirection.w * sunShadow(), base.rgb);
 
-    int count = int(frame.lightCount.x);
-    for (int i = 0; i < count; ++i) {
-        PointLight light = frame.pointLights[i];
+#if TIER >= 30
+    // A float count beside the loop counter: ps3.0 allows integers only as loop counters.
+    float index = 0.0;
+    for (int i = 0; i < SW_MAX_POINT_LIGHTS; ++i, index += 1.0) {
+        if (index >= lights.lightCount.x) break;
+        PointLight light = lights.pointLights[i];
         vec3 toLight = light.positionRange.xyz - inWorldPosition;
         float distance2 = max(dot(toLight, toLight), 1e-4);
         vec3 l = toLight * inversesqrt(distance2);
@@ -70,7 +83,9 @@ void main() {
         }
         color += blinnPhong(n, v, l, light.colorIntensity.rgb * light.colorIntensity.w * attenuation, base.rgb);
     }
+#endif
 
     color += material.emissiveNormalScale.rgb * texture(emissiveTexture, inUv).rgb;
     outColor = vec4(color, base.a);
 }
+#endif

@@ -5,6 +5,8 @@
 #include "shader_library.hpp"
 #include "windowed.hpp"
 
+#include "sw/tiers/profiles.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -24,6 +26,12 @@ void addViewCommand(CLI::App& app, ViewOptions& options) {
                    "enable the Khronos validation layer (default: on when SW_VALIDATION=1); any message fails the run");
     view->add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
     view->add_option("--resize-cycles", options.resizeCycles, "test aid: resize the window N times while rendering");
+    view->add_option("--tier", options.tier, "shader tier: ps1.1, ps2.0, ps3.0 or auto (default ps3.0)")
+        ->check(CLI::IsMember({"ps1.1", "ps2.0", "ps3.0", "auto"}));
+    view->add_option("--profile", options.profile, "hardware profile that clamps the highest tier: geforce4, geforcefx, geforce6")
+        ->check(CLI::IsMember({"geforce4", "geforcefx", "geforce6"}));
+    view->add_option("--target-fps", options.targetFps, "frame rate that --tier auto must sustain (default 60)")
+        ->check(CLI::Range(1.0, 1000.0));
     view->add_option("--summary", options.summary, "write a JSON summary of a headless run to this file");
     view->add_option("--cache-dir", options.cacheDir, "SPIR-V and pipeline cache folder (default: XDG cache)");
 }
@@ -45,11 +53,13 @@ std::string jsonEscape(const std::string& text) {
     return out;
 }
 
-void writeSummary(const ViewOptions& options, const vk::Context& context, const render::HeadlessResult& result) {
+void writeSummary(const ViewOptions& options, const std::string& tier, const vk::Context& context,
+                  const render::HeadlessResult& result) {
     const std::string temp = options.summary + ".part";
     FILE* file = std::fopen(temp.c_str(), "w");
     if (!file) throw std::runtime_error(options.summary + ": cannot write the summary");
-    std::fprintf(file, "{\n  \"file\": \"%s\",\n  \"device\": \"%s\",\n  \"width\": %u,\n  \"height\": %u,\n",
+    std::fprintf(file, "{\n  \"tier\": \"%s\",\n", tier.c_str());
+    std::fprintf(file, "  \"file\": \"%s\",\n  \"device\": \"%s\",\n  \"width\": %u,\n  \"height\": %u,\n",
                  jsonEscape(options.file).c_str(), context.device().properties().deviceName, options.width, options.height);
     std::fprintf(file, "  \"frames\": %u,\n  \"ms_per_frame\": %.3f,\n  \"draws\": %u,\n  \"draws_culled\": %u,\n",
                  options.frames ? options.frames : 1, result.cpuMsPerFrame, result.statistics.drawsSubmitted,
@@ -66,7 +76,45 @@ void writeSummary(const ViewOptions& options, const vk::Context& context, const 
 }
 } // namespace
 
+// The highest tier the profile allows (ps3.0 without one); a request above it is refused.
+tiers::Tier highestAllowedTier(const ViewOptions& options) {
+    if (options.profile.empty()) return tiers::Tier::PS30;
+    const auto profile = tiers::findProfile(options.profile);
+    const tiers::Tier highest = profile->highestTier;
+    if (options.tier != "auto" && *tiers::parseTier(options.tier) > highest)
+        throw std::runtime_error("--tier " + options.tier + " is above what --profile " + options.profile + " (" +
+                                 std::string(profile->hardware) + ") supports: at most " +
+                                 std::string(tiers::tierName(highest)));
+    return highest;
+}
+
+// --tier auto: the highest allowed tier whose measured GPU frame time fits the target,
+// after a few calibration frames at each tier, highest first.
+tiers::Tier calibrateTier(vk::Context& context, render::ShaderLibrary& shaders, const scene::Scene& scene,
+                          const render::RendererOptions& base, tiers::Tier highest, double targetFps) {
+    const double budgetMs = 1000.0 / targetFps;
+    for (int t = static_cast<int>(highest); t >= 0; --t) {
+        render::RendererOptions options = base;
+        options.tier = static_cast<tiers::Tier>(t);
+        render::SceneRenderer renderer(context, shaders, scene, options);
+        const auto result = render::renderHeadless(context, renderer, 4);
+        double gpuMs = 0.0;
+        for (const auto& pass : result.passTimes) gpuMs += pass.milliseconds;
+        const bool fits = gpuMs <= budgetMs;
+        std::printf("auto: %s takes %.2f ms of GPU time per frame, budget %.2f ms (%.0f fps): %s\n",
+                    std::string(tiers::tierName(options.tier)).c_str(), gpuMs, budgetMs, targetFps,
+                    fits ? "fits" : "too slow");
+        if (fits || t == 0) {
+            std::printf("auto: chose %s%s\n", std::string(tiers::tierName(options.tier)).c_str(),
+                        fits ? "" : " (the lowest tier; nothing fits the budget)");
+            return options.tier;
+        }
+    }
+    return tiers::Tier::PS11;
+}
+
 int runView(const ViewOptions& options) {
+    const tiers::Tier highest = highestAllowedTier(options);
     const scene::Scene scene = scene::loadGltf(options.file);
     const bool headless = options.headless || !options.screenshot.empty() || !render::displayAvailable();
 
@@ -85,6 +133,9 @@ int runView(const ViewOptions& options) {
         render::RendererOptions rendererOptions;
         rendererOptions.width = options.width;
         rendererOptions.height = options.height;
+        rendererOptions.tier = options.tier == "auto"
+                                   ? calibrateTier(context, shaders, scene, rendererOptions, highest, options.targetFps)
+                                   : *tiers::parseTier(options.tier);
         render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
         const auto result = render::runWindowLoop(windows, window, context, renderer,
                                                   {options.width, options.height, options.frames, options.vsync,
@@ -99,18 +150,22 @@ int runView(const ViewOptions& options) {
     render::RendererOptions rendererOptions;
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
+    rendererOptions.tier = options.tier == "auto"
+                               ? calibrateTier(context, shaders, scene, rendererOptions, highest, options.targetFps)
+                               : *tiers::parseTier(options.tier);
     render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
     const auto result = render::renderHeadless(context, renderer, options.frames ? options.frames : 1);
     if (!options.screenshot.empty()) render::writePng(options.screenshot, result.image);
 
-    std::printf("%s: %ux%u on %s, %u frame(s), %.2f ms/frame (CPU wall), draws %u (culled %u), shadow draws %u\n",
-                options.file.c_str(), options.width, options.height, context.device().properties().deviceName,
+    std::printf("%s: %ux%u at %s on %s, %u frame(s), %.2f ms/frame (CPU wall), draws %u (culled %u), shadow draws %u\n",
+                options.file.c_str(), options.width, options.height,
+                std::string(tiers::tierName(rendererOptions.tier)).c_str(), context.device().properties().deviceName,
                 options.frames ? options.frames : 1, result.cpuMsPerFrame, result.statistics.drawsSubmitted,
                 result.statistics.drawsCulled, result.statistics.shadowDraws);
     for (const auto& pass : result.passTimes) std::printf("  gpu %-8s %.3f ms\n", pass.name.c_str(), pass.milliseconds);
     if (!options.screenshot.empty()) std::printf("  wrote %s\n", options.screenshot.c_str());
     if (!options.summary.empty()) {
-        writeSummary(options, context, result);
+        writeSummary(options, std::string(tiers::tierName(rendererOptions.tier)), context, result);
         std::printf("  wrote %s\n", options.summary.c_str());
     }
     return reportValidation(context);

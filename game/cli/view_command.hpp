@@ -19,6 +19,9 @@ struct ViewOptions {
     std::string cacheDir;
     uint32_t resizeCycles = 0;
     std::string summary; // JSON summary of a headless run
+    std::string tier = "ps3.0"; // ps1.1 | ps2.0 | ps3.0 | auto
+    std::string profile;          // geforce4 | geforcefx | geforce6: clamps the highest tier
+    double targetFps = 60.0;
 };
 
 void addViewCommand(CLI::App& app, ViewOptions& options);

@@ -4,6 +4,7 @@
 #include "scene.hpp"
 
 #include <cstddef>
+#include <vector>
 
 namespace sw::render {
 namespace {
@@ -11,7 +12,7 @@ namespace {
 struct PipelineDesc {
     VkShaderModule vertex = VK_NULL_HANDLE;
     VkShaderModule fragment = VK_NULL_HANDLE; // none: depth only
-    bool fullVertex = true;                   // all attributes, or positions only
+    uint32_t attributeMask = 0xF;             // bit i: vertex attribute location i is read
     VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
     bool depthBias = false;
     VkFormat color = VK_FORMAT_UNDEFINED;
@@ -38,8 +39,12 @@ vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const Pipe
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = 1;
     vertexInput.pVertexBindingDescriptions = &binding;
-    vertexInput.vertexAttributeDescriptionCount = desc.fullVertex ? 4 : 1;
-    vertexInput.pVertexAttributeDescriptions = attributes;
+    // Only the attributes the shader reads: the validation layer warns of unused ones.
+    std::vector<VkVertexInputAttributeDescription> used;
+    for (uint32_t i = 0; i < 4; ++i)
+        if (desc.attributeMask & (1u << i)) used.push_back(attributes[i]);
+    vertexInput.vertexAttributeDescriptionCount = static_cast<uint32_t>(used.size());
+    vertexInput.pVertexAttributeDescriptions = used.data();
 
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
@@ -100,19 +105,23 @@ vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const Pipe
 } // namespace
 
 ScenePipelines createScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
-                                    const TargetFormats& formats, const std::vector<shader::Define>& defines) {
-    const VkShaderModule litVertex = shaders.get({"lit.vert", shader::Stage::Vertex, defines}).module.get();
-    const VkShaderModule litFragment = shaders.get({"lit.frag", shader::Stage::Fragment, defines}).module.get();
-    const VkShaderModule shadowVertex = shaders.get({"shadow.vert", shader::Stage::Vertex, defines}).module.get();
+                                    const TargetFormats& formats, const std::vector<shader::Define>& defines,
+                                    tiers::Tier tier) {
+    // Each variant is proven to fit the tier before a pipeline is made from it.
+    const VkShaderModule litVertex = shaders.get({"lit.vert", shader::Stage::Vertex, defines, tier}).module.get();
+    const VkShaderModule litFragment = shaders.get({"lit.frag", shader::Stage::Fragment, defines, tier}).module.get();
+    const VkShaderModule shadowVertex = shaders.get({"shadow.vert", shader::Stage::Vertex, defines, tier}).module.get();
 
     ScenePipelines pipelines;
-    PipelineDesc lit{litVertex, litFragment, true, VK_CULL_MODE_BACK_BIT, false, formats.color, formats.depth, "lit (culled)"};
+    // ps1.1 lights per vertex and has no tangent frame (shaders/lit.vert).
+    const uint32_t litAttributes = tier == tiers::Tier::PS11 ? 0xBu : 0xFu;
+    PipelineDesc lit{litVertex, litFragment, litAttributes, VK_CULL_MODE_BACK_BIT, false, formats.color, formats.depth, "lit (culled)"};
     pipelines.litCulled = build(context, layouts, lit);
     lit.cull = VK_CULL_MODE_NONE;
     lit.name = "lit (double-sided)";
     pipelines.litDoubleSided = build(context, layouts, lit);
     pipelines.shadow = build(context, layouts,
-                             {shadowVertex, VK_NULL_HANDLE, false, VK_CULL_MODE_NONE, true, VK_FORMAT_UNDEFINED,
+                             {shadowVertex, VK_NULL_HANDLE, 0x1u, VK_CULL_MODE_NONE, true, VK_FORMAT_UNDEFINED,
                               formats.shadow, "shadow"});
     return pipelines;
 }

@@ -19,6 +19,7 @@ struct ScenePipelines {
 };
 
 ScenePipelines createScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
-                                    const TargetFormats& formats, const std::vector<shader::Define>& defines);
+                                    const TargetFormats& formats, const std::vector<shader::Define>& defines,
+                                    tiers::Tier tier);
 
 } // namespace sw::render

@@ -27,7 +27,7 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
                pickDepthFormat(context.device(),
                                VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)},
       layouts_(context.device()), gpuScene_(context, layouts_, scene),
-      pipelines_(createScenePipelines(context, shaders, layouts_, formats_, options.defines)) {
+      pipelines_(createScenePipelines(context, shaders, layouts_, formats_, options.defines, options.tier)) {
     const auto& device = context.device();
     if (!device.supportsFormat(formats_.color, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
         throw std::runtime_error(std::string(device.properties().deviceName) + ": R8G8B8A8_SRGB cannot be rendered");
@@ -78,7 +78,7 @@ void SceneRenderer::resize(uint32_t width, uint32_t height) {
 void SceneRenderer::createFrameResources() {
     const auto& device = context_.device();
     const uint32_t count = options_.framesInFlight;
-    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count * 2},
                                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = count;
@@ -95,17 +95,23 @@ void SceneRenderer::createFrameResources() {
     alloc.pSetLayouts = setLayouts.data();
     vk::check(vkAllocateDescriptorSets(device.get(), &alloc, frameSets_.data()), "vkAllocateDescriptorSets");
     for (uint32_t i = 0; i < count; ++i) {
-        frameUniforms_.emplace_back(device, context_.allocator(), sizeof(gpu::FrameUniforms),
+        // Frame and light uniforms share one buffer per slot, the lights at an aligned offset.
+        const VkDeviceSize alignment = device.properties().limits.minUniformBufferOffsetAlignment;
+        lightsOffset_ = (sizeof(gpu::FrameUniforms) + alignment - 1) / alignment * alignment;
+        frameUniforms_.emplace_back(device, context_.allocator(), lightsOffset_ + sizeof(gpu::LightUniforms),
                                     VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::HostUpload,
                                     "frame uniforms " + std::to_string(i));
         const VkDescriptorBufferInfo buffer{frameUniforms_.back().get(), 0, sizeof(gpu::FrameUniforms)};
         const VkDescriptorImageInfo image{shadowSampler_.get(), shadowMap_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkWriteDescriptorSet writes[2]{};
+        const VkDescriptorBufferInfo lights{frameUniforms_.back().get(), lightsOffset_, sizeof(gpu::LightUniforms)};
+        VkWriteDescriptorSet writes[3]{};
         writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 0, 0, 1,
                      VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &buffer, nullptr};
         writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 1, 0, 1,
                      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &image, nullptr, nullptr};
-        vkUpdateDescriptorSets(device.get(), 2, writes, 0, nullptr);
+        writes[2] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 2, 0, 1,
+                     VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &lights, nullptr};
+        vkUpdateDescriptorSets(device.get(), 3, writes, 0, nullptr);
         device.setName(frameSets_[i], "frame set " + std::to_string(i));
     }
 }
@@ -113,10 +119,12 @@ void SceneRenderer::createFrameResources() {
 void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
     const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
     const View view = sceneView(scene_, gpuScene_.bounds(), aspect);
-    gpu::FrameUniforms uniforms = frameUniforms(scene_, gpuScene_.bounds(), view);
+    FrameLighting lighting = frameUniforms(scene_, gpuScene_.bounds(), view);
+    gpu::FrameUniforms& uniforms = lighting.frame;
     uniforms.shadowParams = glm::vec4(0.0015f, 1.0f / static_cast<float>(options_.shadowMapSize), 1.0f, 0.0f);
     const vk::GpuBuffer& buffer = frameUniforms_[slotIndex];
     std::memcpy(buffer.mapped(), &uniforms, sizeof uniforms);
+    std::memcpy(static_cast<char*>(buffer.mapped()) + lightsOffset_, &lighting.lights, sizeof lighting.lights);
     buffer.flush(context_.device());
 
     stats_ = {};

@@ -14,7 +14,8 @@ struct RendererOptions {
     uint32_t height = 720;
     uint32_t shadowMapSize = 2048;
     uint32_t framesInFlight = 2;
-    std::vector<shader::Define> defines; // the variant's features (later: the tier)
+    std::vector<shader::Define> defines; // the variant's features
+    tiers::Tier tier = tiers::Tier::PS30;
 };
 
 struct FrameStatistics {
@@ -53,6 +54,7 @@ private:
     vk::GpuImage color_, depth_, shadowMap_;
     vk::Sampler shadowSampler_;
     std::vector<vk::GpuBuffer> frameUniforms_; // one per frame in flight
+    VkDeviceSize lightsOffset_ = 0;
     vk::DescriptorPool framePool_;
     std::vector<VkDescriptorSet> frameSets_;
     FrameStatistics stats_;

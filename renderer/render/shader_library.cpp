@@ -2,12 +2,16 @@
 
 #include "check.hpp"
 
+#include "sw/tiers/analyzer.hpp"
+#include "sw/tiers/profiles.hpp"
+#include "sw/tiers/report_format.hpp"
+
 #include <cstdlib>
 
 namespace sw::render {
 
 std::string ShaderVariant::key() const {
-    std::string text = file + "|" + shader::stageName(stage);
+    std::string text = file + "|" + shader::stageName(stage) + "|" + std::string(tiers::tierName(tier));
     for (const auto& define : defines) text += "|" + define.name + "=" + define.value;
     return text;
 }
@@ -15,6 +19,28 @@ std::string ShaderVariant::key() const {
 std::filesystem::path sourceRoot() {
     if (const char* root = std::getenv("SW_SOURCE_ROOT"); root && *root) return root;
     return SW_DEFAULT_SOURCE_ROOT;
+}
+
+namespace {
+
+tiers::Stage toTierStage(shader::Stage stage) {
+    switch (stage) {
+    case shader::Stage::Vertex: return tiers::Stage::Vertex;
+    case shader::Stage::Fragment: return tiers::Stage::Fragment;
+    case shader::Stage::Compute: return tiers::Stage::Compute;
+    }
+    return tiers::Stage::Fragment;
+}
+
+} // namespace
+
+void verifyTier(const std::vector<uint32_t>& spirv, const ShaderVariant& variant, const std::string& shaderName) {
+    const tiers::Report report = tiers::analyze(spirv, toTierStage(variant.stage), variant.tier);
+    if (report.verdict() == tiers::Verdict::Fits) return;
+    std::string message = shaderName + " does not fit " + report.model + ":";
+    for (const auto& violation : report.violations)
+        message += "\n  " + tiers::formatViolation(violation, report.model, shaderName);
+    throw TierViolation(message);
 }
 
 ShaderLibrary::ShaderLibrary(const vk::Device& device, std::filesystem::path shaderRoot,
@@ -28,8 +54,10 @@ const LoadedShader& ShaderLibrary::get(const ShaderVariant& variant) {
     shader::CompileOptions options;
     options.stage = variant.stage;
     options.defines = variant.defines;
+    options.defines.push_back({"TIER", std::to_string(tiers::tierDefineValue(variant.tier))});
     options.includeDirs = {root_};
     auto compiled = cache_.compileFile(root_ / variant.file, options);
+    verifyTier(compiled.spirv, variant, (root_ / variant.file).string());
 
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = compiled.spirv.size() * sizeof(uint32_t);

@@ -4,7 +4,10 @@
 #include "context.hpp"
 #include "spirv_cache.hpp"
 
+#include "sw/tiers/tier.hpp"
+
 #include <map>
+#include <stdexcept>
 
 namespace sw::render {
 
@@ -12,13 +15,24 @@ struct ShaderVariant {
     std::string file; // relative to the shader root
     shader::Stage stage = shader::Stage::Fragment;
     std::vector<shader::Define> defines;
+    tiers::Tier tier = tiers::Tier::PS30; // compiled with TIER=11/20/30 and held to that tier
     std::string key() const;
+};
+
+// A variant that does not fit its tier. what() lists every violation, e.g.
+// "shaders/lit.frag:42 [ps2.0] 77 arithmetic slots, at most 64". Never a silent fallback.
+class TierViolation : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
 };
 
 struct LoadedShader {
     vk::ShaderModule module;
     std::vector<uint32_t> spirv; // kept so the tier analyzer can read what the pipeline uses
 };
+
+// Throws TierViolation when the SPIR-V exceeds the variant's tier.
+void verifyTier(const std::vector<uint32_t>& spirv, const ShaderVariant& variant, const std::string& shaderName);
 
 class ShaderLibrary {
 public:

@@ -61,8 +61,9 @@ glm::mat4 sunViewProjection(const glm::vec3& towardsSun, const scene::Bounds& bo
     return projection * view;
 }
 
-gpu::FrameUniforms frameUniforms(const scene::Scene& scene, const scene::Bounds& bounds, const View& view) {
-    gpu::FrameUniforms u{};
+FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& bounds, const View& view) {
+    FrameLighting result;
+    gpu::FrameUniforms& u = result.frame;
     u.viewProjection = view.projection * view.view;
     u.cameraPosition = glm::vec4(view.position, 1.0f);
     glm::vec3 towardsSun = kDefaultTowardsSun;
@@ -80,7 +81,7 @@ gpu::FrameUniforms frameUniforms(const scene::Scene& scene, const scene::Bounds&
             continue;
         }
         if (points == SW_MAX_POINT_LIGHTS) continue;
-        gpu::PointLight& p = u.pointLights[points++];
+        gpu::PointLight& p = result.lights.pointLights[points++];
         p.positionRange = glm::vec4(glm::vec3(node.world[3]), light.range);
         p.colorIntensity = glm::vec4(light.color, light.intensity / (4.0f * 3.14159265f)); // candela from lumens-ish
         if (light.type == scene::LightType::Spot) {
@@ -91,12 +92,12 @@ gpu::FrameUniforms frameUniforms(const scene::Scene& scene, const scene::Bounds&
             p.directionCone = glm::vec4(0, 0, 0, -2.0f);
         }
     }
-    u.lightCount = glm::vec4(static_cast<float>(points), 0, 0, 0);
+    result.lights.lightCount = glm::vec4(static_cast<float>(points), 0, 0, 0);
     u.sunDirection = glm::vec4(towardsSun, sunIntensity);
     u.sunColor = glm::vec4(sunColor, 1.0f);
     u.ambientColor = glm::vec4(0.16f, 0.17f, 0.19f, 1.0f);
     u.lightViewProjection = sunViewProjection(towardsSun, bounds);
-    return u;
+    return result;
 }
 
 bool boxInFrustum(const glm::mat4& m, const scene::Bounds& box) {

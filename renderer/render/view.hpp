@@ -14,8 +14,12 @@ struct View {
 
 View sceneView(const scene::Scene& scene, const scene::Bounds& bounds, float aspect);
 
-// Fills everything in FrameUniforms except the shadow parameters' validity.
-gpu::FrameUniforms frameUniforms(const scene::Scene& scene, const scene::Bounds& bounds, const View& view);
+struct FrameLighting {
+    gpu::FrameUniforms frame{};   // all but shadowParams
+    gpu::LightUniforms lights{};
+};
+
+FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& bounds, const View& view);
 
 // An orthographic projection from the sun that encloses the bounds.
 glm::mat4 sunViewProjection(const glm::vec3& towardsSun, const scene::Bounds& bounds);

@@ -31,7 +31,12 @@ SW_STRUCT(FrameUniforms) {
     vec4 sunColor;             // rgb linear
     vec4 ambientColor;         // rgb linear
     vec4 shadowParams;         // x depth bias, y 1/shadow map size, z 1 when the shadow map is valid
-    vec4 lightCount;           // x number of point lights in use
+};
+
+// Apart from FrameUniforms, so the tiers that light only with the sun do not spend
+// their uniform constants on lights they never read.
+SW_STRUCT(LightUniforms) {
+    vec4 lightCount; // x number of point lights in use
     PointLight pointLights[SW_MAX_POINT_LIGHTS];
 };
 

@@ -56,6 +56,21 @@ screenshot)
   head -c 8 "$work/shot.png" | od -An -tx1 | grep -q "89 50 4e 47" || fail "the file is not a PNG"
   grep -q "gpu shadow" "$work/out" && grep -q "gpu lit" "$work/out" || fail "no per-pass GPU times: $(cat "$work/out")"
   echo "ok: $(head -n1 "$work/out")" ;;
+tiers)
+  for tier in ps1.1 ps2.0 ps3.0 auto; do
+    "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --tier "$tier" --headless --width 160 --height 120 \
+      --summary "$work/$tier.json" >"$work/out" 2>"$work/err" || fail "--tier $tier exited $?: $(cat "$work/err")"
+    grep -q '"validation_messages": 0' "$work/$tier.json" || fail "--tier $tier: $(cat "$work/$tier.json")"
+    [ "$tier" != auto ] || grep -q "auto: chose ps" "$work/out" || fail "--tier auto did not say what it chose: $(cat "$work/out")"
+    [ "$tier" = auto ] || grep -q "\"tier\": \"$tier\"" "$work/$tier.json" || fail "--tier $tier rendered $(cat "$work/$tier.json")"
+    echo "ok: --tier $tier"
+  done
+  expect_error 1 "above what --profile geforce4.*at most ps1.1" view "$samples/Box.gltf" --profile geforce4 --tier ps3.0 --headless
+  expect_error 1 "above what --profile geforcefx.*at most ps2.0" view "$samples/Box.gltf" --profile geforcefx --tier ps3.0 --headless
+  "$sweetwater" view "$samples/Box.gltf" --profile geforce4 --tier auto --headless --width 64 --height 64 >"$work/out" 2>&1 \
+    || fail "--profile geforce4 --tier auto exited $?: $(cat "$work/out")"
+  grep -q "auto: chose ps1.1" "$work/out" || fail "auto under geforce4 must choose ps1.1: $(cat "$work/out")"
+  expect_error 2 "tier" view "$samples/Box.gltf" --tier ps4.0 ;;
 window-resize)
   command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
   # 100 resizes while rendering, validation on: no message, no crash.
