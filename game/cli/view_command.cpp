@@ -113,6 +113,19 @@ tiers::Tier calibrateTier(vk::Context& context, render::ShaderLibrary& shaders, 
     return tiers::Tier::PS11;
 }
 
+// The renderer's settings from the command line, the tier calibrated first for `auto`.
+render::RendererOptions chooseRendererOptions(const ViewOptions& options, vk::Context& context,
+                                              render::ShaderLibrary& shaders, const scene::Scene& scene,
+                                              tiers::Tier highest) {
+    render::RendererOptions rendererOptions;
+    rendererOptions.width = options.width;
+    rendererOptions.height = options.height;
+    rendererOptions.tier = options.tier == "auto"
+                               ? calibrateTier(context, shaders, scene, rendererOptions, highest, options.targetFps)
+                               : *tiers::parseTier(options.tier);
+    return rendererOptions;
+}
+
 int runView(const ViewOptions& options) {
     const tiers::Tier highest = highestAllowedTier(options);
     const scene::Scene scene = scene::loadGltf(options.file);
@@ -130,16 +143,10 @@ int runView(const ViewOptions& options) {
         vk::Context context(contextOptions);
         render::Window window(context.instance().get(), options.width, options.height, "Sweet Water - " + options.file);
         render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
-        render::RendererOptions rendererOptions;
-        rendererOptions.width = options.width;
-        rendererOptions.height = options.height;
-        rendererOptions.tier = options.tier == "auto"
-                                   ? calibrateTier(context, shaders, scene, rendererOptions, highest, options.targetFps)
-                                   : *tiers::parseTier(options.tier);
+        const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene, highest);
         render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
         const auto result = render::runWindowLoop(windows, window, context, renderer,
-                                                  {options.width, options.height, options.frames, options.vsync,
-                                                   options.resizeCycles});
+                                                  {options.frames, options.vsync, options.resizeCycles});
         std::printf("%s: presented %u frame(s), recreated the swapchain %u time(s)\n", options.file.c_str(),
                     result.framesPresented, result.swapchainRecreations);
         return reportValidation(context);
@@ -147,12 +154,7 @@ int runView(const ViewOptions& options) {
 
     vk::Context context(contextOptions);
     render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
-    render::RendererOptions rendererOptions;
-    rendererOptions.width = options.width;
-    rendererOptions.height = options.height;
-    rendererOptions.tier = options.tier == "auto"
-                               ? calibrateTier(context, shaders, scene, rendererOptions, highest, options.targetFps)
-                               : *tiers::parseTier(options.tier);
+    const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene, highest);
     render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
     const auto result = render::renderHeadless(context, renderer, options.frames ? options.frames : 1);
     if (!options.screenshot.empty()) render::writePng(options.screenshot, result.image);

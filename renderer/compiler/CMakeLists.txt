@@ -8,3 +8,7 @@ target_link_libraries(sw_shader_compiler
 if(SW_SANITIZE)
   target_compile_options(sw_shader_compiler PRIVATE -fno-sanitize=vptr)
 endif()
+
+# Translation between the compiler's and the analyzer's stage, for the code that uses both.
+add_library(sw_tier_stage STATIC tier_stage.cpp)
+target_link_libraries(sw_tier_stage PUBLIC sw_shader_compiler sw_tiers)

@@ -1,9 +1,12 @@
 #include "spirv_cache.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <system_error>
+
+#include <unistd.h>
 
 namespace sw::shader {
 namespace {
@@ -85,7 +88,9 @@ void SpirvCache::store(const std::string& key, const std::vector<uint32_t>& spir
     std::filesystem::create_directories(dir, error);
     if (error) return; // a cache that cannot be written only costs time
     const auto final = dir / (hex64(fnv1a64(key)) + ".spv");
-    const auto temp = dir / (hex64(fnv1a64(key)) + ".tmp" + std::to_string(std::rand()));
+    // A name no other process or thread writes: parallel tests share one cache folder.
+    static std::atomic<uint32_t> counter{0};
+    const auto temp = dir / (hex64(fnv1a64(key)) + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     {
         std::ofstream out(temp, std::ios::binary);
         const uint64_t keySize = key.size(), wordCount = spirv.size();

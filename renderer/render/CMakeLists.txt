@@ -5,4 +5,4 @@ target_include_directories(sw_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SW_S
 target_compile_definitions(sw_renderer PRIVATE SW_DEFAULT_SOURCE_ROOT="${SW_SOURCE_ROOT}")
 target_compile_definitions(sw_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_include_directories(sw_renderer PRIVATE /usr/include/stb)
-target_link_libraries(sw_renderer PUBLIC sw_vk sw_scene sw_shader_compiler sw_tiers glm::glm PRIVATE stb glfw)
+target_link_libraries(sw_renderer PUBLIC sw_vk sw_scene sw_shader_compiler sw_tiers sw_tier_stage glm::glm PRIVATE stb glfw)

@@ -1,6 +1,7 @@
 #include "shader_library.hpp"
 
 #include "check.hpp"
+#include "tier_stage.hpp"
 
 #include "sw/tiers/analyzer.hpp"
 #include "sw/tiers/profiles.hpp"
@@ -21,21 +22,8 @@ std::filesystem::path sourceRoot() {
     return SW_DEFAULT_SOURCE_ROOT;
 }
 
-namespace {
-
-tiers::Stage toTierStage(shader::Stage stage) {
-    switch (stage) {
-    case shader::Stage::Vertex: return tiers::Stage::Vertex;
-    case shader::Stage::Fragment: return tiers::Stage::Fragment;
-    case shader::Stage::Compute: return tiers::Stage::Compute;
-    }
-    return tiers::Stage::Fragment;
-}
-
-} // namespace
-
 void verifyTier(const std::vector<uint32_t>& spirv, const ShaderVariant& variant, const std::string& shaderName) {
-    const tiers::Report report = tiers::analyze(spirv, toTierStage(variant.stage), variant.tier);
+    const tiers::Report report = tiers::analyze(spirv, shader::toTierStage(variant.stage), variant.tier);
     if (report.verdict() == tiers::Verdict::Fits) return;
     std::string message = shaderName + " does not fit " + report.model + ":";
     for (const auto& violation : report.violations)
@@ -65,7 +53,7 @@ const LoadedShader& ShaderLibrary::get(const ShaderVariant& variant) {
     VkShaderModule module = VK_NULL_HANDLE;
     vk::check(vkCreateShaderModule(device_.get(), &info, nullptr, &module), "vkCreateShaderModule");
     device_.setName(module, key);
-    auto [it, inserted] = shaders_.emplace(key, LoadedShader{vk::ShaderModule(device_.get(), module), std::move(compiled.spirv)});
+    auto [it, inserted] = shaders_.emplace(key, LoadedShader{vk::ShaderModule(device_.get(), module)});
     return it->second;
 }
 

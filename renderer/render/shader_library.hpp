@@ -27,8 +27,7 @@ public:
 };
 
 struct LoadedShader {
-    vk::ShaderModule module;
-    std::vector<uint32_t> spirv; // kept so the tier analyzer can read what the pipeline uses
+    vk::ShaderModule module; // made only after the SPIR-V was proven to fit its tier
 };
 
 // Throws TierViolation when the SPIR-V exceeds the variant's tier.
@@ -39,7 +38,6 @@ public:
     ShaderLibrary(const vk::Device& device, std::filesystem::path shaderRoot, std::filesystem::path cacheDirectory);
 
     const LoadedShader& get(const ShaderVariant& variant);
-    size_t compiledCount() const { return shaders_.size(); }
     const std::filesystem::path& root() const { return root_; }
 
 private:

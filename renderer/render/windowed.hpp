@@ -7,7 +7,6 @@
 namespace sw::render {
 
 struct WindowedOptions {
-    uint32_t width = 1280, height = 720;
     uint32_t frames = 0;       // 0: until the window is closed
     bool vsync = true;
     uint32_t resizeCycles = 0; // test aid: resize the window this many times while rendering

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
+#include <type_traits>
 
 namespace sw::scene::detail {
 namespace {
@@ -123,38 +125,24 @@ ElementRange checkedRange(const LoadContext& context, const std::string& element
     return {viewData + offset, stride, count, componentType, components};
 }
 
+// One component of type T; normalized integers map to [0, 1] or [-1, 1] (glTF 3.11).
+template <typename T> double readScalar(const uint8_t* at, bool normalized) {
+    T value;
+    std::memcpy(&value, at, sizeof value);
+    if constexpr (std::is_integral_v<T>) {
+        if (normalized) return std::max(double(value) / double(std::numeric_limits<T>::max()), -1.0);
+    }
+    return double(value);
+}
+
 double readComponent(const uint8_t* at, int componentType, bool normalized) {
     switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
-        int8_t v;
-        std::memcpy(&v, at, 1);
-        return normalized ? std::max(double(v) / 127.0, -1.0) : double(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
-        uint8_t v;
-        std::memcpy(&v, at, 1);
-        return normalized ? double(v) / 255.0 : double(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-        int16_t v;
-        std::memcpy(&v, at, 2);
-        return normalized ? std::max(double(v) / 32767.0, -1.0) : double(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-        uint16_t v;
-        std::memcpy(&v, at, 2);
-        return normalized ? double(v) / 65535.0 : double(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-        uint32_t v;
-        std::memcpy(&v, at, 4);
-        return double(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-        float v;
-        std::memcpy(&v, at, 4);
-        return double(v);
-    }
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return readScalar<int8_t>(at, normalized);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return readScalar<uint8_t>(at, normalized);
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return readScalar<int16_t>(at, normalized);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return readScalar<uint16_t>(at, normalized);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return readScalar<uint32_t>(at, false); // never normalized in glTF
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return readScalar<float>(at, false);
     default: return 0.0;
     }
 }

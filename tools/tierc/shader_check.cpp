@@ -1,6 +1,6 @@
 #include "shader_check.hpp"
 
-#include "stage_mapping.hpp"
+#include "tier_stage.hpp"
 
 #include <stdexcept>
 
@@ -8,13 +8,13 @@ namespace sw::tierc {
 
 std::vector<uint32_t> compileVariant(const ShaderVariant& variant, tiers::Stage& stageOut) {
     shader::CompileOptions options;
-    options.stage = variant.stage ? toCompilerStage(*variant.stage) : shader::stageFromPath(variant.file);
+    options.stage = variant.stage ? shader::toCompilerStage(*variant.stage) : shader::stageFromPath(variant.file);
     options.defines = variant.defines;
     options.includeDirs = variant.includeDirs;
     options.includeDirs.push_back(variant.file.parent_path());
     options.optimize = true;  // the SPIR-V the renderer loads
     options.debugLines = true; // so violations can name source lines
-    stageOut = toTierStage(options.stage);
+    stageOut = shader::toTierStage(options.stage);
     const std::string source = shader::readTextFile(variant.file);
     return shader::compileSource(source, variant.displayName.empty() ? variant.file.string() : variant.displayName,
                                  options);
