@@ -4,23 +4,47 @@
 //   TIER 20: the same for the sun alone, without branches (ps2.0 has no flow control).
 //   TIER 11: per-vertex sun light, one hardware shadow compare, base texture (8 slots).
 // Output is linear; the sRGB target encodes it.
+// Optional material features (HAS_BASE_COLOR_MAP, HAS_NORMAL_MAP, HAS_EMISSIVE_MAP,
+// ALPHA_MASK) compile in only for the materials that have them.
 #include "include/bindings.glsl"
+#include "include/features.glsl"
 
 layout(location = 0) in vec3 inWorldPosition; // TIER 11: the sun's light at the vertex
 layout(location = 1) in vec3 inNormal;        // TIER 11: ambient light
-#if TIER != 11
+#ifdef USES_TANGENT
 layout(location = 2) in vec4 inTangent;
 #endif
+#ifdef USES_UV
 layout(location = 3) in vec2 inUv;
+#endif
 layout(location = 4) in vec4 inShadowCoord;   // TIER 11: shadow map uv and depth
+
+vec4 baseColor() {
+#ifdef HAS_BASE_COLOR_MAP
+    return material.baseColorFactor * texture(baseColorTexture, inUv);
+#else
+    return material.baseColorFactor;
+#endif
+}
+
+vec3 emission() {
+#ifdef HAS_EMISSIVE_MAP
+    return material.emissiveNormalScale.rgb * texture(emissiveTexture, inUv).rgb;
+#else
+    return material.emissiveNormalScale.rgb;
+#endif
+}
 
 layout(location = 0) out vec4 outColor;
 
 #if TIER == 11
 void main() {
-    vec4 base = material.baseColorFactor * texture(baseColorTexture, inUv);
+    vec4 base = baseColor();
+#ifdef ALPHA_MASK
+    if (base.a < material.params.z) discard;
+#endif
     float lit = texture(shadowMap, inShadowCoord.xyz);
-    outColor = vec4(base.rgb * (inNormal + inWorldPosition * lit), base.a);
+    outColor = vec4(base.rgb * (inNormal + inWorldPosition * lit) + emission(), base.a);
 }
 #else
 
@@ -46,17 +70,21 @@ vec3 blinnPhong(vec3 n, vec3 v, vec3 l, vec3 radiance, vec3 albedo) {
 }
 
 void main() {
-    vec4 base = material.baseColorFactor * texture(baseColorTexture, inUv);
-    if (base.a < material.params.z) discard; // params.z is 0 for opaque materials: never taken
+    vec4 base = baseColor();
+#ifdef ALPHA_MASK
+    if (base.a < material.params.z) discard;
+#endif
 
+    vec3 n = normalize(inNormal);
+#ifdef HAS_NORMAL_MAP
     // Sampled outside any branch: implicit-LOD sampling needs uniform control flow.
     vec3 m = texture(normalTexture, inUv).xyz * 2.0 - 1.0;
     m.xy *= material.emissiveNormalScale.w;
-    vec3 n = normalize(inNormal);
     // Tangents come orthogonal from the loader; interpolation only bends them slightly.
     vec3 t = normalize(inTangent.xyz);
     vec3 b = cross(n, t) * inTangent.w;
     n = normalize(mat3(t, b, n) * m);
+#endif
     n *= gl_FrontFacing ? 1.0 : -1.0; // a scalar select, not a branch
 
     vec3 v = normalize(frame.cameraPosition.xyz - inWorldPosition);
@@ -85,7 +113,7 @@ void main() {
     }
 #endif
 
-    color += material.emissiveNormalScale.rgb * texture(emissiveTexture, inUv).rgb;
+    color += emission();
     outColor = vec4(color, base.a);
 }
 #endif

@@ -76,6 +76,7 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
             draw.vertexOffset = range.vertexOffset;
             draw.material = range.material >= 0 ? static_cast<uint32_t>(range.material) : defaultMaterial;
             draw.doubleSided = range.material >= 0 && scene.materials[static_cast<size_t>(range.material)].doubleSided;
+            draw.features = materialFeatures(scene, range.material);
             draw.world = node.world;
             draw.worldBounds = scene::transformBounds(range.bounds, node.world);
             bounds_ = first ? draw.worldBounds

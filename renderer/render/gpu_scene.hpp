@@ -5,6 +5,7 @@
 #include "layouts.hpp"
 #include "resources.hpp"
 #include "scene.hpp"
+#include "variant_key.hpp"
 
 #include <map>
 
@@ -18,6 +19,7 @@ struct Draw {
     glm::mat4 world{1.0f};
     scene::Bounds worldBounds;
     bool doubleSided = false;
+    uint32_t features = 0; // the material's variant features (variant_key.hpp)
 };
 
 class GpuScene {

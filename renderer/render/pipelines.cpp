@@ -104,26 +104,25 @@ vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const Pipe
 
 } // namespace
 
-ScenePipelines createScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
-                                    const TargetFormats& formats, const std::vector<shader::Define>& defines,
-                                    tiers::Tier tier) {
-    // Each variant is proven to fit the tier before a pipeline is made from it.
-    const VkShaderModule litVertex = shaders.get({"lit.vert", shader::Stage::Vertex, defines, tier}).module.get();
-    const VkShaderModule litFragment = shaders.get({"lit.frag", shader::Stage::Fragment, defines, tier}).module.get();
-    const VkShaderModule shadowVertex = shaders.get({"shadow.vert", shader::Stage::Vertex, defines, tier}).module.get();
-
-    ScenePipelines pipelines;
-    // ps1.1 lights per vertex and has no tangent frame (shaders/lit.vert).
-    const uint32_t litAttributes = tier == tiers::Tier::PS11 ? 0xBu : 0xFu;
-    PipelineDesc lit{litVertex, litFragment, litAttributes, VK_CULL_MODE_BACK_BIT, false, formats.color, formats.depth, "lit (culled)"};
-    pipelines.litCulled = build(context, layouts, lit);
-    lit.cull = VK_CULL_MODE_NONE;
-    lit.name = "lit (double-sided)";
-    pipelines.litDoubleSided = build(context, layouts, lit);
-    pipelines.shadow = build(context, layouts,
-                             {shadowVertex, VK_NULL_HANDLE, 0x1u, VK_CULL_MODE_NONE, true, VK_FORMAT_UNDEFINED,
-                              formats.shadow, "shadow"});
-    return pipelines;
+ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
+                               const TargetFormats& formats, tiers::Tier tier, const std::set<LitVariant>& used) {
+    for (const LitVariant& variant : used) {
+        const VariantKey key{tier, variant.features};
+        const VkShaderModule vertex =
+            shaders.get({"lit.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier}).module.get();
+        const VkShaderModule fragment =
+            shaders.get({"lit.frag", shader::Stage::Fragment, key.defines(shader::Stage::Fragment), tier}).module.get();
+        const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
+                                 (variant.doubleSided ? " double-sided" : "");
+        lit_.emplace(variant, build(context, layouts,
+                                    {vertex, fragment, key.litVertexAttributes(),
+                                     VkCullModeFlags(variant.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT),
+                                     false, formats.color, formats.depth, name.c_str()}));
+    }
+    const VkShaderModule shadowVertex = shaders.get({"shadow.vert", shader::Stage::Vertex, {}, tier}).module.get();
+    shadow_ = build(context, layouts,
+                    {shadowVertex, VK_NULL_HANDLE, 0x1u, VK_CULL_MODE_NONE, true, VK_FORMAT_UNDEFINED, formats.shadow,
+                     "shadow"});
 }
 
 } // namespace sw::render

@@ -3,6 +3,10 @@
 // target formats, through the on-disk pipeline cache.
 #include "layouts.hpp"
 #include "shader_library.hpp"
+#include "variant_key.hpp"
+
+#include <map>
+#include <set>
 
 namespace sw::render {
 
@@ -12,14 +16,29 @@ struct TargetFormats {
     VkFormat shadow = VK_FORMAT_D32_SFLOAT;
 };
 
-struct ScenePipelines {
-    vk::Pipeline litCulled;     // back faces culled
-    vk::Pipeline litDoubleSided;
-    vk::Pipeline shadow;        // depth only, slope-scaled bias
+struct LitVariant {
+    uint32_t features = 0;
+    bool doubleSided = false;
+    bool operator<(const LitVariant& o) const {
+        return features != o.features ? features < o.features : doubleSided < o.doubleSided;
+    }
 };
 
-ScenePipelines createScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
-                                    const TargetFormats& formats, const std::vector<shader::Define>& defines,
-                                    tiers::Tier tier);
+// The scene's pipelines: one lit pipeline per (features, sidedness) the scene's draws
+// use, and the shadow pipeline. Only these variants are compiled, each proven to fit
+// the tier before its pipeline exists.
+class ScenePipelines {
+public:
+    ScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
+                   const TargetFormats& formats, tiers::Tier tier, const std::set<LitVariant>& used);
+
+    VkPipeline lit(const LitVariant& variant) const { return lit_.at(variant).get(); }
+    VkPipeline shadow() const { return shadow_.get(); }
+    size_t litCount() const { return lit_.size(); }
+
+private:
+    std::map<LitVariant, vk::Pipeline> lit_;
+    vk::Pipeline shadow_; // depth only, slope-scaled bias
+};
 
 } // namespace sw::render

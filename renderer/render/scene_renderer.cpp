@@ -17,6 +17,13 @@ VkFormat pickDepthFormat(const vk::Device& device, VkFormatFeatureFlags needs) {
     throw std::runtime_error(std::string(device.properties().deviceName) + ": no usable depth format");
 }
 
+// Only the variants the scene's draws use are compiled.
+std::set<LitVariant> usedLitVariants(const GpuScene& scene) {
+    std::set<LitVariant> used;
+    for (const Draw& draw : scene.draws()) used.insert({draw.features, draw.doubleSided});
+    return used;
+}
+
 } // namespace
 
 SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const scene::Scene& scene,
@@ -27,7 +34,7 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
                pickDepthFormat(context.device(),
                                VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)},
       layouts_(context.device()), gpuScene_(context, layouts_, scene),
-      pipelines_(createScenePipelines(context, shaders, layouts_, formats_, options.defines, options.tier)) {
+      pipelines_(context, shaders, layouts_, formats_, options.tier, usedLitVariants(gpuScene_)) {
     const auto& device = context.device();
     if (!device.supportsFormat(formats_.color, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
         throw std::runtime_error(std::string(device.properties().deviceName) + ": R8G8B8A8_SRGB cannot be rendered");
@@ -175,7 +182,7 @@ void SceneRenderer::recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUnifor
     const VkRect2D scissor{{0, 0}, {options_.shadowMapSize, options_.shadowMapSize}};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 0, nullptr);
     const VkBuffer vertexBuffer = gpuScene_.vertexBuffer();
     const VkDeviceSize offset = 0;
@@ -242,7 +249,7 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const gpu::FrameUniforms&
             stats_.drawsCulled++;
             continue;
         }
-        const VkPipeline pipeline = draw.doubleSided ? pipelines_.litDoubleSided.get() : pipelines_.litCulled.get();
+        const VkPipeline pipeline = pipelines_.lit({draw.features, draw.doubleSided});
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;

@@ -14,7 +14,6 @@ struct RendererOptions {
     uint32_t height = 720;
     uint32_t shadowMapSize = 2048;
     uint32_t framesInFlight = 2;
-    std::vector<shader::Define> defines; // the variant's features
     tiers::Tier tier = tiers::Tier::PS30;
 };
 
@@ -36,6 +35,7 @@ public:
     const vk::GpuImage& colorTarget() const { return color_; }
     const FrameStatistics& statistics() const { return stats_; }
     const TargetFormats& formats() const { return formats_; }
+    size_t litVariantCount() const { return pipelines_.litCount(); }
 
 private:
     void createTargets();

@@ -1,0 +1,51 @@
+#include "variant_key.hpp"
+
+namespace sw::render {
+
+uint32_t VariantKey::featuresFor(shader::Stage stage) const {
+    uint32_t mask = 0;
+    for (const FeatureInfo& feature : kFeatures) {
+        if (tier == tiers::Tier::PS11 && !feature.ps11Has) continue;
+        if (stage == shader::Stage::Vertex && !feature.vertexReads) continue;
+        mask |= feature.bit;
+    }
+    return features & mask;
+}
+
+std::vector<shader::Define> VariantKey::defines(shader::Stage stage) const {
+    std::vector<shader::Define> result;
+    const uint32_t seen = featuresFor(stage);
+    for (const FeatureInfo& feature : kFeatures)
+        if (seen & feature.bit) result.push_back({feature.define, "1"});
+    return result;
+}
+
+uint32_t VariantKey::litVertexAttributes() const {
+    const uint32_t seen = featuresFor(shader::Stage::Vertex);
+    uint32_t attributes = 0x3; // position, normal
+    if (seen & kNormalMap) attributes |= 0x4;
+    if (seen & (kBaseColorMap | kNormalMap | kEmissiveMap)) attributes |= 0x8;
+    return attributes;
+}
+
+uint32_t materialFeatures(const scene::Scene& scene, int material) {
+    if (material < 0) return 0;
+    const scene::Material& m = scene.materials[static_cast<size_t>(material)];
+    // A texture without an image falls back to the default texture: no feature.
+    auto has = [&](int texture) { return texture >= 0 && scene.textures[static_cast<size_t>(texture)].image >= 0; };
+    uint32_t features = 0;
+    if (has(m.baseColorTexture)) features |= kBaseColorMap;
+    if (has(m.normalTexture)) features |= kNormalMap;
+    if (has(m.emissiveTexture)) features |= kEmissiveMap;
+    if (m.alphaMode == scene::AlphaMode::Mask) features |= kAlphaMask;
+    return features;
+}
+
+std::string featureNames(uint32_t features) {
+    std::string names;
+    for (const FeatureInfo& feature : kFeatures)
+        if (features & feature.bit) names += (names.empty() ? "" : "|") + std::string(feature.define);
+    return names.empty() ? "no features" : names;
+}
+
+} // namespace sw::render

@@ -1,0 +1,98 @@
+// Variant keys: which features each stage sees, and that the renderer compiles only the
+// variants a scene uses and refuses one that exceeds its tier.
+#include "context.hpp"
+#include "scene_renderer.hpp"
+#include "shader_library.hpp"
+#include "variant_key.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+using namespace sw::render;
+using sw::shader::Stage;
+using sw::tiers::Tier;
+
+namespace {
+
+bool hasDefine(const std::vector<sw::shader::Define>& defines, const std::string& name) {
+    for (const auto& define : defines)
+        if (define.name == name) return true;
+    return false;
+}
+
+TEST(VariantKey, VertexStageIgnoresFragmentOnlyFeatures) {
+    const VariantKey key{Tier::PS30, kAlphaMask | kNormalMap};
+    EXPECT_EQ(key.featuresFor(Stage::Vertex), uint32_t(kNormalMap));
+    EXPECT_EQ(key.featuresFor(Stage::Fragment), uint32_t(kAlphaMask | kNormalMap));
+    EXPECT_FALSE(hasDefine(key.defines(Stage::Vertex), "ALPHA_MASK"));
+    EXPECT_TRUE(hasDefine(key.defines(Stage::Fragment), "ALPHA_MASK"));
+}
+
+TEST(VariantKey, Ps11DropsNormalMapsItCannotShade) {
+    const VariantKey key{Tier::PS11, kNormalMap | kBaseColorMap};
+    EXPECT_EQ(key.featuresFor(Stage::Fragment), uint32_t(kBaseColorMap));
+    EXPECT_FALSE(hasDefine(key.defines(Stage::Fragment), "HAS_NORMAL_MAP"));
+    EXPECT_EQ(key.litVertexAttributes(), 0xBu) << "position, normal, uv; no tangent";
+    EXPECT_EQ((VariantKey{Tier::PS20, kNormalMap}.litVertexAttributes()), 0xFu);
+    EXPECT_EQ((VariantKey{Tier::PS30, 0}.litVertexAttributes()), 0x3u) << "no map: no uv";
+}
+
+TEST(VariantKey, MaterialFeaturesFollowTheMaterial) {
+    const auto scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
+    std::set<uint32_t> seen;
+    for (size_t m = 0; m < scene.materials.size(); ++m) {
+        const uint32_t features = materialFeatures(scene, static_cast<int>(m));
+        EXPECT_EQ(bool(features & kNormalMap), scene.materials[m].normalTexture >= 0) << scene.materials[m].name;
+        EXPECT_EQ(bool(features & kBaseColorMap), scene.materials[m].baseColorTexture >= 0) << scene.materials[m].name;
+        seen.insert(features);
+    }
+    EXPECT_EQ(materialFeatures(scene, -1), 0u);
+    EXPECT_GE(seen.size(), 3u) << "the test scene should exercise several variants";
+}
+
+struct VariantCount {
+    const char* file;
+    size_t litVariants;
+};
+
+class CompiledVariants : public ::testing::TestWithParam<VariantCount> {};
+
+TEST_P(CompiledVariants, OnlyTheVariantsTheSceneUses) {
+    const fs::path file = GetParam().file[0] == '/' ? fs::path(GetParam().file) : fs::path(SW_SOURCE_DIR) / GetParam().file;
+    const auto scene = sw::scene::loadGltf(file.string());
+    sw::vk::ContextOptions options;
+    options.validation = true;
+    sw::vk::Context context(options);
+    ShaderLibrary shaders(context.device(), fs::path(SW_SOURCE_DIR) / "shaders", sw::shader::SpirvCache::defaultDirectory());
+    for (Tier tier : sw::tiers::kAllTiers) {
+        RendererOptions rendererOptions;
+        rendererOptions.width = rendererOptions.height = 64;
+        rendererOptions.tier = tier;
+        SceneRenderer renderer(context, shaders, scene, rendererOptions);
+        EXPECT_EQ(renderer.litVariantCount(), GetParam().litVariants) << sw::tiers::tierName(tier);
+    }
+    EXPECT_EQ(context.validationMessages(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, CompiledVariants,
+                         ::testing::Values(VariantCount{"assets/scenes/courtyard.gltf", 3},
+                                           VariantCount{SW_SHARED_DIR "/assets/gltf-samples/Box.gltf", 1},
+                                           VariantCount{SW_SHARED_DIR "/assets/gltf-samples/Triangle.gltf", 1}));
+
+TEST(TierGate, AVariantOverItsTierIsRefusedWithTheRuleAndNumbers) {
+    sw::shader::CompileOptions options;
+    options.stage = Stage::Fragment;
+    options.defines = {{"EXTRA_MAD", ""}};
+    const fs::path file = fs::path(SW_SOURCE_DIR) / "shaders/tests/tiers/mad_chain.frag";
+    const auto spirv = sw::shader::compileSource(sw::shader::readTextFile(file), file.string(), options);
+    const ShaderVariant variant{"tests/tiers/mad_chain.frag", Stage::Fragment, options.defines, Tier::PS11};
+    try {
+        verifyTier(spirv, variant, file.string());
+        FAIL() << "9 multiply-adds must not fit ps1.1";
+    } catch (const TierViolation& error) {
+        EXPECT_NE(std::string(error.what()).find("[ps1.1] 9 arithmetic slots, at most 8"), std::string::npos) << error.what();
+    }
+    EXPECT_NO_THROW(verifyTier(spirv, {variant.file, Stage::Fragment, options.defines, Tier::PS20}, file.string()));
+}
+
+} // namespace
