@@ -159,11 +159,12 @@ int runView(const ViewOptions& options) {
     const auto result = render::renderHeadless(context, renderer, options.frames ? options.frames : 1);
     if (!options.screenshot.empty()) render::writePng(options.screenshot, result.image);
 
-    std::printf("%s: %ux%u at %s on %s, %u frame(s), %.2f ms/frame (CPU wall), draws %u (culled %u), shadow draws %u\n",
+    std::printf("%s: %ux%u at %s on %s, %u frame(s), %.2f ms/frame (CPU wall), draws %u (culled %u), shadow draws %u%s\n",
                 options.file.c_str(), options.width, options.height,
                 std::string(tiers::tierName(rendererOptions.tier)).c_str(), context.device().properties().deviceName,
                 options.frames ? options.frames : 1, result.cpuMsPerFrame, result.statistics.drawsSubmitted,
-                result.statistics.drawsCulled, result.statistics.shadowDraws);
+                result.statistics.drawsCulled, result.statistics.shadowDraws,
+                result.statistics.shadowPassRun ? "" : " (shadow map reused: nothing moved)");
     for (const auto& pass : result.passTimes) std::printf("  gpu %-8s %.3f ms\n", pass.name.c_str(), pass.milliseconds);
     if (!options.screenshot.empty()) std::printf("  wrote %s\n", options.screenshot.c_str());
     if (!options.summary.empty()) {

@@ -136,9 +136,13 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
 
     stats_ = {};
     const VkDescriptorSet frameSet = frameSets_[slotIndex];
-    slot.timer->begin(slot.cmd, "shadow");
-    recordShadowPass(slot.cmd, uniforms, frameSet);
-    slot.timer->end(slot.cmd);
+    if (shadowsDirty_) {
+        slot.timer->begin(slot.cmd, "shadow");
+        recordShadowPass(slot.cmd, uniforms, frameSet);
+        slot.timer->end(slot.cmd);
+        stats_.shadowPassRun = true;
+        shadowsDirty_ = false;
+    }
     slot.timer->begin(slot.cmd, "lit");
     recordLitPass(slot.cmd, uniforms, frameSet);
     slot.timer->end(slot.cmd);

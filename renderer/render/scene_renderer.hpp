@@ -21,6 +21,7 @@ struct FrameStatistics {
     uint32_t drawsSubmitted = 0;
     uint32_t drawsCulled = 0;
     uint32_t shadowDraws = 0;
+    bool shadowPassRun = false; // false when the map from an earlier frame still holds
 };
 
 class SceneRenderer {
@@ -31,6 +32,8 @@ public:
     // TRANSFER_SRC_OPTIMAL, ready for a copy or blit in the same command buffer.
     void record(vk::FrameSlot& slot, uint32_t slotIndex);
     void resize(uint32_t width, uint32_t height);
+    // Something that casts shadows moved: the next frame re-renders the shadow map.
+    void markShadowsDirty() { shadowsDirty_ = true; }
 
     const vk::GpuImage& colorTarget() const { return color_; }
     const FrameStatistics& statistics() const { return stats_; }
@@ -58,6 +61,9 @@ private:
     vk::DescriptorPool framePool_;
     std::vector<VkDescriptorSet> frameSets_;
     FrameStatistics stats_;
+    // The sun's map depends only on the casters and the light, not on the camera, so
+    // a static scene renders it once and every later frame reads it as it is.
+    bool shadowsDirty_ = true;
 };
 
 } // namespace sw::render

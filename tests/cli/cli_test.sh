@@ -54,7 +54,13 @@ screenshot)
     >"$work/out" 2>"$work/err" || fail "exited $?: $(cat "$work/err")"
   [ -s "$work/shot.png" ] || fail "no PNG written"
   head -c 8 "$work/shot.png" | od -An -tx1 | grep -q "89 50 4e 47" || fail "the file is not a PNG"
-  grep -q "gpu shadow" "$work/out" && grep -q "gpu lit" "$work/out" || fail "no per-pass GPU times: $(cat "$work/out")"
+  # Two frames of a static scene: the second reuses the first one's shadow map.
+  grep -q "gpu lit" "$work/out" || fail "no per-pass GPU times: $(cat "$work/out")"
+  grep -q "shadow map reused" "$work/out" && ! grep -q "gpu shadow" "$work/out" \
+    || fail "the second frame of a static scene rendered the shadow pass again: $(cat "$work/out")"
+  "$sweetwater" view "$samples/BoxTextured.gltf" --headless --width 64 --height 64 --frames 1 >"$work/one" 2>&1 \
+    || fail "one frame exited $?: $(cat "$work/one")"
+  grep -q "gpu shadow" "$work/one" || fail "the first frame must render the shadow pass: $(cat "$work/one")"
   echo "ok: $(head -n1 "$work/out")" ;;
 tiers)
   for tier in ps1.1 ps2.0 ps3.0 auto; do
