@@ -24,7 +24,7 @@ endfunction()
 # The ASan + UBSan build (ci/test) builds only what this target gathers: the parsers of untrusted input.
 add_custom_target(sw_sanitized_tests)
 
-foreach(area compiler tiers scene vk render cli)
+foreach(area compiler tiers scene vk render cli matrix)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,4 +1,4 @@
-foreach(tool tierc)
+foreach(tool tierc tier_matrix)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
     add_subdirectory(${tool})
   endif()

@@ -40,6 +40,7 @@ HeadlessResult renderHeadless(vk::Context& context, SceneRenderer& renderer, uin
     result.image.pixels.resize(readback.size());
     std::memcpy(result.image.pixels.data(), readback.mapped(), readback.size());
     result.passTimes = ring.lastTimes();
+    result.frameTimes = ring.history();
     std::nth_element(frameMs.begin(), frameMs.begin() + static_cast<long>(frameMs.size() / 2), frameMs.end());
     result.cpuMsPerFrame = frameMs[frameMs.size() / 2];
     result.statistics = renderer.statistics();

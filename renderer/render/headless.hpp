@@ -9,6 +9,7 @@ namespace sw::render {
 struct HeadlessResult {
     Rgba8Image image;
     std::vector<vk::PassTime> passTimes; // of the last frame
+    std::vector<std::vector<vk::PassTime>> frameTimes; // every frame's, oldest first
     double cpuMsPerFrame = 0.0;          // median wall time per frame
     FrameStatistics statistics;
 };

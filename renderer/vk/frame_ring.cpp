@@ -25,7 +25,7 @@ FrameSlot& FrameRing::begin() {
     FrameSlot& slot = slots_[current_];
     VkFence fence = slot.inFlight.get();
     check(vkWaitForFences(device_.get(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-    if (slot.submitted) lastTimes_ = slot.timer->read();
+    readTimes(slot);
     check(vkResetFences(device_.get(), 1, &fence), "vkResetFences");
     check(vkResetCommandPool(device_.get(), slot.pool.get(), 0), "vkResetCommandPool");
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -54,6 +54,14 @@ void FrameRing::submit(FrameSlot& slot, VkSemaphore wait, VkPipelineStageFlags2 
     submit.pSignalSemaphoreInfos = &signalInfo;
     check(device_.fn().queueSubmit2(device_.graphicsQueue().queue, 1, &submit, slot.inFlight.get()), "vkQueueSubmit2");
     slot.submitted = true;
+    slot.timesRead = false;
+}
+
+void FrameRing::readTimes(FrameSlot& slot) {
+    if (!slot.submitted || slot.timesRead) return;
+    lastTimes_ = slot.timer->read();
+    history_.push_back(lastTimes_);
+    slot.timesRead = true;
 }
 
 void FrameRing::waitAll() {
@@ -61,8 +69,8 @@ void FrameRing::waitAll() {
         VkFence fence = slot.inFlight.get();
         check(vkWaitForFences(device_.get(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
     }
-    // The newest completed frame is the current slot.
-    if (slots_[current_].submitted) lastTimes_ = slots_[current_].timer->read();
+    // Oldest first: the slot after the current one was submitted before it.
+    for (uint32_t i = 1; i <= size(); ++i) readTimes(slots_[(current_ + i) % size()]);
 }
 
 } // namespace sw::vk

@@ -17,6 +17,7 @@ struct FrameSlot {
     Semaphore renderFinished;
     std::unique_ptr<GpuTimer> timer;
     bool submitted = false;
+    bool timesRead = true; // this slot's last submission has had its timings read
 };
 
 class FrameRing {
@@ -34,12 +35,16 @@ public:
     uint32_t size() const { return static_cast<uint32_t>(slots_.size()); }
     // Timings of the most recently completed frame.
     const std::vector<PassTime>& lastTimes() const { return lastTimes_; }
+    // Every completed frame's timings, oldest first (each frame once).
+    const std::vector<std::vector<PassTime>>& history() const { return history_; }
 
 private:
     const Device& device_;
     std::vector<FrameSlot> slots_;
     uint32_t current_ = 0;
     std::vector<PassTime> lastTimes_;
+    std::vector<std::vector<PassTime>> history_;
+    void readTimes(FrameSlot& slot);
 };
 
 } // namespace sw::vk

@@ -49,7 +49,7 @@ TEST_P(GoldenRender, MatchesGoldenWithNoValidationMessages) {
     const auto result = sw::render::renderHeadless(context, renderer, 3);
     EXPECT_EQ(context.validationMessages(), 0);
     EXPECT_GT(result.statistics.drawsSubmitted, 0u);
-    const auto compare = sw::test::compareWithGolden(result.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" /
+    const auto compare = sw::render::compareWithGolden(result.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" /
                                                                         (std::string(c.name) + ".png"),
                                                      fs::path(SW_TEST_OUTPUT_DIR) / "golden");
     EXPECT_TRUE(compare.matches) << compare.message;

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-namespace sw::test {
+namespace sw::render {
 
 struct Tolerance {
     int channelTolerance = 8;          // of 255: absorbs rasteriser and filtering differences
@@ -22,7 +22,7 @@ struct CompareResult {
 
 // Compares `actual` with the golden PNG. On a mismatch writes NAME.actual.png and
 // NAME.diff.png into `outputDir` and says where. With SW_UPDATE_GOLDENS=1 it rewrites the golden instead.
-CompareResult compareWithGolden(const render::Rgba8Image& actual, const std::filesystem::path& golden,
+CompareResult compareWithGolden(const Rgba8Image& actual, const std::filesystem::path& golden,
                                 const std::filesystem::path& outputDir, const Tolerance& tolerance = {});
 
-} // namespace sw::test
+} // namespace sw::render

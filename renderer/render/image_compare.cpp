@@ -4,13 +4,13 @@
 #include <cstdlib>
 #include <cstring>
 
-namespace sw::test {
+namespace sw::render {
 
-CompareResult compareWithGolden(const render::Rgba8Image& actual, const std::filesystem::path& golden,
+CompareResult compareWithGolden(const Rgba8Image& actual, const std::filesystem::path& golden,
                                 const std::filesystem::path& outputDir, const Tolerance& tolerance) {
     CompareResult result;
     if (const char* update = std::getenv("SW_UPDATE_GOLDENS"); update && std::strcmp(update, "1") == 0) {
-        render::writePng(golden, actual);
+        writePng(golden, actual);
         result.matches = true;
         result.failingFraction = 0.0;
         result.message = "updated " + golden.string();
@@ -20,16 +20,16 @@ CompareResult compareWithGolden(const render::Rgba8Image& actual, const std::fil
         result.message = golden.string() + ": no golden image (run with SW_UPDATE_GOLDENS=1 to create it)";
         return result;
     }
-    const render::Rgba8Image expected = render::readPng(golden);
+    const Rgba8Image expected = readPng(golden);
     const std::string stem = golden.stem().string();
     std::filesystem::create_directories(outputDir);
     if (expected.width != actual.width || expected.height != actual.height) {
-        render::writePng(outputDir / (stem + ".actual.png"), actual);
+        writePng(outputDir / (stem + ".actual.png"), actual);
         result.message = golden.string() + ": size " + std::to_string(actual.width) + "x" + std::to_string(actual.height) +
                          ", golden is " + std::to_string(expected.width) + "x" + std::to_string(expected.height);
         return result;
     }
-    render::Rgba8Image diff{actual.width, actual.height, std::vector<uint8_t>(actual.pixels.size(), 255)};
+    Rgba8Image diff{actual.width, actual.height, std::vector<uint8_t>(actual.pixels.size(), 255)};
     size_t failing = 0;
     int worst = 0;
     const size_t pixels = size_t{actual.width} * actual.height;
@@ -51,11 +51,11 @@ CompareResult compareWithGolden(const render::Rgba8Image& actual, const std::fil
                   result.failingFraction * 100.0, tolerance.channelTolerance, tolerance.maxFailingFraction * 100.0, worst);
     result.message = golden.string() + ": " + summary;
     if (!result.matches) {
-        render::writePng(outputDir / (stem + ".actual.png"), actual);
-        render::writePng(outputDir / (stem + ".diff.png"), diff);
+        writePng(outputDir / (stem + ".actual.png"), actual);
+        writePng(outputDir / (stem + ".diff.png"), diff);
         result.message += "; wrote " + (outputDir / (stem + ".actual.png")).string() + " and .diff.png";
     }
     return result;
 }
 
-} // namespace sw::test
+} // namespace sw::render

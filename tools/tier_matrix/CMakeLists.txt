@@ -1,0 +1,5 @@
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+add_executable(tier-matrix main.cpp matrix_scenes.cpp)
+target_compile_definitions(tier-matrix PRIVATE SW_DEFAULT_SOURCE_ROOT="${SW_SOURCE_ROOT}")
+target_link_libraries(tier-matrix PRIVATE sw_renderer CLI11::CLI11 nlohmann_json::nlohmann_json sw_warnings)

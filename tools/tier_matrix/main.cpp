@@ -1,0 +1,148 @@
+// tier-matrix: renders every comparison scene at every tier headless, writes
+// OUT/<scene>/<tier>.png and OUT/summary.json (GPU ms per frame and per pass), and,
+// with --goldens, compares each image with its golden (writing actual and diff images
+// and a table on failure). Exit 0 when every image matches and no validation message
+// was printed, 1 otherwise, 2 on bad usage or input.
+#include "matrix_scenes.hpp"
+
+#include "context.hpp"
+#include "headless.hpp"
+#include "image_compare.hpp"
+#include "shader_library.hpp"
+
+#include "sw/tiers/tier.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+namespace fs = std::filesystem;
+using namespace sw;
+
+namespace {
+
+double median(std::vector<double> values) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const size_t mid = values.size() / 2;
+    return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+}
+
+struct CellResult {
+    double gpuMs = 0.0; // median over the steady frames of the sum of passes
+    std::map<std::string, double> passMs; // median per pass over the frames it ran in
+    bool goldenMatches = true;
+    std::string goldenMessage;
+};
+
+// The first frame compiles pipelines and renders the (then reused) shadow map: the
+// steady state is every later frame.
+CellResult measure(const render::HeadlessResult& result) {
+    CellResult cell;
+    std::map<std::string, std::vector<double>> perPass;
+    std::vector<double> perFrame;
+    for (size_t f = 0; f < result.frameTimes.size(); ++f) {
+        double frameMs = 0.0;
+        for (const auto& pass : result.frameTimes[f]) {
+            perPass[pass.name].push_back(pass.milliseconds);
+            frameMs += pass.milliseconds;
+        }
+        if (f > 0 || result.frameTimes.size() == 1) perFrame.push_back(frameMs);
+    }
+    cell.gpuMs = median(perFrame);
+    for (const auto& [name, times] : perPass) cell.passMs[name] = median(times);
+    return cell;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Render every comparison scene at every tier and compare with the goldens"};
+    std::string out, goldens, sceneList = std::string(SW_DEFAULT_SOURCE_ROOT) + "/tools/tier_matrix/scenes.txt";
+    uint32_t width = 320, height = 240, frames = 6;
+    app.add_option("--out", out, "output folder: <scene>/<tier>.png and summary.json")->required();
+    app.add_option("--goldens", goldens, "folder of golden images <scene>/<tier>.png to compare with");
+    app.add_option("--scenes", sceneList, "the scene list (NAME PATH per line)");
+    app.add_option("--width", width, "image width")->check(CLI::Range(16u, 4096u));
+    app.add_option("--height", height, "image height")->check(CLI::Range(16u, 4096u));
+    app.add_option("--frames", frames, "frames per cell (the first is not timed)")->check(CLI::Range(2u, 1000u));
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        return app.exit(error) == 0 ? 0 : 2;
+    }
+
+    try {
+        const auto scenes = matrix::readSceneList(sceneList);
+        vk::ContextOptions contextOptions;
+        contextOptions.validation = true; // the matrix requires zero validation messages
+        vk::Context context(contextOptions);
+        render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders",
+                                      shader::SpirvCache::defaultDirectory());
+        nlohmann::json summary;
+        summary["device"] = context.device().properties().deviceName;
+        summary["width"] = width;
+        summary["height"] = height;
+        summary["frames"] = frames;
+        bool allMatch = true;
+        std::vector<std::string> table;
+        for (const auto& scene : scenes) {
+            const scene::Scene loaded = scene::loadGltf(scene.file.string());
+            for (tiers::Tier tier : tiers::kAllTiers) {
+                const std::string tierName(tiers::tierName(tier));
+                render::RendererOptions options;
+                options.width = width;
+                options.height = height;
+                options.tier = tier;
+                render::SceneRenderer renderer(context, shaders, loaded, options);
+                const auto result = render::renderHeadless(context, renderer, frames);
+                const fs::path image = fs::path(out) / scene.name / (tierName + ".png");
+                render::writePng(image, result.image);
+                CellResult cell = measure(result);
+                if (!goldens.empty()) {
+                    const auto compare = render::compareWithGolden(result.image, fs::path(goldens) / scene.name / (tierName + ".png"),
+                                                                   fs::path(out) / scene.name / "failures");
+                    cell.goldenMatches = compare.matches;
+                    cell.goldenMessage = compare.message;
+                    allMatch = allMatch && compare.matches;
+                }
+                auto& entry = summary["scenes"][scene.name][tierName];
+                entry["gpu_ms"] = cell.gpuMs;
+                entry["passes"] = cell.passMs;
+                entry["cpu_ms_per_frame"] = result.cpuMsPerFrame;
+                entry["image"] = image.string();
+                if (!goldens.empty()) {
+                    entry["golden_matches"] = cell.goldenMatches;
+                    entry["golden"] = cell.goldenMessage;
+                }
+                char row[256];
+                std::snprintf(row, sizeof row, "%-14s %-6s %9.3f ms  %s", scene.name.c_str(), tierName.c_str(), cell.gpuMs,
+                              goldens.empty() ? "" : (cell.goldenMatches ? "matches golden" : "DIFFERS from golden"));
+                table.emplace_back(row);
+                std::printf("%s\n", row);
+                if (!cell.goldenMatches) std::printf("  %s\n", cell.goldenMessage.c_str());
+            }
+        }
+        summary["validation_messages"] = context.validationMessages();
+        fs::create_directories(out);
+        std::ofstream(fs::path(out) / "summary.json") << summary.dump(2) << "\n";
+        if (!allMatch || context.validationMessages() > 0) {
+            std::ofstream failures(fs::path(out) / "failures.txt");
+            for (const auto& row : table) failures << row << "\n";
+            std::fprintf(stderr, "tier-matrix: %s; %d validation message(s); table in %s\n",
+                         allMatch ? "all images match" : "some images differ from their goldens",
+                         context.validationMessages(), (fs::path(out) / "failures.txt").c_str());
+            return 1;
+        }
+        std::printf("tier-matrix: %zu scenes x %zu tiers, all match, 0 validation messages; wrote %s\n", scenes.size(),
+                    tiers::kAllTiers.size(), (fs::path(out) / "summary.json").c_str());
+        return 0;
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "tier-matrix: error: %s\n", error.what());
+        return 2;
+    }
+}
