@@ -2,22 +2,26 @@
 // The lit surface at each tier, each as close to the ps3.0 image as its budget allows:
 //   TIER 30: per-pixel Blinn-Phong with a normal map, a 4-tap shadow and point/spot lights.
 //   TIER 20: the same for the sun alone, without branches (ps2.0 has no flow control).
-//   TIER 11: per-vertex sun light, one hardware shadow compare, base texture (8 slots).
+//   TIER 11: the sun lit per vertex, or by one dp3 with the normal map (dot3 bump), one
+//            hardware shadow compare, base texture (8 slots).
 // Output is linear; the sRGB target encodes it.
 // Optional material features (HAS_BASE_COLOR_MAP, HAS_NORMAL_MAP, HAS_EMISSIVE_MAP,
 // ALPHA_MASK) compile in only for the materials that have them.
 #include "include/bindings.glsl"
 #include "include/features.glsl"
 
-layout(location = 0) in vec3 inWorldPosition; // TIER 11: the sun's light at the vertex
+layout(location = 0) in vec3 inWorldPosition; // TIER 11: the sun's light at the vertex (before N.L with a normal map)
 layout(location = 1) in vec3 inNormal;        // TIER 11: ambient light
 #ifdef USES_TANGENT
-layout(location = 2) in vec4 inTangent;
+layout(location = 2) in vec4 inTangent;       // TIER 11: the direction to the sun in tangent space
 #endif
 #ifdef USES_UV
 layout(location = 3) in vec2 inUv;
 #endif
-layout(location = 4) in vec4 inShadowCoord;   // TIER 11: shadow map uv and depth
+layout(location = 4) in vec4 inShadowCoord;   // shadow map uv and biased depth
+#if TIER == 11
+layout(location = 5) in vec3 inSpecularEmissive;
+#endif
 
 vec4 baseColor() {
 #ifdef HAS_BASE_COLOR_MAP
@@ -44,21 +48,29 @@ void main() {
     if (base.a < material.params.z) discard;
 #endif
     float lit = texture(shadowMap, inShadowCoord.xyz);
-    outColor = vec4(base.rgb * (inNormal + inWorldPosition * lit) + emission(), base.a);
+#ifdef HAS_NORMAL_MAP
+    vec3 n = texture(normalTexture, inUv).xyz * 2.0 - 1.0; // _bx2
+    lit *= clamp(dot(n, inTangent.xyz), 0.0, 1.0);        // dp3_sat
+#endif
+    outColor = vec4(base.rgb * (inNormal + inWorldPosition * lit) + inSpecularEmissive, base.a);
 }
 #else
 
 // 2x2 hardware-compare taps; outside the map the border compares as lit.
 float sunShadow() {
-    vec3 coord = inShadowCoord.xyz / inShadowCoord.w;
-    vec2 uv = coord.xy * 0.5 + 0.5;
     float texel = frame.shadowParams.y;
-    float depth = min(coord.z, 1.0) - frame.shadowParams.x;
-    float lit = texture(shadowMap, vec3(uv + vec2(-0.5, -0.5) * texel, depth));
-    lit += texture(shadowMap, vec3(uv + vec2(0.5, -0.5) * texel, depth));
-    lit += texture(shadowMap, vec3(uv + vec2(-0.5, 0.5) * texel, depth));
-    lit += texture(shadowMap, vec3(uv + vec2(0.5, 0.5) * texel, depth));
-    return mix(1.0, lit * 0.25, frame.shadowParams.z);
+    float lit = texture(shadowMap, vec3(inShadowCoord.xy + vec2(-0.5, -0.5) * texel, inShadowCoord.z));
+    lit += texture(shadowMap, vec3(inShadowCoord.xy + vec2(0.5, -0.5) * texel, inShadowCoord.z));
+    lit += texture(shadowMap, vec3(inShadowCoord.xy + vec2(-0.5, 0.5) * texel, inShadowCoord.z));
+    lit += texture(shadowMap, vec3(inShadowCoord.xy + vec2(0.5, 0.5) * texel, inShadowCoord.z));
+    return lit * 0.25;
+}
+
+// A point light's falloff: inverse square, windowed to zero at its range
+// (1 - (d/range)^4, KHR_lights_punctual's recommendation); no window when unlimited.
+float pointAttenuation(float distance2, float inverseRange2) {
+    float ratio2 = distance2 * inverseRange2;
+    return clamp(1.0 - ratio2 * ratio2, 0.0, 1.0) / distance2;
 }
 
 vec3 blinnPhong(vec3 n, vec3 v, vec3 l, vec3 radiance, vec3 albedo) {
@@ -75,15 +87,24 @@ void main() {
     if (base.a < material.params.z) discard;
 #endif
 
-    vec3 n = normalize(inNormal);
 #ifdef HAS_NORMAL_MAP
     // Sampled outside any branch: implicit-LOD sampling needs uniform control flow.
     vec3 m = texture(normalTexture, inUv).xyz * 2.0 - 1.0;
     m.xy *= material.emissiveNormalScale.w;
+#if TIER >= 30
+    vec3 n = normalize(inNormal);
     // Tangents come orthogonal from the loader; interpolation only bends them slightly.
     vec3 t = normalize(inTangent.xyz);
+#else
+    // ps2.0 saves two normalizations (6 slots): the interpolated frame is nearly unit
+    // length, and the result is normalized below anyway.
+    vec3 n = inNormal;
+    vec3 t = inTangent.xyz;
+#endif
     vec3 b = cross(n, t) * inTangent.w;
     n = normalize(mat3(t, b, n) * m);
+#else
+    vec3 n = normalize(inNormal);
 #endif
     n *= gl_FrontFacing ? 1.0 : -1.0; // a scalar select, not a branch
 
@@ -91,6 +112,18 @@ void main() {
     vec3 color = frame.ambientColor.rgb * base.rgb;
     color += blinnPhong(n, v, frame.sunDirection.xyz, frame.sunColor.rgb * frame.sunDirection.w * sunShadow(), base.rgb);
 
+#if TIER == 20
+    // ps2.0 has no loops and 64 slots: the first point light, diffuse only, unrolled.
+    {
+        PointLight light = lights.pointLights[0];
+        vec3 toLight = light.positionRange.xyz - inWorldPosition;
+        float distance2 = max(dot(toLight, toLight), 1e-4);
+        vec3 l = toLight * inversesqrt(distance2);
+        // Unused light slots are zero (intensity 0): no test of the light count needed.
+        float attenuation = pointAttenuation(distance2, light.coneScale.y);
+        color += base.rgb * light.colorIntensity.rgb * (light.colorIntensity.w * attenuation * max(dot(n, l), 0.0));
+    }
+#endif
 #if TIER >= 30
     // A float count beside the loop counter: ps3.0 allows integers only as loop counters.
     float index = 0.0;
@@ -100,11 +133,7 @@ void main() {
         vec3 toLight = light.positionRange.xyz - inWorldPosition;
         float distance2 = max(dot(toLight, toLight), 1e-4);
         vec3 l = toLight * inversesqrt(distance2);
-        float attenuation = 1.0 / distance2;
-        if (light.positionRange.w > 0.0) {
-            float ratio = sqrt(distance2) / light.positionRange.w;
-            attenuation *= clamp(1.0 - ratio * ratio * ratio * ratio, 0.0, 1.0);
-        }
+        float attenuation = pointAttenuation(distance2, light.coneScale.y);
         if (light.directionCone.w > -1.5) {
             float cosAngle = dot(-l, light.directionCone.xyz);
             attenuation *= clamp((cosAngle - light.directionCone.w) * light.coneScale.x, 0.0, 1.0);

@@ -16,29 +16,63 @@ layout(location = 3) in vec2 inUv;
 layout(location = 0) out vec3 outWorldPosition; // TIER 11: the sun's light at the vertex
 layout(location = 1) out vec3 outNormal;        // TIER 11: ambient light
 #ifdef USES_TANGENT
-layout(location = 2) out vec4 outTangent;
+layout(location = 2) out vec4 outTangent; // TIER 11: the direction to the sun in tangent space
 #endif
 #ifdef USES_UV
 layout(location = 3) out vec2 outUv;
 #endif
 layout(location = 4) out vec4 outShadowCoord;
+#if TIER == 11
+// The sun's Blinn-Phong highlight per vertex, plus the emissive factor: ps1.1 adds it in
+// the slot the emissive term used.
+layout(location = 5) out vec3 outSpecularEmissive;
+#endif
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
 #ifdef USES_UV
     outUv = inUv;
 #endif
+    // The sun's projection is orthographic (w = 1), so the shadow map coordinate and the
+    // biased depth are ready here: ps1.1 needs an unmodified interpolant, and the other
+    // tiers save the arithmetic per pixel. xyz: shadow map uv and depth.
     vec4 shadowClip = frame.lightViewProjection * world;
-#if TIER == 11
-    // The sun's projection is orthographic (w = 1): the texture coordinate is ready to
-    // use unmodified, as ps1.1 requires. xyz: shadow map uv and depth.
     outShadowCoord = vec4(shadowClip.xy * 0.5 + 0.5, shadowClip.z - frame.shadowParams.x, 1.0);
+#if TIER == 11
     vec3 n = normalize(mat3(draw.normalMatrix) * inNormal);
+#ifdef USES_TANGENT
+    // Dot3 bump mapping, as ps1.1 hardware did it: the pixel shader takes one dp3 of the
+    // normal map with this vector, so the vertex passes the sun's radiance undimmed.
+    vec3 t = normalize(mat3(draw.model) * inTangent.xyz);
+    t = normalize(t - n * dot(n, t));
+    vec3 b = cross(n, t) * inTangent.w;
+    vec3 l = frame.sunDirection.xyz;
+    outTangent = vec4(dot(l, t), dot(l, b), dot(l, n), 0.0);
+    outWorldPosition = frame.sunColor.rgb * frame.sunDirection.w;
+#else
     float diffuse = max(dot(n, frame.sunDirection.xyz), 0.0) * frame.sunDirection.w;
     outWorldPosition = frame.sunColor.rgb * diffuse;
-    outNormal = frame.ambientColor.rgb;
+#endif
+    // vs1.1 lights the point lights per vertex, as fixed-function hardware did, and
+    // passes them with the ambient term: no pixel slot left to spend on them. Unrolled
+    // (vs1.1 has no loops); unused slots hold zero intensity.
+    vec3 pointLight = vec3(0.0);
+    for (int i = 0; i < SW_MAX_POINT_LIGHTS; ++i) {
+        PointLight light = lights.pointLights[i];
+        vec3 toLight = light.positionRange.xyz - world.xyz;
+        float distance2 = max(dot(toLight, toLight), 1e-4);
+        float ratio2 = distance2 * light.coneScale.y;
+        float attenuation = clamp(1.0 - ratio2 * ratio2, 0.0, 1.0) / distance2;
+        float diffuse = max(dot(n, toLight * inversesqrt(distance2)), 0.0);
+        pointLight += light.colorIntensity.rgb * (light.colorIntensity.w * attenuation * diffuse);
+    }
+    outNormal = frame.ambientColor.rgb + pointLight;
+    vec3 v = normalize(frame.cameraPosition.xyz - world.xyz);
+    vec3 h = normalize(frame.sunDirection.xyz + v);
+    float highlight = pow(max(dot(n, h), 0.0), material.params.y) * material.params.x *
+                      step(0.0, dot(n, frame.sunDirection.xyz));
+    outSpecularEmissive = frame.sunColor.rgb * (frame.sunDirection.w * highlight) + material.emissiveNormalScale.rgb;
 #else
-    outShadowCoord = shadowClip;
     outWorldPosition = world.xyz;
     outNormal = mat3(draw.normalMatrix) * inNormal;
 #ifdef USES_TANGENT

@@ -24,7 +24,11 @@ endfunction()
 # The ASan + UBSan build (ci/test) builds only what this target gathers: the parsers of untrusted input.
 add_custom_target(sw_sanitized_tests)
 
-foreach(area compiler tiers scene vk render cli matrix)
+# Every test folder, unless -DSW_TEST_AREAS="render;cli" asks for a subset while working.
+if(NOT DEFINED SW_TEST_AREAS)
+  set(SW_TEST_AREAS compiler tiers scene vk render cli matrix sims game)
+endif()
+foreach(area IN LISTS SW_TEST_AREAS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

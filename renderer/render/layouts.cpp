@@ -30,10 +30,10 @@ SceneLayouts::SceneLayouts(const vk::Device& device) {
     frame = makeLayout(device,
                        {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, graphics),
                         binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT),
-                        binding(2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT)},
+                        binding(2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, graphics)}, // lights: per vertex at ps1.1
                        "frame set layout");
     material = makeLayout(device,
-                          {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT),
+                          {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, graphics), // ps1.1 lights specular per vertex
                            binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT),
                            binding(2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT),
                            binding(3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)},

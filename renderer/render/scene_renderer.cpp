@@ -128,7 +128,7 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
     const View view = sceneView(scene_, gpuScene_.bounds(), aspect);
     FrameLighting lighting = frameUniforms(scene_, gpuScene_.bounds(), view);
     gpu::FrameUniforms& uniforms = lighting.frame;
-    uniforms.shadowParams = glm::vec4(0.0015f, 1.0f / static_cast<float>(options_.shadowMapSize), 1.0f, 0.0f);
+    uniforms.shadowParams = glm::vec4(0.0015f, 1.0f / static_cast<float>(options_.shadowMapSize), 0.0f, 0.0f);
     const vk::GpuBuffer& buffer = frameUniforms_[slotIndex];
     std::memcpy(buffer.mapped(), &uniforms, sizeof uniforms);
     std::memcpy(static_cast<char*>(buffer.mapped()) + lightsOffset_, &lighting.lights, sizeof lighting.lights);

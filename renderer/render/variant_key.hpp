@@ -30,7 +30,7 @@ struct FeatureInfo {
 // The one table of features: the shaders' #if blocks use these names.
 inline constexpr FeatureInfo kFeatures[] = {
     {kBaseColorMap, "HAS_BASE_COLOR_MAP", true, true},
-    {kNormalMap, "HAS_NORMAL_MAP", true, false}, // ps1.1 cannot normalize: no per-pixel normal
+    {kNormalMap, "HAS_NORMAL_MAP", true, true}, // ps1.1: dot3 bump mapping, no normalize needed
     // ps1.1: the emissive map would need a third live temporary (tierc); the factor stays.
     {kEmissiveMap, "HAS_EMISSIVE_MAP", true, false},
     {kAlphaMask, "ALPHA_MASK", false, true},

@@ -84,12 +84,14 @@ FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& boun
         gpu::PointLight& p = result.lights.pointLights[points++];
         p.positionRange = glm::vec4(glm::vec3(node.world[3]), light.range);
         p.colorIntensity = glm::vec4(light.color, light.intensity / (4.0f * 3.14159265f)); // candela from lumens-ish
+        const float inverseRange2 = light.range > 0.0f ? 1.0f / (light.range * light.range) : 0.0f;
         if (light.type == scene::LightType::Spot) {
             const float cosOuter = std::cos(light.outerConeAngle), cosInner = std::cos(light.innerConeAngle);
             p.directionCone = glm::vec4(forward, cosOuter);
-            p.coneScale = glm::vec4(1.0f / std::max(cosInner - cosOuter, 1e-3f), 0, 0, 0);
+            p.coneScale = glm::vec4(1.0f / std::max(cosInner - cosOuter, 1e-3f), inverseRange2, 0, 0);
         } else {
             p.directionCone = glm::vec4(0, 0, 0, -2.0f);
+            p.coneScale = glm::vec4(0, inverseRange2, 0, 0);
         }
     }
     result.lights.lightCount = glm::vec4(static_cast<float>(points), 0, 0, 0);

@@ -5,7 +5,8 @@
 #if defined(HAS_BASE_COLOR_MAP) || defined(HAS_NORMAL_MAP) || defined(HAS_EMISSIVE_MAP)
 #define USES_UV 1
 #endif
-#if defined(HAS_NORMAL_MAP) && TIER != 11
+#ifdef HAS_NORMAL_MAP
+// TIER 30/20: the tangent frame per pixel. TIER 11: the sun in tangent space (dot3 bump).
 #define USES_TANGENT 1
 #endif
 #endif

@@ -20,7 +20,7 @@ SW_STRUCT(PointLight) {
     vec4 positionRange;   // xyz world position, w range (0: unlimited)
     vec4 colorIntensity;  // rgb linear colour, w intensity
     vec4 directionCone;   // xyz spot direction (towards where it shines), w cos(outer cone); -2 for point lights
-    vec4 coneScale;       // x 1/(cos inner - cos outer), yzw unused
+    vec4 coneScale;       // x 1/(cos inner - cos outer), y 1/range^2 (0: unlimited), zw unused
 };
 
 SW_STRUCT(FrameUniforms) {
@@ -30,7 +30,7 @@ SW_STRUCT(FrameUniforms) {
     vec4 sunDirection;         // xyz unit vector towards the light, w intensity
     vec4 sunColor;             // rgb linear
     vec4 ambientColor;         // rgb linear
-    vec4 shadowParams;         // x depth bias, y 1/shadow map size, z 1 when the shadow map is valid
+    vec4 shadowParams;         // x depth bias, y 1/shadow map size, zw unused
 };
 
 // Apart from FrameUniforms, so the tiers that light only with the sun do not spend

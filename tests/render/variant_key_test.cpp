@@ -28,12 +28,13 @@ TEST(VariantKey, VertexStageIgnoresFragmentOnlyFeatures) {
     EXPECT_TRUE(hasDefine(key.defines(Stage::Fragment), "ALPHA_MASK"));
 }
 
-TEST(VariantKey, Ps11DropsNormalMapsItCannotShade) {
-    const VariantKey key{Tier::PS11, kNormalMap | kBaseColorMap};
-    EXPECT_EQ(key.featuresFor(Stage::Fragment), uint32_t(kBaseColorMap));
-    EXPECT_FALSE(hasDefine(key.defines(Stage::Fragment), "HAS_NORMAL_MAP"));
-    EXPECT_EQ(key.litVertexAttributes(), 0xBu) << "position, normal, uv; no tangent";
-    EXPECT_EQ((VariantKey{Tier::PS20, kNormalMap}.litVertexAttributes()), 0xFu);
+TEST(VariantKey, Ps11DropsTheEmissiveMapItHasNoRegistersFor) {
+    const VariantKey key{Tier::PS11, kNormalMap | kBaseColorMap | kEmissiveMap};
+    EXPECT_EQ(key.featuresFor(Stage::Fragment), uint32_t(kNormalMap | kBaseColorMap));
+    EXPECT_FALSE(hasDefine(key.defines(Stage::Fragment), "HAS_EMISSIVE_MAP"));
+    EXPECT_TRUE(hasDefine(key.defines(Stage::Fragment), "HAS_NORMAL_MAP")) << "ps1.1 bump-maps with dot3";
+    EXPECT_EQ((VariantKey{Tier::PS11, kBaseColorMap}.litVertexAttributes()), 0xBu) << "position, normal, uv";
+    EXPECT_EQ((VariantKey{Tier::PS20, kNormalMap}.litVertexAttributes()), 0xFu) << "and the tangent";
     EXPECT_EQ((VariantKey{Tier::PS30, 0}.litVertexAttributes()), 0x3u) << "no map: no uv";
 }
 

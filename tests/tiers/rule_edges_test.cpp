@@ -163,6 +163,25 @@ TEST(RuleEdges, UniformVectors) {
     }
 }
 
+// fxc allocated only the constants a shader reads: two vec4 members of a struct in a
+// block are two registers, not the whole struct; an array counts as one whole range.
+TEST(RuleEdges, UniformVectorsCountTheStructMembersRead) {
+    const std::string source = header(Stage::Fragment) +
+        "layout(location = 0) in vec4 a;\n"
+        "struct Big { mat4 unusedMatrix; vec4 first; vec4 unused[20]; vec4 second; };\n"
+        "layout(set = 0, binding = 0) uniform Block { Big big; };\n"
+        "void main() {\n" + writeResult(Stage::Fragment, "a * big.first + big.second") + "}\n";
+    const Report report = analyzeGlsl(source, Stage::Fragment, Tier::PS11);
+    EXPECT_EQ(report.uniformVectors, 2u) << describe(report);
+    EXPECT_FALSE(hasViolation(report, "uniform vec4 constants")) << describe(report);
+    const std::string arrayElement = header(Stage::Fragment) +
+        "layout(location = 0) in vec4 a;\n"
+        "struct Big { vec4 first; vec4 items[20]; };\n"
+        "layout(set = 0, binding = 0) uniform Block { Big big; };\n"
+        "void main() {\n" + writeResult(Stage::Fragment, "a * big.items[3]") + "}\n";
+    EXPECT_EQ(analyzeGlsl(arrayElement, Stage::Fragment, Tier::PS30).uniformVectors, 20u);
+}
+
 TEST(RuleEdges, Samplers) {
     for (Tier tier : kAllTiers) {
         const uint32_t limit = pixel(tier).samplers;
@@ -177,6 +196,25 @@ TEST(RuleEdges, Temporaries) {
             expectEdge(liveValues(stage, limit), liveValues(stage, limit + 1), stage, tier, "temporaries", limit);
         }
     }
+}
+
+// ps1.1 texture reads land in t# registers: four samples combined with two temporaries fit,
+// while the same four values computed in arithmetic need more temporaries than ps1.1 has.
+TEST(RuleEdges, Ps11TextureReadsUseTextureRegisters) {
+    const std::string samples = header(Stage::Fragment) +
+        "layout(location = 0) in vec2 uv0;\nlayout(location = 1) in vec2 uv1;\n"
+        "layout(location = 2) in vec2 uv2;\nlayout(location = 3) in vec2 uv3;\n"
+        "layout(set = 0, binding = 0) uniform sampler2D s0;\nlayout(set = 0, binding = 1) uniform sampler2D s1;\n"
+        "layout(set = 0, binding = 2) uniform sampler2D s2;\nlayout(set = 0, binding = 3) uniform sampler2D s3;\n"
+        "void main() {\n    vec4 a = texture(s0, uv0); vec4 b = texture(s1, uv1);\n"
+        "    vec4 c = texture(s2, uv2); vec4 d = texture(s3, uv3);\n"
+        "    vec4 r = a * b + c * d;\n" + writeResult(Stage::Fragment, "r") + "}\n";
+    const Report withSamples = analyzeGlsl(samples, Stage::Fragment, Tier::PS11);
+    EXPECT_FALSE(hasViolation(withSamples, "temporaries")) << describe(withSamples);
+    EXPECT_LE(withSamples.temporaries, 2u) << describe(withSamples);
+    // The same shape from arithmetic: those values do take temporaries.
+    const Report arithmetic = analyzeGlsl(liveValues(Stage::Fragment, 4), Stage::Fragment, Tier::PS11);
+    EXPECT_TRUE(hasViolation(arithmetic, "temporaries")) << describe(arithmetic);
 }
 
 TEST(RuleEdges, FlowControlNesting) {

@@ -252,6 +252,9 @@ private:
             return localMemory ? RegisterRole::Alias : RegisterRole::None; // v#, t#, c#, s# otherwise
         }
         if (fused) return RegisterRole::Alias;
+        // ps1.x `tex` writes a texture register t#, not a temporary r#; the texture
+        // slot limit already bounds how many there are.
+        if (tier_ == Tier::PS11 && stage_ == Stage::Fragment && isImageSample(in.opcode)) return RegisterRole::None;
         if (slots > 0) return RegisterRole::Register;
         if (kind == CostKind::Integer) return RegisterRole::None; // a free loop counter lives in aL
         return RegisterRole::Alias;

@@ -7,6 +7,7 @@
 #include <string>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 namespace sw::tiers {
 namespace {
@@ -86,6 +87,7 @@ ResourceUsage analyzeResourceUsage(const SpirvModule& module, std::span<const In
     ResourceUsage usage;
     std::set<uint32_t> seenVariables;
     std::set<std::pair<uint32_t, uint32_t>> seenMembers; // (variable, member) of uniform blocks
+    std::set<std::pair<uint32_t, std::vector<uint32_t>>> seenPaths; // (variable, constant indices)
     constexpr uint32_t kWholeBlock = 0xFFFFFFFFu;
 
     for (size_t i = 0; i < body.size(); ++i) {
@@ -114,17 +116,37 @@ ResourceUsage analyzeResourceUsage(const SpirvModule& module, std::span<const In
                         module.decoration(blockStruct(module, type), spv::DecorationBufferBlock))) {
                 if (firstUse) usage.storageBuffers.push_back({1, i});
             } else if (storage == spv::StorageClassUniform || storage == spv::StorageClassPushConstant) {
-                // Count the members used: an access chain with a constant first index names one.
+                // Count the registers read: an access chain with constant indices names a
+                // member, and within a struct member a part of it, as fxc allocated only
+                // the constants a shader reads.
                 const uint32_t block = blockStruct(module, type);
                 const bool memberAccess = block == type && k == 0 &&
                                           (in.opcode == spv::OpAccessChain || in.opcode == spv::OpInBoundsAccessChain) &&
                                           operands[i].size() >= 2;
-                std::optional<uint32_t> member;
-                if (memberAccess) member = module.constantInteger(operands[i][1]);
-                if (member && *member < module.operandCount(module.require(block, "block"))) {
-                    if (!seenMembers.insert({id, *member}).second || seenMembers.contains({id, kWholeBlock})) continue;
-                    const uint32_t memberType = module.operand(module.require(block, "block"), *member);
-                    usage.uniformVectors.push_back({registerCount(module, memberType), i});
+                std::vector<uint32_t> path;
+                uint32_t reached = type;
+                for (size_t j = 1; memberAccess && j < operands[i].size() && path.size() < kMaxTypeDepth; ++j) {
+                    const std::optional<uint32_t> index = module.constantInteger(operands[i][j]);
+                    const Instruction& container = module.require(reached, "type");
+                    if (!index) break;
+                    if (container.opcode == spv::OpTypeStruct) {
+                        if (*index >= module.operandCount(container)) break;
+                        reached = module.operand(container, *index);
+                    } else {
+                        break; // an array (fxc gives it one contiguous range), a vector or a matrix: counted whole
+                    }
+                    path.push_back(*index);
+                }
+                if (!path.empty()) {
+                    if (seenMembers.contains({id, kWholeBlock})) continue;
+                    // A part already counted, or inside one, is not counted again.
+                    bool covered = false;
+                    for (size_t length = 1; length <= path.size() && !covered; ++length)
+                        covered = seenPaths.contains({id, std::vector<uint32_t>(path.begin(), path.begin() + long(length))});
+                    if (covered) continue;
+                    seenPaths.insert({id, path});
+                    if (path.size() == 1) seenMembers.insert({id, path[0]});
+                    usage.uniformVectors.push_back({registerCount(module, reached), i});
                 } else {
                     if (!seenMembers.insert({id, kWholeBlock}).second) continue;
                     // The whole block, less the members already counted.
