@@ -15,6 +15,7 @@ struct PipelineDesc {
     uint32_t attributeMask = 0xF;             // bit i: vertex attribute location i is read
     VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
     bool depthBias = false;
+    bool additive = false; // a later pass over drawn surfaces: no depth write, colour added
     VkFormat color = VK_FORMAT_UNDEFINED;
     VkFormat depth = VK_FORMAT_UNDEFINED;
     const char* name = "";
@@ -57,16 +58,27 @@ vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const Pipe
     // The projection flips Y for Vulkan, which keeps glTF's counter-clockwise front faces.
     raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     raster.lineWidth = 1.0f;
-    raster.depthBiasEnable = desc.depthBias;
-    raster.depthBiasConstantFactor = 1.25f;
-    raster.depthBiasSlopeFactor = 1.75f;
+    // Shadow casters are pushed back against acne. An additive pass is pulled forward
+    // instead, so the same surface passes LESS_OR_EQUAL whatever rounding its second
+    // transform takes (invariant gl_Position would say it, but Mesa rejects the decoration
+    // on the gl_PerVertex member glslang puts it on).
+    raster.depthBiasEnable = desc.depthBias || desc.additive;
+    raster.depthBiasConstantFactor = desc.additive ? -2.0f : 1.25f;
+    raster.depthBiasSlopeFactor = desc.additive ? -1.0f : 1.75f;
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = VK_TRUE;
-    depth.depthWriteEnable = VK_TRUE;
+    depth.depthWriteEnable = desc.additive ? VK_FALSE : VK_TRUE;
     depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
     VkPipelineColorBlendAttachmentState blendAttachment{};
+    if (desc.additive) {
+        blendAttachment.blendEnable = VK_TRUE;
+        blendAttachment.srcColorBlendFactor = blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+        blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+        blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        blendAttachment.colorBlendOp = blendAttachment.alphaBlendOp = VK_BLEND_OP_ADD;
+    }
     blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                                      VK_COLOR_COMPONENT_A_BIT;
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
@@ -117,11 +129,24 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
         lit_.emplace(variant, build(context, layouts,
                                     {vertex, fragment, key.litVertexAttributes(),
                                      VkCullModeFlags(variant.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT),
-                                     false, formats.color, formats.depth, name.c_str()}));
+                                     false, false, formats.color, formats.depth, name.c_str()}));
+        // ps1.1 spends its 8 slots on diffuse light: the normal map's highlight is a second pass.
+        if (tier == tiers::Tier::PS11 && (key.featuresFor(shader::Stage::Fragment) & kNormalMap) &&
+            !specular_.contains(variant.doubleSided)) {
+            const VkShaderModule specularVertex =
+                shaders.get({"specular_pass.vert", shader::Stage::Vertex, {}, tier}).module.get();
+            const VkShaderModule specularFragment =
+                shaders.get({"specular_pass.frag", shader::Stage::Fragment, {}, tier}).module.get();
+            specular_.emplace(variant.doubleSided,
+                              build(context, layouts,
+                                    {specularVertex, specularFragment, 0xFu,
+                                     VkCullModeFlags(variant.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT),
+                                     false, true, formats.color, formats.depth, "ps1.1 specular pass"}));
+        }
     }
     const VkShaderModule shadowVertex = shaders.get({"shadow.vert", shader::Stage::Vertex, {}, tier}).module.get();
     shadow_ = build(context, layouts,
-                    {shadowVertex, VK_NULL_HANDLE, 0x1u, VK_CULL_MODE_NONE, true, VK_FORMAT_UNDEFINED, formats.shadow,
+                    {shadowVertex, VK_NULL_HANDLE, 0x1u, VK_CULL_MODE_NONE, true, false, VK_FORMAT_UNDEFINED, formats.shadow,
                      "shadow"});
 }
 

@@ -34,11 +34,17 @@ public:
 
     VkPipeline lit(const LitVariant& variant) const { return lit_.at(variant).get(); }
     VkPipeline shadow() const { return shadow_.get(); }
+    // ps1.1's additive highlight pass for normal-mapped draws; VK_NULL_HANDLE at other tiers.
+    VkPipeline specularPass(bool doubleSided) const {
+        const auto it = specular_.find(doubleSided);
+        return it == specular_.end() ? VK_NULL_HANDLE : it->second.get();
+    }
     size_t litCount() const { return lit_.size(); }
 
 private:
     std::map<LitVariant, vk::Pipeline> lit_;
     vk::Pipeline shadow_; // depth only, slope-scaled bias
+    std::map<bool, vk::Pipeline> specular_; // by double-sidedness
 };
 
 } // namespace sw::render

@@ -261,6 +261,17 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const gpu::FrameUniforms&
         drawMesh(cmd, draw, true);
         stats_.drawsSubmitted++;
     }
+    // The additive passes of tiers that light in more than one pass (ps1.1's highlight).
+    for (const Draw& draw : gpuScene_.draws()) {
+        const VkPipeline pipeline = (draw.features & kNormalMap) ? pipelines_.specularPass(draw.doubleSided) : VK_NULL_HANDLE;
+        if (!pipeline || !boxInFrustum(uniforms.viewProjection, draw.worldBounds)) continue;
+        if (pipeline != bound) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            bound = pipeline;
+        }
+        drawMesh(cmd, draw, true);
+        stats_.drawsSubmitted++;
+    }
     device.fn().cmdEndRendering(cmd);
     vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
                      {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,

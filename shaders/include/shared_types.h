@@ -43,7 +43,7 @@ SW_STRUCT(LightUniforms) {
 SW_STRUCT(MaterialUniforms) {
     vec4 baseColorFactor;
     vec4 emissiveNormalScale;  // rgb emissive factor, w normal scale
-    vec4 params;               // x specular strength, y shininess, z alpha cutoff (0: opaque), w unused
+    vec4 params;               // x specular strength, y shininess, z alpha cutoff (0: opaque), w shininess / 4 (ps1.1)
 };
 
 SW_STRUCT(DrawConstants) {
