@@ -1,9 +1,8 @@
 // sweetwater: the game, and the tools that render through the same renderer.
+#include "cli/play_command.hpp"
 #include "cli/view_command.hpp"
 
 #include "instance.hpp"
-#include "scene.hpp"
-#include "shader_compiler.hpp"
 
 #include <cstdio>
 #include <exception>
@@ -14,6 +13,9 @@ int main(int argc, char** argv) {
     sw::game::ViewOptions view;
     view.validation = sw::vk::validationRequestedByEnvironment();
     sw::game::addViewCommand(app, view);
+    sw::game::PlayCommandOptions play;
+    play.validation = view.validation;
+    sw::game::addPlayOptions(app, play);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
@@ -21,13 +23,10 @@ int main(int argc, char** argv) {
     }
     try {
         if (app.got_subcommand("view")) return sw::game::runView(view);
-        std::fprintf(stderr, "sweetwater: the game is not playable yet; try `sweetwater view FILE.gltf` (see --help)\n");
-        return 2;
-    } catch (const sw::scene::LoadError& error) {
-        std::fprintf(stderr, "error: %s\n", error.what());
-    } catch (const sw::shader::CompileError& error) {
-        std::fprintf(stderr, "error: %s\n", error.what());
+        return sw::game::runPlay(play);
     } catch (const std::exception& error) {
+        // Every error type (LoadError, CompileError, ReplayError, VulkanError, ...) names its
+        // file or call and the problem: one line, non-zero exit.
         std::fprintf(stderr, "error: %s\n", error.what());
     }
     return 1;

@@ -5,7 +5,6 @@
 #include "shader_library.hpp"
 #include "windowed.hpp"
 
-#include "sw/tiers/profiles.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -26,12 +25,7 @@ void addViewCommand(CLI::App& app, ViewOptions& options) {
                    "enable the Khronos validation layer (default: on when SW_VALIDATION=1); any message fails the run");
     view->add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
     view->add_option("--resize-cycles", options.resizeCycles, "test aid: resize the window N times while rendering");
-    view->add_option("--tier", options.tier, "shader tier: ps1.1, ps2.0, ps3.0 or auto (default ps3.0)")
-        ->check(CLI::IsMember({"ps1.1", "ps2.0", "ps3.0", "auto"}));
-    view->add_option("--profile", options.profile, "hardware profile that clamps the highest tier: geforce4, geforcefx, geforce6")
-        ->check(CLI::IsMember({"geforce4", "geforcefx", "geforce6"}));
-    view->add_option("--target-fps", options.targetFps, "frame rate that --tier auto must sustain (default 60)")
-        ->check(CLI::Range(1.0, 1000.0));
+    addTierOptions(*view, options.tiers);
     view->add_option("--summary", options.summary, "write a JSON summary of a headless run to this file");
     view->add_option("--cache-dir", options.cacheDir, "SPIR-V and pipeline cache folder (default: XDG cache)");
 }
@@ -74,60 +68,21 @@ void writeSummary(const ViewOptions& options, const std::string& tier, const vk:
     if (!ok || std::rename(temp.c_str(), options.summary.c_str()) != 0)
         throw std::runtime_error(options.summary + ": cannot write the summary");
 }
-} // namespace
 
-// The highest tier the profile allows (ps3.0 without one); a request above it is refused.
-tiers::Tier highestAllowedTier(const ViewOptions& options) {
-    if (options.profile.empty()) return tiers::Tier::PS30;
-    const auto profile = tiers::findProfile(options.profile);
-    const tiers::Tier highest = profile->highestTier;
-    if (options.tier != "auto" && *tiers::parseTier(options.tier) > highest)
-        throw std::runtime_error("--tier " + options.tier + " is above what --profile " + options.profile + " (" +
-                                 std::string(profile->hardware) + ") supports: at most " +
-                                 std::string(tiers::tierName(highest)));
-    return highest;
-}
-
-// --tier auto: the highest allowed tier whose measured GPU frame time fits the target,
-// after a few calibration frames at each tier, highest first.
-tiers::Tier calibrateTier(vk::Context& context, render::ShaderLibrary& shaders, const scene::Scene& scene,
-                          const render::RendererOptions& base, tiers::Tier highest, double targetFps) {
-    const double budgetMs = 1000.0 / targetFps;
-    for (int t = static_cast<int>(highest); t >= 0; --t) {
-        render::RendererOptions options = base;
-        options.tier = static_cast<tiers::Tier>(t);
-        render::SceneRenderer renderer(context, shaders, scene, options);
-        const auto result = render::renderHeadless(context, renderer, 4);
-        double gpuMs = 0.0;
-        for (const auto& pass : result.passTimes) gpuMs += pass.milliseconds;
-        const bool fits = gpuMs <= budgetMs;
-        std::printf("auto: %s takes %.2f ms of GPU time per frame, budget %.2f ms (%.0f fps): %s\n",
-                    std::string(tiers::tierName(options.tier)).c_str(), gpuMs, budgetMs, targetFps,
-                    fits ? "fits" : "too slow");
-        if (fits || t == 0) {
-            std::printf("auto: chose %s%s\n", std::string(tiers::tierName(options.tier)).c_str(),
-                        fits ? "" : " (the lowest tier; nothing fits the budget)");
-            return options.tier;
-        }
-    }
-    return tiers::Tier::PS11;
-}
-
-// The renderer's settings from the command line, the tier calibrated first for `auto`.
+// The renderer's settings from the command line, the tier chosen (calibrated for auto).
 render::RendererOptions chooseRendererOptions(const ViewOptions& options, vk::Context& context,
-                                              render::ShaderLibrary& shaders, const scene::Scene& scene,
-                                              tiers::Tier highest) {
+                                              render::ShaderLibrary& shaders, const scene::Scene& scene) {
     render::RendererOptions rendererOptions;
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
-    rendererOptions.tier = options.tier == "auto"
-                               ? calibrateTier(context, shaders, scene, rendererOptions, highest, options.targetFps)
-                               : *tiers::parseTier(options.tier);
+    rendererOptions.tier = chooseTier(options.tiers, context, shaders, scene, rendererOptions);
     return rendererOptions;
 }
 
+} // namespace
+
 int runView(const ViewOptions& options) {
-    const tiers::Tier highest = highestAllowedTier(options);
+    highestAllowedTier(options.tiers); // refuse a tier above the profile before any work
     const scene::Scene scene = scene::loadGltf(options.file);
     const bool headless = options.headless || !options.screenshot.empty() || !render::displayAvailable();
 
@@ -143,7 +98,7 @@ int runView(const ViewOptions& options) {
         vk::Context context(contextOptions);
         render::Window window(context.instance().get(), options.width, options.height, "Sweet Water - " + options.file);
         render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
-        const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene, highest);
+        const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene);
         render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
         const auto result = render::runWindowLoop(windows, window, context, renderer,
                                                   {options.frames, options.vsync, options.resizeCycles});
@@ -154,7 +109,7 @@ int runView(const ViewOptions& options) {
 
     vk::Context context(contextOptions);
     render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
-    const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene, highest);
+    const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene);
     render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
     const auto result = render::renderHeadless(context, renderer, options.frames ? options.frames : 1);
     if (!options.screenshot.empty()) render::writePng(options.screenshot, result.image);

@@ -1,5 +1,7 @@
 #pragma once
 // `sweetwater view FILE`: render any glTF model, in a window or headless to a PNG.
+#include "tier_selection.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -19,9 +21,7 @@ struct ViewOptions {
     std::string cacheDir;
     uint32_t resizeCycles = 0;
     std::string summary; // JSON summary of a headless run
-    std::string tier = "ps3.0"; // ps1.1 | ps2.0 | ps3.0 | auto
-    std::string profile;          // geforce4 | geforcefx | geforce6: clamps the highest tier
-    double targetFps = 60.0;
+    TierOptions tiers;
 };
 
 void addViewCommand(CLI::App& app, ViewOptions& options);

@@ -67,7 +67,9 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
 
     const uint32_t defaultMaterial = static_cast<uint32_t>(scene.materials.size());
     bool first = true;
-    for (const auto& node : scene.nodes) {
+    nodeDraws_.resize(scene.nodes.size());
+    for (size_t nodeIndex = 0; nodeIndex < scene.nodes.size(); ++nodeIndex) {
+        const scene::Node& node = scene.nodes[nodeIndex];
         if (node.mesh < 0) continue;
         for (const Range& range : meshRanges[static_cast<size_t>(node.mesh)]) {
             Draw draw;
@@ -78,7 +80,9 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
             draw.doubleSided = range.material >= 0 && scene.materials[static_cast<size_t>(range.material)].doubleSided;
             draw.features = materialFeatures(scene, range.material);
             draw.world = node.world;
+            draw.localBounds = range.bounds;
             draw.worldBounds = scene::transformBounds(range.bounds, node.world);
+            nodeDraws_[nodeIndex].push_back(draws_.size());
             bounds_ = first ? draw.worldBounds
                             : scene::Bounds{glm::min(bounds_.min, draw.worldBounds.min), glm::max(bounds_.max, draw.worldBounds.max)};
             first = false;
@@ -98,6 +102,13 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
                              vk::MemoryUse::DeviceLocal, "scene indices");
     context_.uploader().toBuffer(vertices_, bytesOf(vertices));
     context_.uploader().toBuffer(indices_, bytesOf(indices));
+}
+
+void GpuScene::setNodeWorld(int node, const glm::mat4& world) {
+    for (size_t index : nodeDraws_.at(static_cast<size_t>(node))) {
+        draws_[index].world = world;
+        draws_[index].worldBounds = scene::transformBounds(draws_[index].localBounds, world);
+    }
 }
 
 void GpuScene::createDefaultTextures() {

@@ -17,6 +17,7 @@ struct Draw {
     int32_t vertexOffset = 0;
     uint32_t material = 0; // index into materialSets (the last one is the default material)
     glm::mat4 world{1.0f};
+    scene::Bounds localBounds;
     scene::Bounds worldBounds;
     bool doubleSided = false;
     uint32_t features = 0; // the material's variant features (variant_key.hpp)
@@ -30,7 +31,9 @@ public:
     VkBuffer vertexBuffer() const { return vertices_.get(); }
     VkBuffer indexBuffer() const { return indices_.get(); }
     VkDescriptorSet materialSet(uint32_t material) const { return materialSets_[material]; }
-    scene::Bounds bounds() const { return bounds_; }
+    scene::Bounds bounds() const { return bounds_; } // of the scene as loaded
+    // Moves a node's draws (animated entities); the scene bounds that fit the shadow map stay.
+    void setNodeWorld(int node, const glm::mat4& world);
 
 private:
     const vk::GpuImage& textureImage(const scene::Scene& scene, int texture, bool srgb);
@@ -42,6 +45,7 @@ private:
     vk::Context& context_;
     vk::GpuBuffer vertices_, indices_, materialUniforms_;
     std::vector<Draw> draws_;
+    std::vector<std::vector<size_t>> nodeDraws_; // per scene node, its draws
     scene::Bounds bounds_;
     std::map<std::pair<int, bool>, vk::GpuImage> images_; // (scene image, sRGB) -> GPU image
     std::vector<vk::Sampler> samplers_;                  // per scene sampler, then the default

@@ -1,10 +1,31 @@
 #pragma once
 // The headless presentation path: no GLFW, no surface; frames go to the offscreen
-// target and the last one is read back into host memory.
+// target, frames in flight as in a window, and any frame can be read back to memory.
 #include "image_file.hpp"
 #include "scene_renderer.hpp"
 
+#include <optional>
+
 namespace sw::render {
+
+class HeadlessPresenter {
+public:
+    HeadlessPresenter(vk::Context& context, VkExtent2D extent);
+    ~HeadlessPresenter();
+    HeadlessPresenter(const HeadlessPresenter&) = delete;
+    HeadlessPresenter& operator=(const HeadlessPresenter&) = delete;
+
+    // Records and submits one frame. With `capture`, waits for it and returns its image.
+    std::optional<Rgba8Image> frame(SceneRenderer& renderer, bool capture);
+    void waitIdle() { ring_.waitAll(); }
+    const vk::FrameRing& ring() const { return ring_; }
+
+private:
+    vk::Context& context_;
+    VkExtent2D extent_;
+    vk::GpuBuffer readback_;
+    vk::FrameRing ring_;
+};
 
 struct HeadlessResult {
     Rgba8Image image;
@@ -14,6 +35,7 @@ struct HeadlessResult {
     FrameStatistics statistics;
 };
 
+// Renders `frames` frames and reads back the last.
 HeadlessResult renderHeadless(vk::Context& context, SceneRenderer& renderer, uint32_t frames);
 
 } // namespace sw::render

@@ -123,9 +123,14 @@ void SceneRenderer::createFrameResources() {
     }
 }
 
+void SceneRenderer::setCamera(const glm::mat4& view, float yfov, float znear, float zfar) {
+    camera_ = CameraOverride{view, yfov, znear, zfar};
+}
+
 void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
     const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
-    const View view = sceneView(scene_, gpuScene_.bounds(), aspect);
+    const View view = camera_ ? applicationView(camera_->view, camera_->yfov, aspect, camera_->znear, camera_->zfar)
+                              : sceneView(scene_, gpuScene_.bounds(), aspect);
     FrameLighting lighting = frameUniforms(scene_, gpuScene_.bounds(), view);
     gpu::FrameUniforms& uniforms = lighting.frame;
     uniforms.shadowParams = glm::vec4(0.0015f, 1.0f / static_cast<float>(options_.shadowMapSize), 0.0f, 0.0f);

@@ -7,6 +7,8 @@
 
 #include "frame_ring.hpp"
 
+#include <optional>
+
 namespace sw::render {
 
 struct RendererOptions {
@@ -34,6 +36,13 @@ public:
     void resize(uint32_t width, uint32_t height);
     // Something that casts shadows moved: the next frame re-renders the shadow map.
     void markShadowsDirty() { shadowsDirty_ = true; }
+    // Moves a node (an animated entity) and re-renders the shadows that it casts.
+    void setNodeWorld(int node, const glm::mat4& world) {
+        gpuScene_.setNodeWorld(node, world);
+        shadowsDirty_ = true;
+    }
+    // A camera set by the application (a game camera); without one, the scene's own or a framing.
+    void setCamera(const glm::mat4& view, float yfov, float znear, float zfar);
 
     const vk::GpuImage& colorTarget() const { return color_; }
     const FrameStatistics& statistics() const { return stats_; }
@@ -64,6 +73,8 @@ private:
     // The sun's map depends only on the casters and the light, not on the camera, so
     // a static scene renders it once and every later frame reads it as it is.
     bool shadowsDirty_ = true;
+    struct CameraOverride { glm::mat4 view; float yfov, znear, zfar; };
+    std::optional<CameraOverride> camera_;
 };
 
 } // namespace sw::render

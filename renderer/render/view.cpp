@@ -18,6 +18,14 @@ const glm::vec3 kDefaultTowardsSun = glm::normalize(glm::vec3(0.45f, 1.0f, 0.6f)
 
 } // namespace
 
+View applicationView(const glm::mat4& viewMatrix, float yfov, float aspect, float znear, float zfar) {
+    View view;
+    view.view = viewMatrix;
+    view.position = glm::vec3(glm::inverse(viewMatrix)[3]);
+    view.projection = vulkanPerspective(yfov, aspect, znear, zfar);
+    return view;
+}
+
 View sceneView(const scene::Scene& scene, const scene::Bounds& bounds, float aspect) {
     View view;
     const glm::vec3 center = (bounds.min + bounds.max) * 0.5f;

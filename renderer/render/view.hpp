@@ -13,6 +13,8 @@ struct View {
 };
 
 View sceneView(const scene::Scene& scene, const scene::Bounds& bounds, float aspect);
+// A camera the application places: a view matrix and a perspective projection.
+View applicationView(const glm::mat4& view, float yfov, float aspect, float znear, float zfar);
 
 struct FrameLighting {
     gpu::FrameUniforms frame{};   // all but shadowParams

@@ -73,6 +73,11 @@ bool Window::takeResized() {
     return resized;
 }
 
+bool Window::keyDown(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }
+bool Window::mouseButtonDown(int button) const { return glfwGetMouseButton(window_, button) == GLFW_PRESS; }
+void Window::cursor(double& x, double& y) const { glfwGetCursorPos(window_, &x, &y); }
+void Window::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+
 void Window::onFramebufferSize(GLFWwindow* window, int, int) {
     static_cast<Window*>(glfwGetWindowUserPointer(window))->resized_ = true;
 }

@@ -37,6 +37,11 @@ public:
     void requestSize(uint32_t width, uint32_t height);
     // True once after the framebuffer changed size.
     bool takeResized();
+    // Input state, by GLFW key and mouse-button codes; the cursor in framebuffer pixels.
+    bool keyDown(int key) const;
+    bool mouseButtonDown(int button) const;
+    void cursor(double& x, double& y) const;
+    void requestClose();
 
 private:
     static void onFramebufferSize(GLFWwindow* window, int width, int height);

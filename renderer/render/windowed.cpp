@@ -3,6 +3,8 @@
 #include "barrier.hpp"
 #include "swapchain.hpp"
 
+#include <chrono>
+
 namespace sw::render {
 namespace {
 
@@ -33,6 +35,7 @@ WindowedResult runWindowLoop(const WindowSystem& windows, Window& window, vk::Co
     WindowedResult result;
     uint32_t resizesDone = 0;
     bool recreate = false;
+    auto last = std::chrono::steady_clock::now();
 
     while (!window.shouldClose() && (options.frames == 0 || result.framesPresented < options.frames)) {
         windows.poll();
@@ -55,6 +58,11 @@ WindowedResult runWindowLoop(const WindowSystem& windows, Window& window, vk::Co
             result.swapchainRecreations++;
             recreate = false;
         }
+
+        const auto now = std::chrono::steady_clock::now();
+        const double seconds = std::chrono::duration<double>(now - last).count();
+        last = now;
+        if (options.beforeFrame && !options.beforeFrame(seconds)) break;
 
         vk::FrameSlot& slot = ring.begin();
         uint32_t imageIndex = 0;

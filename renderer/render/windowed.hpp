@@ -4,12 +4,17 @@
 #include "scene_renderer.hpp"
 #include "window.hpp"
 
+#include <functional>
+
 namespace sw::render {
 
 struct WindowedOptions {
     uint32_t frames = 0;       // 0: until the window is closed
     bool vsync = true;
     uint32_t resizeCycles = 0; // test aid: resize the window this many times while rendering
+    // Called before each frame is recorded with the seconds since the previous one; the
+    // application updates the scene here. Returning false ends the loop.
+    std::function<bool(double)> beforeFrame;
 };
 
 struct WindowedResult {

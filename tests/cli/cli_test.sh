@@ -77,6 +77,35 @@ tiers)
     || fail "--profile geforce4 --tier auto exited $?: $(cat "$work/out")"
   grep -q "auto: chose ps1.1" "$work/out" || fail "auto under geforce4 must choose ps1.1: $(cat "$work/out")"
   expect_error 2 "tier" view "$samples/Box.gltf" --tier ps4.0 ;;
+play)
+  # The bundled demo completes at every tier with the same state hash, twice in a row.
+  hashes=""
+  for tier in ps1.1 ps2.0 ps3.0 ps3.0; do
+    "$sweetwater" --headless --tier "$tier" --width 160 --height 90 --summary "$work/play-$tier.json" \
+      --screenshot-every 200 "$work/shots-$tier" >"$work/out" 2>"$work/err" || fail "--tier $tier exited $?: $(cat "$work/err")"
+    python3 - "$work/play-$tier.json" "$tier" <<'PY' || fail "summary at $tier: $(cat "$work/play-$tier.json")"
+import json, sys
+s = json.load(open(sys.argv[1]))
+for key in ("tier", "result", "frames", "steps", "state_hash", "ms_per_frame", "screenshots"):
+    assert key in s, key
+assert s["tier"] == sys.argv[2] and s["result"] == "complete" and s["validation_messages"] == 0, s
+assert s["steps"] > 0 and s["frames"] > 0 and len(s["screenshots"]) >= 1, s
+PY
+    hashes="$hashes $(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['state_hash'])" "$work/play-$tier.json")"
+  done
+  [ "$(echo $hashes | tr ' ' '\n' | sort -u | wc -l)" -eq 1 ] || fail "state hashes differ across tiers and runs:$hashes"
+  ls "$work/shots-ps1.1"/*.png >/dev/null || fail "no screenshots written"
+  echo "ok: demo complete at every tier, state hash$hashes"
+  printf 'sweetwater-replay 1\nseed 7\nlevel test-level\n30 right+jump 1 0\nbogus line\n' >"$work/bad.replay"
+  expect_error 1 "bad.replay:5: " --headless --replay "$work/bad.replay"
+  expect_error 1 "nothing.replay" --headless --replay "$work/nothing.replay"
+  expect_error 1 "screenshot-every" --headless --screenshot-every 0 "$work/x" ;;
+window-play)
+  command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" --max-steps 240 --no-vsync --width 320 --height 180 \
+    >"$work/out" 2>"$work/err" || fail "windowed play exited $?: $(tail -n 20 "$work/err")"
+  grep -q "after 240 steps" "$work/out" || fail "expected 240 steps: $(cat "$work/out")"
+  echo "ok: $(cat "$work/out")" ;;
 window-resize)
   command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
   # 100 resizes while rendering, validation on: no message, no crash.

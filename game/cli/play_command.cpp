@@ -1,0 +1,116 @@
+#include "play_command.hpp"
+
+#include "play/headless_play.hpp"
+#include "play/level_scene.hpp"
+#include "play/windowed_play.hpp"
+#include "sim/test_level.hpp"
+#include "window.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace sw::game {
+
+void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
+    addTierOptions(app, options.tiers);
+    app.add_flag("--headless", options.headless, "play a replay without a window (the default with no display)");
+    app.add_option("--replay", options.replay, "the replay to play (default: the bundled demo)");
+    app.add_option("--record", options.record, "in a window: record the inputs to this replay file");
+    app.add_option("--summary", options.summary, "write a JSON summary (tier, result, frames, steps, state_hash, ...)");
+    app.add_option("--screenshot-every", options.screenshotEvery, "headless: write every Nth frame as PNG into DIR")
+        ->expected(2)
+        ->type_name("N DIR");
+    app.add_option("--width", options.width, "frame width in pixels")->check(CLI::Range(16u, 8192u));
+    app.add_option("--height", options.height, "frame height in pixels")->check(CLI::Range(16u, 8192u));
+    app.add_option("--device", options.device, "use the first Vulkan device whose name contains this text");
+    app.add_flag("--validation,!--no-validation", options.validation,
+                 "enable the Khronos validation layer; any message fails the run");
+    app.add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
+    app.add_option("--max-steps", options.maxSteps, "in a window: quit after this many simulation steps");
+}
+
+namespace {
+
+std::filesystem::path bundledDemo() { return render::sourceRoot() / "assets" / "data" / "demos" / "test_level.replay"; }
+
+PlayOptions playOptions(const PlayCommandOptions& options) {
+    PlayOptions play;
+    play.width = options.width;
+    play.height = options.height;
+    if (!options.screenshotEvery.empty()) {
+        try {
+            const long every = std::stol(options.screenshotEvery[0]);
+            if (every < 1) throw std::invalid_argument("");
+            play.screenshotEvery = static_cast<uint32_t>(every);
+        } catch (const std::exception&) {
+            throw std::runtime_error("--screenshot-every: '" + options.screenshotEvery[0] + "' is not a frame count >= 1");
+        }
+        play.screenshotDir = options.screenshotEvery[1];
+    }
+    return play;
+}
+
+int reportValidation(const vk::Context& context) {
+    if (context.validationMessages() == 0) return 0;
+    std::fprintf(stderr, "error: %d validation message(s)\n", context.validationMessages());
+    return 3;
+}
+
+} // namespace
+
+int runPlay(const PlayCommandOptions& options) {
+    highestAllowedTier(options.tiers); // refuse a tier above the profile before any work
+    const bool headless = options.headless || !render::displayAvailable();
+    vk::ContextOptions contextOptions;
+    contextOptions.validation = options.validation;
+    contextOptions.deviceName = options.device;
+    contextOptions.cacheDirectory = shader::SpirvCache::defaultDirectory();
+
+    if (!headless) {
+        render::WindowSystem windows;
+        contextOptions.instanceExtensions = windows.requiredInstanceExtensions();
+        contextOptions.swapchain = true;
+        vk::Context context(contextOptions);
+        render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
+        WindowedPlayOptions windowed;
+        windowed.width = options.width;
+        windowed.height = options.height;
+        windowed.vsync = options.vsync;
+        windowed.record = options.record;
+        windowed.tiers = options.tiers;
+        windowed.maxSteps = options.maxSteps;
+        const PlayResult result = playWindowed(windows, context, shaders, windowed);
+        std::printf("sweetwater: %s after %llu steps (state %016llx)\n", result.result.c_str(),
+                    static_cast<unsigned long long>(result.steps), static_cast<unsigned long long>(result.stateHash));
+        return reportValidation(context);
+    }
+
+    const Replay replay = readReplay(options.replay.empty() ? bundledDemo() : std::filesystem::path(options.replay));
+    vk::Context context(contextOptions);
+    render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
+    PlayOptions play = playOptions(options);
+    {
+        // Calibrate on the level itself when asked for auto.
+        World world(makeTestLevel(), loadWeaponTable(render::sourceRoot() / "assets" / "data" / "weapons.json"), replay.seed);
+        const LevelScene level = buildLevelScene(world);
+        render::RendererOptions base;
+        base.width = play.width;
+        base.height = play.height;
+        play.tier = chooseTier(options.tiers, context, shaders, level.scene, base);
+    }
+    const PlayResult result = playHeadless(context, shaders, replay, play);
+    std::printf("sweetwater: %s at %s: %s after %llu steps, %llu frames, %.2f ms/frame, state %016llx\n",
+                options.replay.empty() ? "bundled demo" : options.replay.c_str(),
+                std::string(tiers::tierName(play.tier)).c_str(), result.result.c_str(),
+                static_cast<unsigned long long>(result.steps), static_cast<unsigned long long>(result.frames),
+                result.msPerFrame, static_cast<unsigned long long>(result.stateHash));
+    if (!options.summary.empty()) {
+        writePlaySummary(options.summary, play, result, context.validationMessages());
+        std::printf("  wrote %s\n", options.summary.c_str());
+    }
+    if (!result.screenshots.empty())
+        std::printf("  wrote %zu screenshots to %s\n", result.screenshots.size(), play.screenshotDir.c_str());
+    return reportValidation(context);
+}
+
+} // namespace sw::game

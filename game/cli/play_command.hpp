@@ -1,0 +1,30 @@
+#pragma once
+// `sweetwater [--tier T] ...`: the game. In a window it is played with keyboard and
+// mouse; with --headless, or when there is no display, it plays a replay (the bundled
+// demo by default) and can write screenshots and a summary.
+#include "tier_selection.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace sw::game {
+
+struct PlayCommandOptions {
+    TierOptions tiers;
+    bool headless = false;
+    std::string replay;  // default: the bundled demo
+    std::string record;  // windowed play: write the inputs to this replay file
+    std::string summary;
+    std::vector<std::string> screenshotEvery; // N DIR
+    uint32_t width = 1280, height = 720;
+    std::string device;
+    bool validation = false;
+    bool vsync = true;
+    uint64_t maxSteps = 0; // in a window: quit after this many steps (0: play on)
+};
+
+void addPlayOptions(CLI::App& app, PlayCommandOptions& options);
+int runPlay(const PlayCommandOptions& options);
+
+} // namespace sw::game

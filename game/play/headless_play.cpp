@@ -1,0 +1,108 @@
+#include "headless_play.hpp"
+
+#include "headless.hpp"
+#include "level_scene.hpp"
+#include "sim/test_level.hpp"
+
+#include "sw/tiers/tier.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace sw::game {
+namespace {
+
+WeaponTable defaultWeapons() { return loadWeaponTable(render::sourceRoot() / "assets" / "data" / "weapons.json"); }
+
+Level levelFor(const Replay& replay) {
+    Level level = makeTestLevel();
+    if (replay.levelId != level.id)
+        throw std::runtime_error("the replay is for level '" + replay.levelId + "'; the only level is '" + level.id + "'");
+    return level;
+}
+
+} // namespace
+
+PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, const Replay& replay,
+                        const PlayOptions& options) {
+    World world(levelFor(replay), defaultWeapons(), replay.seed);
+    const LevelScene level = buildLevelScene(world);
+    render::RendererOptions rendererOptions;
+    rendererOptions.width = options.width;
+    rendererOptions.height = options.height;
+    rendererOptions.tier = options.tier;
+    render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
+
+    render::HeadlessPresenter presenter(context, renderer.colorTarget().extent());
+    PlayResult result;
+    std::vector<double> frameMs;
+    size_t input = 0;
+    auto finished = [&] {
+        return world.status() == WorldStatus::Complete || input >= replay.frames.size() ||
+               world.stepCount() >= options.timeoutSteps;
+    };
+    while (!finished()) {
+        const auto start = std::chrono::steady_clock::now();
+        for (uint32_t s = 0; s < options.stepsPerFrame && !finished(); ++s) world.step(replay.frames[input++]);
+        // Headless frames fall on step boundaries: the interpolation is at its end.
+        updateLevelScene(renderer, level, world, 1.0f);
+        const bool screenshot = options.screenshotEvery && result.frames % options.screenshotEvery == 0;
+        const auto image = presenter.frame(renderer, screenshot);
+        if (image) {
+            char name[64];
+            std::snprintf(name, sizeof name, "frame-%06llu.png", static_cast<unsigned long long>(result.frames));
+            const auto path = options.screenshotDir / name;
+            render::writePng(path, *image);
+            result.screenshots.push_back(path.string());
+        }
+        ++result.frames;
+        frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    presenter.waitIdle();
+    result.steps = world.stepCount();
+    result.stateHash = world.stateHash();
+    result.deaths = world.deaths();
+    result.result = world.status() == WorldStatus::Complete ? "complete"
+                    : !world.player().alive()              ? "died"
+                                                           : "timeout";
+    if (!frameMs.empty()) {
+        std::nth_element(frameMs.begin(), frameMs.begin() + long(frameMs.size() / 2), frameMs.end());
+        result.msPerFrame = frameMs[frameMs.size() / 2];
+    }
+    return result;
+}
+
+void writePlaySummary(const std::filesystem::path& file, const PlayOptions& options, const PlayResult& result,
+                      int validationMessages) {
+    nlohmann::json summary;
+    summary["tier"] = std::string(tiers::tierName(options.tier));
+    summary["result"] = result.result;
+    summary["frames"] = result.frames;
+    summary["steps"] = result.steps;
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(result.stateHash));
+    summary["state_hash"] = hash;
+    summary["deaths"] = result.deaths;
+    summary["ms_per_frame"] = result.msPerFrame;
+    summary["width"] = options.width;
+    summary["height"] = options.height;
+    summary["screenshots"] = result.screenshots;
+    summary["validation_messages"] = validationMessages;
+    std::error_code error;
+    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), error);
+    const auto temp = file.string() + ".part";
+    {
+        std::ofstream out(temp);
+        out << summary.dump(2) << "\n";
+        if (!out) throw std::runtime_error(file.string() + ": cannot write the summary");
+    }
+    std::filesystem::rename(temp, file, error);
+    if (error) throw std::runtime_error(file.string() + ": cannot write the summary: " + error.message());
+}
+
+} // namespace sw::game

@@ -1,0 +1,40 @@
+#pragma once
+// Plays a replay through the game and the renderer without a window: every input step
+// is simulated, frames are rendered at a fixed rate, screenshots taken every N frames,
+// and a summary written (the game's `--headless` mode and the bundled demo).
+#include "context.hpp"
+#include "shader_library.hpp"
+#include "sim/replay_file.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sw::game {
+
+struct PlayOptions {
+    tiers::Tier tier = tiers::Tier::PS30;
+    uint32_t width = 1280, height = 720;
+    uint32_t stepsPerFrame = 2;       // a 30 Hz headless frame rate; the physics runs at 60 Hz
+    uint32_t screenshotEvery = 0;     // 0: none
+    std::filesystem::path screenshotDir;
+    uint64_t timeoutSteps = 60 * 60 * 10; // ten minutes of game time
+};
+
+struct PlayResult {
+    std::string result; // "complete", "died" or "timeout"
+    uint64_t frames = 0;
+    uint64_t steps = 0;
+    uint64_t stateHash = 0;
+    int deaths = 0;
+    double msPerFrame = 0.0; // median wall time of a frame (simulation + rendering)
+    std::vector<std::string> screenshots;
+};
+
+PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, const Replay& replay,
+                        const PlayOptions& options);
+
+void writePlaySummary(const std::filesystem::path& file, const PlayOptions& options, const PlayResult& result,
+                      int validationMessages);
+
+} // namespace sw::game

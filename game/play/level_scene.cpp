@@ -1,0 +1,153 @@
+#include "level_scene.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace sw::game {
+namespace {
+
+// The level's plane is z = 0; boxes get depth so they read as walls and floors.
+constexpr float kSolidDepth = 4.0f;
+constexpr float kCharacterDepth = 0.6f;
+constexpr float kHiddenBelow = -1000.0f; // taken pickups and the dead are moved out of sight
+
+// A unit cube centred on the origin, with per-face normals, tangents and UVs.
+scene::Mesh unitCube(int material) {
+    scene::Primitive primitive;
+    const glm::vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const glm::vec3 tangents[6] = {{0, 0, -1}, {0, 0, 1}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {-1, 0, 0}};
+    for (int face = 0; face < 6; ++face) {
+        const glm::vec3 n = normals[face], t = tangents[face], b = glm::cross(n, t);
+        const uint32_t base = static_cast<uint32_t>(primitive.vertices.size());
+        const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+        for (const auto& c : corners) {
+            scene::Vertex v;
+            v.position = 0.5f * (n + t * c[0] + b * c[1]);
+            v.normal = n;
+            v.tangent = glm::vec4(t, 1.0f);
+            v.uv = glm::vec2(c[0] * 0.5f + 0.5f, 0.5f - c[1] * 0.5f);
+            primitive.vertices.push_back(v);
+        }
+        for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) primitive.indices.push_back(base + i);
+    }
+    primitive.material = material;
+    primitive.bounds = {glm::vec3(-0.5f), glm::vec3(0.5f)};
+    scene::Mesh mesh;
+    mesh.primitives.push_back(std::move(primitive));
+    return mesh;
+}
+
+int addMaterial(scene::Scene& scene, const char* name, glm::vec4 color, float specular, glm::vec3 emissive = glm::vec3(0)) {
+    scene::Material m;
+    m.name = name;
+    m.baseColorFactor = color;
+    m.specularStrength = specular;
+    m.shininess = 24.0f;
+    m.emissiveFactor = emissive;
+    scene.materials.push_back(m);
+    return static_cast<int>(scene.materials.size()) - 1;
+}
+
+int addBox(scene::Scene& scene, const std::string& name, int mesh, const glm::vec3& center, const glm::vec3& size) {
+    scene::Node node;
+    node.name = name;
+    node.mesh = mesh;
+    node.local = glm::scale(glm::translate(glm::mat4(1.0f), center), size);
+    node.world = node.local;
+    scene.nodes.push_back(node);
+    scene.roots.push_back(static_cast<int>(scene.nodes.size()) - 1);
+    return static_cast<int>(scene.nodes.size()) - 1;
+}
+
+glm::mat4 boxTransform(const Aabb& box, float depth) {
+    const glm::vec2 center = box.center(), size = box.max - box.min;
+    return glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(center, 0.0f)), glm::vec3(size, depth));
+}
+
+// The art direction: neutral greys for the ship, bright primaries for what matters to play.
+struct Palette {
+    int steel, oneWay, player, guard, ammo, weapon, exit;
+};
+
+} // namespace
+
+LevelScene buildLevelScene(const World& world) {
+    LevelScene level;
+    scene::Scene& s = level.scene;
+    s.sourcePath = "level " + world.level().id;
+    const Palette palette{addMaterial(s, "steel", {0.55f, 0.57f, 0.60f, 1.0f}, 0.35f),
+                          addMaterial(s, "red platform", {0.85f, 0.12f, 0.10f, 1.0f}, 0.6f),
+                          addMaterial(s, "inmate", {0.95f, 0.55f, 0.10f, 1.0f}, 0.3f),
+                          addMaterial(s, "guard", {0.15f, 0.25f, 0.70f, 1.0f}, 0.4f),
+                          addMaterial(s, "ammo", {0.95f, 0.85f, 0.10f, 1.0f}, 0.5f, {0.3f, 0.25f, 0.0f}),
+                          addMaterial(s, "weapon", {0.10f, 0.80f, 0.30f, 1.0f}, 0.5f, {0.0f, 0.25f, 0.05f}),
+                          addMaterial(s, "exit", {0.20f, 0.95f, 0.40f, 1.0f}, 0.2f, {0.1f, 0.6f, 0.2f})};
+    auto meshFor = [&](int material) {
+        s.meshes.push_back(unitCube(material));
+        return static_cast<int>(s.meshes.size()) - 1;
+    };
+    const int steelMesh = meshFor(palette.steel), oneWayMesh = meshFor(palette.oneWay), playerMesh = meshFor(palette.player),
+              guardMesh = meshFor(palette.guard), ammoMesh = meshFor(palette.ammo), weaponMesh = meshFor(palette.weapon),
+              exitMesh = meshFor(palette.exit);
+
+    for (size_t i = 0; i < world.level().solids.size(); ++i) {
+        const Solid& solid = world.level().solids[i];
+        const int node = addBox(s, "solid " + std::to_string(i), solid.oneWay ? oneWayMesh : steelMesh, {}, glm::vec3(1.0f));
+        s.nodes[static_cast<size_t>(node)].world = boxTransform(solid.box, solid.oneWay ? 1.5f : kSolidDepth);
+    }
+    const int exit = addBox(s, "exit", exitMesh, {}, glm::vec3(1.0f));
+    s.nodes[static_cast<size_t>(exit)].world = boxTransform(world.level().exit, 0.2f);
+
+    level.playerNode = addBox(s, "player", playerMesh, {}, glm::vec3(1.0f));
+    for (size_t i = 0; i < world.enemies().size(); ++i)
+        level.enemyNodes.push_back(addBox(s, "guard " + std::to_string(i), guardMesh, {}, glm::vec3(1.0f)));
+    for (size_t i = 0; i < world.pickups().size(); ++i) {
+        const bool weapon = world.pickups()[i].item.kind == PickupKind::Weapon;
+        level.pickupNodes.push_back(addBox(s, "pickup " + std::to_string(i), weapon ? weaponMesh : ammoMesh, {}, glm::vec3(1.0f)));
+    }
+    // Moving nodes start where the world has them, so bounds and the first frame are right.
+    for (auto& node : s.nodes) node.local = node.world;
+
+    scene::Light sun;
+    sun.name = "ship lights";
+    sun.intensity = 1.3f;
+    sun.color = {0.95f, 0.97f, 1.0f};
+    s.lights.push_back(sun);
+    scene::Node sunNode;
+    sunNode.name = "sun";
+    sunNode.light = 0;
+    // Down, from the camera's side and a little from the left: shadows fall on the back walls.
+    sunNode.world = glm::inverse(glm::lookAtRH(glm::vec3(0), glm::vec3(0.35f, -1.0f, -0.45f), glm::vec3(0, 0, -1)));
+    s.nodes.push_back(sunNode);
+    s.roots.push_back(static_cast<int>(s.nodes.size()) - 1);
+    return level;
+}
+
+void updateLevelScene(render::SceneRenderer& renderer, const LevelScene& level, const World& world, float alpha) {
+    const PlayerTuning& playerTuning = world.config().player;
+    const EnemyTuning& enemyTuning = world.config().enemy;
+    const Player& player = world.player();
+    const glm::vec2 playerFeet = glm::mix(player.previousFeet, player.feet, alpha);
+    const float playerHeight = player.alive() ? player.height(playerTuning) : 0.0f;
+    const Aabb playerBox = player.alive() ? Aabb::fromFeet(playerFeet, playerTuning.width, playerHeight)
+                                          : Aabb::fromFeet({playerFeet.x, kHiddenBelow}, 0.1f, 0.1f);
+    renderer.setNodeWorld(level.playerNode, boxTransform(playerBox, kCharacterDepth));
+    for (size_t i = 0; i < world.enemies().size(); ++i) {
+        const Enemy& enemy = world.enemies()[i];
+        const glm::vec2 feet = glm::mix(enemy.previousFeet, enemy.feet, alpha);
+        // A dead guard lies on the floor: a flat box where it fell.
+        const Aabb box = enemy.alive() ? Aabb::fromFeet(feet, enemyTuning.width, enemy.height(enemyTuning))
+                                       : Aabb::fromFeet(feet, enemyTuning.standingHeight, 0.3f);
+        renderer.setNodeWorld(level.enemyNodes[i], boxTransform(box, kCharacterDepth));
+    }
+    for (size_t i = 0; i < world.pickups().size(); ++i) {
+        const Pickup& pickup = world.pickups()[i];
+        const Aabb box = pickup.taken ? Aabb::fromFeet({0.0f, kHiddenBelow}, 0.1f, 0.1f) : pickup.box();
+        renderer.setNodeWorld(level.pickupNodes[i], boxTransform(box, 0.6f));
+    }
+    // The side camera of a 2.5D game: level with the player, a little above, looking in.
+    const glm::vec3 target(playerFeet.x, playerFeet.y + 1.5f, 0.0f);
+    renderer.setCamera(glm::lookAtRH(target + glm::vec3(0.0f, 2.0f, 16.0f), target, glm::vec3(0, 1, 0)),
+                       glm::radians(45.0f), 0.5f, 80.0f);
+}
+
+} // namespace sw::game
