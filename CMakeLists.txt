@@ -33,6 +33,7 @@ add_subdirectory(tiers)
 add_subdirectory(renderer)
 add_subdirectory(game)
 add_subdirectory(tools)
+add_subdirectory(bench)
 
 if(SW_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,4 @@
+# swbench: benchmarks that print figures (time per step, error against a reference), not pass/fail.
+add_executable(swbench main.cpp blood_bench.cpp json_line.cpp)
+target_include_directories(swbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swbench PRIVATE sw_sims sw_warnings)

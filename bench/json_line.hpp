@@ -1,0 +1,19 @@
+#pragma once
+// One flat JSON object on one line: what `swbench --json` prints per setting.
+#include <string>
+
+namespace sw::bench {
+
+class JsonLine {
+public:
+    JsonLine& add(const std::string& key, const std::string& value);
+    JsonLine& add(const std::string& key, double value); // non-finite values become null
+    JsonLine& add(const std::string& key, long long value);
+    std::string str() const { return "{" + body_ + "}"; }
+
+private:
+    void key(const std::string& name);
+    std::string body_;
+};
+
+} // namespace sw::bench

@@ -1,0 +1,57 @@
+// swbench: the simulations' benchmarks. `swbench blood [--json] [--quick] [--validation]`
+// prints one line per setting (a JSON object with --json). Times are the device's own
+// timestamps; errors are against the double-precision CPU reference.
+#include "blood_bench.hpp"
+
+#include "context.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+namespace {
+
+int usage() {
+    std::fprintf(stderr,
+                 "usage: swbench blood [--json] [--quick] [--validation]\n"
+                 "  --json        one JSON object per line, one line per setting\n"
+                 "  --quick       a few small settings (CI smoke test)\n"
+                 "  --validation  Vulkan validation on; any message makes the exit status 1\n");
+    return 2;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || std::strcmp(argv[1], "blood") != 0) return usage();
+    bool json = false, quick = false, validation = false;
+    for (int i = 2; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--json") json = true;
+        else if (arg == "--quick") quick = true;
+        else if (arg == "--validation") validation = true;
+        else return usage();
+    }
+    try {
+        sw::vk::ContextOptions options;
+        options.validation = validation;
+        sw::vk::Context context(options);
+        if (!json) std::printf("%s\n", sw::bench::bloodTableHeader().c_str());
+        for (const auto& setting : sw::bench::bloodSettings(quick)) {
+            const auto result = sw::bench::runBloodSetting(context, setting);
+            const std::string line =
+                json ? sw::bench::bloodJson(setting, result) : sw::bench::bloodTableRow(setting, result);
+            std::printf("%s\n", line.c_str());
+            std::fflush(stdout);
+        }
+        if (validation && context.validationMessages() != 0) {
+            std::fprintf(stderr, "swbench: %d validation messages\n", context.validationMessages());
+            return 1;
+        }
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "swbench: %s\n", error.what());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Regenerates the measured part of docs/sims.md from one full `swbench blood --json` run.
+
+    python3 bench/make_sims_doc.py build-sims/bench/swbench
+
+Everything above the marker line in docs/sims.md is kept; the tables below it are
+rewritten. With matplotlib installed it also writes docs/sims_blood.png (time per
+step against the error from the reference).
+"""
+import json
+import pathlib
+import platform
+import subprocess
+import sys
+
+MARKER = "<!-- swbench tables: everything below is written by bench/make_sims_doc.py -->"
+DOC = pathlib.Path(__file__).resolve().parent.parent / "docs" / "sims.md"
+
+
+def run_swbench(swbench: str) -> list[dict]:
+    run = subprocess.run([swbench, "blood", "--json"], capture_output=True, text=True, check=True)
+    return [json.loads(line) for line in run.stdout.splitlines() if line.strip()]
+
+
+def fmt(value, spec: str) -> str:
+    return "n/a" if value is None else format(value, spec)
+
+
+def table(rows: list[dict]) -> str:
+    head = ("| grid | precision | steps | wet | threshold | ms/step | mass drift (rel) | min value | L1 vs reference |\n"
+            "|---:|:---|---:|---:|---:|---:|---:|---:|---:|\n")
+    body = "".join(
+        f"| {r['grid']}² | {r['precision']} | {r['steps']} | {r['wet_fraction']:.0%} | {r['threshold']:g} | "
+        f"{fmt(r['ms_per_step'], '.3f')} | {fmt(r['mass_drift_rel'], '.2e')} | {fmt(r['min_value'], '.2e')} | "
+        f"{fmt(r['l1_vs_reference'], '.2e')} |\n" for r in rows)
+    return head + body
+
+
+def tile_ratios(rows: list[dict]) -> str:
+    lines = []
+    for precision in ("fixed32", "fp32"):
+        for grid in sorted({r["grid"] for r in rows if r["steps"] <= 20}):
+            by_wet = {r["wet_fraction"]: r["ms_per_step"] for r in rows
+                      if r["grid"] == grid and r["precision"] == precision and r["threshold"] == 0 and r["steps"] <= 20}
+            if 0.01 in by_wet and 1.0 in by_wet and by_wet[1.0]:
+                lines.append(f"| {grid}² | {precision} | {by_wet[0.01] / by_wet[1.0]:.1%} |")
+    return "| grid | precision | 1% wet step / 100% wet step |\n|---:|:---|---:|\n" + "\n".join(lines) + "\n"
+
+
+def plot(rows: list[dict]) -> str:
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return "(matplotlib is not installed here: no plot; the tables hold the same figures.)\n"
+    figure, axes = plt.subplots(figsize=(6, 4))
+    for precision, marker in (("fixed32", "o"), ("fp32", "s")):
+        points = [(r["ms_per_step"], r["l1_vs_reference"]) for r in rows
+                  if r["precision"] == precision and r["l1_vs_reference"]]
+        if points:
+            axes.scatter(*zip(*points), marker=marker, label=precision)
+    axes.set_xscale("log")
+    axes.set_yscale("log")
+    axes.set_xlabel("ms per step")
+    axes.set_ylabel("relative L1 vs double reference")
+    axes.legend()
+    figure.tight_layout()
+    figure.savefig(DOC.parent / "sims_blood.png", dpi=100)
+    return "![time per step against error](sims_blood.png)\n"
+
+
+def main() -> int:
+    if len(sys.argv) != 2:
+        print(__doc__)
+        return 2
+    rows = run_swbench(sys.argv[1])
+    accuracy = [r for r in rows if r["grid"] == 128]
+    timing = [r for r in rows if r["grid"] != 128]
+    text = DOC.read_text() if DOC.exists() else ""
+    kept = text.split(MARKER)[0].rstrip() + "\n\n" if MARKER in text else text
+    generated = (f"{MARKER}\n\n"
+                 f"Produced by `python3 bench/make_sims_doc.py build-sims/bench/swbench` "
+                 f"(`swbench blood --json`) on {platform.machine()}, {platform.system()}; the device is the "
+                 f"first Vulkan device (llvmpipe when run in CI). Times are device timestamps per step.\n\n"
+                 f"### Accuracy (128² field, 25% wet)\n\n{table(accuracy)}\n"
+                 f"### Cost against grid size and wet area\n\n{table(timing)}\n"
+                 f"### Active tiles: a 1% wet step against a fully wet step\n\n{tile_ratios(timing)}\n"
+                 f"### Time against error\n\n{plot(rows)}")
+    DOC.write_text(kept + generated)
+    print(f"wrote {DOC} ({len(rows)} settings)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

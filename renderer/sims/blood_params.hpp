@@ -1,0 +1,41 @@
+#pragma once
+// What a blood simulation is asked to do, and how a frame's time step becomes CFL-safe substeps.
+#include <cstdint>
+
+namespace sw::sims {
+
+// How the GPU stores amounts. Fixed32 conserves mass exactly; Fp32 is the float
+// comparison the benchmark measures drift against.
+enum class BloodStorage { Fixed32, Fp32 };
+const char* storageName(BloodStorage storage); // "fixed32", "fp32"
+
+struct BloodParams {
+    double speed = 60.0;    // texels per second at |direction| = 1 along an axis
+    double threshold = 0.0; // units: a texel holding less stays put (the trail)
+    float gravityX = 0.0f;  // tangent-space gravity, added to the normal map's x,y
+    float gravityY = -1.0f;
+};
+
+// A substep moves at most half a texel per axis (|dx|, |dy| <= 1 after the clamp), so a
+// texel sends at most its whole amount: speed * substep <= 0.5 is the CFL bound.
+inline constexpr double kMaxCourantPerAxis = 0.5;
+// A frame longer than this many CFL steps (a hitch, a debugger stop) runs only this
+// many: the simulation slows down rather than stalling the frame.
+inline constexpr uint32_t kMaxSubsteps = 4096;
+
+struct SubstepPlan {
+    uint32_t count = 0;        // 0: nothing to do (dt not positive or not finite)
+    double substep = 0.0;      // seconds
+    double speedTimesDt = 0.0; // the CFL number per axis, <= 0.5
+};
+
+// n = ceil(dt / dt_cfl) substeps of dt / n: any frame time gives the same physics.
+SubstepPlan planSubsteps(double dt, double speed);
+
+// The largest stable substep for `speed`.
+double cflStep(double speed);
+
+// Throws std::invalid_argument for a speed or threshold that is negative or not finite.
+void validate(const BloodParams& params);
+
+} // namespace sw::sims

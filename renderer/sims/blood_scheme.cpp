@@ -1,0 +1,200 @@
+#include "blood_scheme.hpp"
+
+#include "fixed_point.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+namespace sw::sims {
+namespace {
+
+template <typename Real> struct Outflow {
+    Real fractionX = 0, fractionY = 0; // of the texel's amount, each in [0, 0.5]
+    int stepX = 0, stepY = 0;          // towards which neighbour: -1, 0, +1
+};
+
+// The shader's test: exponent bits all ones. Written on the bits for the same reason.
+bool nonFinite(float value) {
+    uint32_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    return (bits & 0x7f800000u) == 0x7f800000u;
+}
+bool nonFinite(double value) { return !std::isfinite(value); }
+
+int signOf(double value) { return value > 0 ? 1 : (value < 0 ? -1 : 0); }
+
+// Mirrors outflowOf() in shaders/sims/blood_common.glsl, in Real arithmetic.
+template <typename Real> Outflow<Real> outflowOf(Real normalX, Real normalY, Real gravityX, Real gravityY, Real speedTimesDt) {
+    Outflow<Real> result;
+    const Real sx = normalX + gravityX;
+    const Real sy = normalY + gravityY;
+    if (nonFinite(sx) || nonFinite(sy)) return result;
+    const Real dx = std::clamp(sx, Real(-1), Real(1));
+    const Real dy = std::clamp(sy, Real(-1), Real(1));
+    const Real cx = dx * dx * dx;
+    const Real cy = dy * dy * dy;
+    const Real fx = std::abs(cx) * speedTimesDt;
+    const Real fy = std::abs(cy) * speedTimesDt;
+    if (nonFinite(fx) || nonFinite(fy)) return result;
+    result.fractionX = fx;
+    result.fractionY = fy;
+    result.stepX = signOf(dx);
+    result.stepY = signOf(dy);
+    return result;
+}
+
+// Walls at the grid's edges: nothing leaves the field.
+template <typename Real> void stopAtWalls(Outflow<Real>& outflow, const BloodSurface& surface, uint32_t x, uint32_t y) {
+    const int64_t tx = int64_t{x} + outflow.stepX, ty = int64_t{y} + outflow.stepY;
+    if (tx < 0 || tx >= surface.width) outflow.stepX = 0;
+    if (ty < 0 || ty >= surface.height) outflow.stepY = 0;
+}
+
+// What one storage needs: is a texel moving, and what does it send.
+struct ReferenceStorage {
+    using Amount = double;
+    using Real = double;
+    double threshold;
+    bool moving(double amount) const { return amount > 0 && amount >= threshold; }
+    // The fixed scheme's capacity rule in units, so that both schemes are the same one.
+    void limit(Outflow<double>& outflow, const std::vector<double>& amounts, size_t targetX, size_t targetY) const {
+        const double acceptLimit = SW_BLOOD_ACCEPT_LIMIT / kFixedOne;
+        if (outflow.stepX != 0 && amounts[targetX] >= acceptLimit) outflow.stepX = 0;
+        if (outflow.stepY != 0 && amounts[targetY] >= acceptLimit) outflow.stepY = 0;
+    }
+    void send(double amount, const Outflow<double>& outflow, double& sendX, double& sendY) const {
+        const double maxFlux = SW_BLOOD_MAX_FLUX / kFixedOne;
+        sendX = outflow.stepX != 0 ? std::min(amount * outflow.fractionX, maxFlux) : 0.0;
+        sendY = outflow.stepY != 0 ? std::min(amount * outflow.fractionY, maxFlux) : 0.0;
+        sendY = std::min(sendY, amount - sendX);
+    }
+};
+
+struct FixedStorage {
+    using Amount = uint32_t;
+    using Real = float;
+    uint32_t threshold;
+    bool moving(uint32_t amount) const { return amount >= threshold; }
+    void limit(Outflow<float>& outflow, const std::vector<uint32_t>& amounts, size_t targetX, size_t targetY) const {
+        if (outflow.stepX != 0 && amounts[targetX] >= SW_BLOOD_ACCEPT_LIMIT) outflow.stepX = 0;
+        if (outflow.stepY != 0 && amounts[targetY] >= SW_BLOOD_ACCEPT_LIMIT) outflow.stepY = 0;
+    }
+    static uint32_t fraction32(float fraction) { return static_cast<uint32_t>(std::min(fraction * 4294967296.0f, 4294967040.0f)); }
+    // umulExtended + round half up, as the shader does it.
+    static uint32_t scaledRounded(uint32_t amount, uint32_t fraction) {
+        const uint64_t product = uint64_t{amount} * fraction;
+        return static_cast<uint32_t>(product >> 32) + static_cast<uint32_t>((product & 0xffffffffu) >> 31);
+    }
+    void send(uint32_t amount, const Outflow<float>& outflow, int32_t& sendX, int32_t& sendY) const {
+        const uint32_t x = outflow.stepX != 0 ? std::min(scaledRounded(amount, fraction32(outflow.fractionX)), SW_BLOOD_MAX_FLUX) : 0u;
+        uint32_t y = outflow.stepY != 0 ? std::min(scaledRounded(amount, fraction32(outflow.fractionY)), SW_BLOOD_MAX_FLUX) : 0u;
+        y = std::min(y, amount - x);
+        sendX = static_cast<int32_t>(x);
+        sendY = static_cast<int32_t>(y);
+    }
+};
+
+struct Fp32Storage {
+    using Amount = float;
+    using Real = float;
+    float threshold;
+    bool moving(float amount) const { return amount > 0.0f && amount >= threshold; }
+    // The fixed scheme's capacity rule, so that all storages run one scheme.
+    void limit(Outflow<float>& outflow, const std::vector<float>& amounts, size_t targetX, size_t targetY) const {
+        const float acceptLimit = static_cast<float>(SW_BLOOD_ACCEPT_LIMIT / kFixedOne);
+        if (outflow.stepX != 0 && amounts[targetX] >= acceptLimit) outflow.stepX = 0;
+        if (outflow.stepY != 0 && amounts[targetY] >= acceptLimit) outflow.stepY = 0;
+    }
+    void send(float amount, const Outflow<float>& outflow, float& sendX, float& sendY) const {
+        const float maxFlux = static_cast<float>(SW_BLOOD_MAX_FLUX / kFixedOne);
+        sendX = outflow.stepX != 0 ? std::min(amount * outflow.fractionX, maxFlux) : 0.0f;
+        sendY = outflow.stepY != 0 ? std::min(amount * outflow.fractionY, maxFlux) : 0.0f;
+        sendY = std::min(sendY, amount - sendX);
+    }
+};
+
+template <typename Amount> struct FluxOf { using type = Amount; };
+template <> struct FluxOf<uint32_t> { using type = int32_t; };
+
+template <typename Amount> Amount magnitude(typename FluxOf<Amount>::type flux) {
+    return static_cast<Amount>(flux < 0 ? -flux : flux);
+}
+
+// Flux pass then gather pass, as blood_flux.comp and blood_gather.comp do them.
+template <typename Storage>
+void step(std::vector<typename Storage::Amount>& amounts, const BloodSurface& surface, const BloodParams& params,
+          typename Storage::Real speedTimesDt, const Storage& storage) {
+    using Amount = typename Storage::Amount;
+    using Real = typename Storage::Real;
+    using Flux = typename FluxOf<Amount>::type;
+    const uint32_t width = surface.width, height = surface.height;
+    std::vector<Flux> fluxX(amounts.size(), Flux(0)), fluxY(amounts.size(), Flux(0));
+    for (uint32_t y = 0; y < height; ++y) {
+        for (uint32_t x = 0; x < width; ++x) {
+            const size_t i = size_t{y} * width + x;
+            const Amount amount = amounts[i];
+            if (!storage.moving(amount)) continue;
+            Outflow<Real> outflow = outflowOf<Real>(surface.normals[2 * i], surface.normals[2 * i + 1],
+                                                    static_cast<Real>(params.gravityX), static_cast<Real>(params.gravityY),
+                                                    speedTimesDt);
+            stopAtWalls(outflow, surface, x, y);
+            const size_t targetX = outflow.stepX != 0 ? static_cast<size_t>(int64_t(i) + outflow.stepX) : i;
+            const size_t targetY = outflow.stepY != 0 ? static_cast<size_t>(int64_t(i) + int64_t{outflow.stepY} * width) : i;
+            storage.limit(outflow, amounts, targetX, targetY);
+            Flux sendX{}, sendY{};
+            storage.send(amount, outflow, sendX, sendY);
+            fluxX[i] = static_cast<Flux>(outflow.stepX) * sendX;
+            fluxY[i] = static_cast<Flux>(outflow.stepY) * sendY;
+        }
+    }
+    for (uint32_t y = 0; y < height; ++y) {
+        for (uint32_t x = 0; x < width; ++x) {
+            const size_t i = size_t{y} * width + x;
+            Amount inflow = Amount(0);
+            if (x > 0 && fluxX[i - 1] > 0) inflow += magnitude<Amount>(fluxX[i - 1]);
+            if (x + 1 < width && fluxX[i + 1] < 0) inflow += magnitude<Amount>(fluxX[i + 1]);
+            if (y > 0 && fluxY[i - width] > 0) inflow += magnitude<Amount>(fluxY[i - width]);
+            if (y + 1 < height && fluxY[i + width] < 0) inflow += magnitude<Amount>(fluxY[i + width]);
+            const Amount kept = amounts[i] - magnitude<Amount>(fluxX[i]) - magnitude<Amount>(fluxY[i]);
+            amounts[i] = kept + inflow;
+        }
+    }
+}
+
+template <typename StepOne> void advance(const BloodParams& params, double dt, StepOne stepOne) {
+    validate(params);
+    const SubstepPlan plan = planSubsteps(dt, params.speed);
+    for (uint32_t i = 0; i < plan.count; ++i) stepOne(plan.speedTimesDt);
+}
+
+} // namespace
+
+void stepReference(std::vector<double>& amounts, const BloodSurface& surface, const BloodParams& params,
+                   double speedTimesDt) {
+    step(amounts, surface, params, speedTimesDt, ReferenceStorage{params.threshold});
+}
+
+void stepFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params,
+               float speedTimesDt) {
+    step(amounts, surface, params, speedTimesDt, FixedStorage{thresholdSteps(params.threshold)});
+}
+
+void stepFp32(std::vector<float>& amounts, const BloodSurface& surface, const BloodParams& params, float speedTimesDt) {
+    step(amounts, surface, params, speedTimesDt, Fp32Storage{static_cast<float>(params.threshold)});
+}
+
+void advanceReference(std::vector<double>& amounts, const BloodSurface& surface, const BloodParams& params, double dt) {
+    advance(params, dt, [&](double s) { stepReference(amounts, surface, params, s); });
+}
+
+void advanceFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params, double dt) {
+    advance(params, dt, [&](double s) { stepFixed(amounts, surface, params, static_cast<float>(s)); });
+}
+
+void advanceFp32(std::vector<float>& amounts, const BloodSurface& surface, const BloodParams& params, double dt) {
+    advance(params, dt, [&](double s) { stepFp32(amounts, surface, params, static_cast<float>(s)); });
+}
+
+} // namespace sw::sims

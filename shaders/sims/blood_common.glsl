@@ -1,0 +1,77 @@
+// What every blood pass shares: the buffers, the push constants, and the one function
+// that turns a texel's normal and the gravity into the fractions it sends along x and y.
+// The arithmetic is `precise` (no fused multiply-add), so the CPU model in
+// renderer/sims/blood_scheme.hpp reproduces it bit for bit.
+// Storage: BLOOD_STORAGE_FP32 stores amounts and fluxes as float; otherwise they are
+// fixed point (uint amounts, 2^24 steps per unit; int fluxes).
+#include "sims_shared.h"
+
+layout(push_constant) uniform BloodPush { BloodPushConstants pc; };
+
+#ifdef BLOOD_STORAGE_FP32
+#define Amount float
+#define Flux vec2
+#else
+#define Amount uint
+#define Flux ivec2
+#endif
+
+layout(std430, binding = SW_BLOOD_BINDING_AMOUNTS) buffer Amounts { Amount amounts[]; };
+layout(std430, binding = SW_BLOOD_BINDING_NORMALS) readonly buffer Normals { vec2 normals[]; };
+layout(std430, binding = SW_BLOOD_BINDING_FLUXES) buffer Fluxes { Flux fluxes[]; };
+layout(std430, binding = SW_BLOOD_BINDING_MOVING) buffer Moving { uint movingTiles[]; };
+layout(std430, binding = SW_BLOOD_BINDING_ACTIVE) buffer Active { uint activeTiles[]; };
+layout(std430, binding = SW_BLOOD_BINDING_TILE_LIST) buffer TileList { uint tileList[]; };
+layout(std430, binding = SW_BLOOD_BINDING_DISPATCH) buffer Dispatch { uint groupsX; uint groupsY; uint groupsZ; };
+
+// Exponent all ones: NaN or +-Inf. A bit test, because a compiler may assume that
+// floats are finite and fold isnan()/isinf() away.
+bool nonFinite(float value) { return (floatBitsToUint(value) & 0x7f800000u) == 0x7f800000u; }
+
+struct Outflow {
+    vec2 fraction; // of the texel's amount, sent along x and along y; each in [0, 0.5]
+    ivec2 step;    // -1, 0 or +1: towards which neighbour
+};
+
+// d = clamp(N.xy + G.xy, -1, 1)^3, as in NVIDIA's gravity-map sample; the fraction is
+// |d| times the substep's CFL number (at most 0.5), so |fx| + |fy| <= 1: the one factor
+// that keeps a texel from sending more than it holds. A NaN or Inf in the normal map or
+// the gravity stops that texel (fraction 0): it keeps its blood and poisons nothing.
+Outflow outflowOf(vec2 normalXY) {
+    Outflow result;
+    result.fraction = vec2(0.0);
+    result.step = ivec2(0);
+    precise float sx = normalXY.x + pc.gravityX;
+    precise float sy = normalXY.y + pc.gravityY;
+    if (nonFinite(sx) || nonFinite(sy)) return result;
+    precise float dx = clamp(sx, -1.0, 1.0);
+    precise float dy = clamp(sy, -1.0, 1.0);
+    precise float cx = dx * dx * dx;
+    precise float cy = dy * dy * dy;
+    precise float fx = abs(cx) * pc.speedTimesDt;
+    precise float fy = abs(cy) * pc.speedTimesDt;
+    if (nonFinite(fx) || nonFinite(fy)) return result;
+    result.fraction = vec2(fx, fy);
+    result.step = ivec2(dx > 0.0 ? 1 : (dx < 0.0 ? -1 : 0), dy > 0.0 ? 1 : (dy < 0.0 ? -1 : 0));
+    return result;
+}
+
+uint texelIndex(uvec2 texel) { return texel.y * pc.width + texel.x; }
+uint tileIndexOf(uvec2 texel) { return (texel.y / SW_BLOOD_TILE_SIZE) * pc.tilesX + texel.x / SW_BLOOD_TILE_SIZE; }
+
+// The texel this invocation owns: its workgroup is one entry of the active-tile list.
+uvec2 listedTexel() {
+    const uint tile = tileList[gl_WorkGroupID.x];
+    const uvec2 origin = uvec2(tile % pc.tilesX, tile / pc.tilesX) * SW_BLOOD_TILE_SIZE;
+    return origin + gl_LocalInvocationID.xy;
+}
+
+bool insideGrid(uvec2 texel) { return texel.x < pc.width && texel.y < pc.height; }
+
+bool isMoving(Amount amount) {
+#ifdef BLOOD_STORAGE_FP32
+    return amount > 0.0 && amount >= pc.thresholdFloat;
+#else
+    return amount >= max(pc.thresholdFixed, 1u);
+#endif
+}

@@ -1,0 +1,55 @@
+#version 460
+// Pass 1 of a substep: each texel of an active tile computes, from its own (upwind)
+// amount, what it sends along x and along y, quantised once and stored. The gather
+// pass moves exactly these amounts, so what leaves one texel arrives whole in the other.
+#include "blood_common.glsl"
+
+layout(local_size_x = 16, local_size_y = 16) in;
+
+#ifdef BLOOD_STORAGE_FP32
+const float ACCEPT_LIMIT = float(SW_BLOOD_ACCEPT_LIMIT) / SW_BLOOD_FIXED_ONE;
+const float MAX_FLUX = float(SW_BLOOD_MAX_FLUX) / SW_BLOOD_FIXED_ONE;
+#else
+const uint ACCEPT_LIMIT = SW_BLOOD_ACCEPT_LIMIT;
+const uint MAX_FLUX = SW_BLOOD_MAX_FLUX;
+// round(amount * fraction32 / 2^32) in exact integer arithmetic.
+uint scaledRounded(uint amount, uint fraction32) {
+    uint high, low;
+    umulExtended(amount, fraction32, high, low);
+    return high + (low >> 31);
+}
+#endif
+
+void main() {
+    const uvec2 texel = listedTexel();
+    if (!insideGrid(texel)) return;
+    const uint index = texelIndex(texel);
+    const Amount amount = amounts[index];
+    Flux flux = Flux(0);
+    if (isMoving(amount)) {
+        Outflow out_ = outflowOf(normals[index]);
+        // Walls at the grid's edges: nothing leaves the field (a later issue joins atlas seams).
+        const ivec2 target = ivec2(texel) + out_.step;
+        if (target.x < 0 || target.x >= int(pc.width)) out_.step.x = 0;
+        if (target.y < 0 || target.y >= int(pc.height)) out_.step.y = 0;
+        // A full neighbour (>= 2^31 steps, 128 units) accepts nothing, and one flux is
+        // capped, so a fixed-point amount can never wrap; fp32 follows the same rule so
+        // that all storages run one scheme.
+        if (out_.step.x != 0 && amounts[texelIndex(uvec2(target.x, texel.y))] >= ACCEPT_LIMIT) out_.step.x = 0;
+        if (out_.step.y != 0 && amounts[texelIndex(uvec2(texel.x, target.y))] >= ACCEPT_LIMIT) out_.step.y = 0;
+#ifdef BLOOD_STORAGE_FP32
+        const float sendX = out_.step.x != 0 ? min(amount * out_.fraction.x, MAX_FLUX) : 0.0;
+        float sendY = out_.step.y != 0 ? min(amount * out_.fraction.y, MAX_FLUX) : 0.0;
+        sendY = min(sendY, amount - sendX); // rounding must not take more than is there
+        flux = vec2(float(out_.step.x) * sendX, float(out_.step.y) * sendY);
+#else
+        const uint fractionX = uint(min(out_.fraction.x * 4294967296.0, 4294967040.0));
+        const uint fractionY = uint(min(out_.fraction.y * 4294967296.0, 4294967040.0));
+        const uint sendX = out_.step.x != 0 ? min(scaledRounded(amount, fractionX), MAX_FLUX) : 0u;
+        uint sendY = out_.step.y != 0 ? min(scaledRounded(amount, fractionY), MAX_FLUX) : 0u;
+        sendY = min(sendY, amount - sendX); // rounding up twice must not take more than is there
+        flux = ivec2(out_.step.x * int(sendX), out_.step.y * int(sendY));
+#endif
+    }
+    fluxes[index] = flux;
+}

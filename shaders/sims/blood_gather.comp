@@ -1,0 +1,43 @@
+#version 460
+// Pass 2 of a substep: each texel of an active tile keeps what it did not send and adds
+// what its four neighbours sent towards it. It writes only its own amount, so the update
+// is in place, race-free and without atomics on amounts: reruns are bit-identical.
+// Then the tile records whether it still holds moving blood, for the next tile list.
+#include "blood_common.glsl"
+
+layout(local_size_x = 16, local_size_y = 16) in;
+
+shared uint tileMoving;
+
+// The flux a neighbour stored this substep. A neighbour in an inactive tile ran no flux
+// pass, so its stored value is stale; an inactive tile holds no moving blood, so its
+// true flux is zero.
+Flux neighbourFlux(uvec2 texel, uint ownTile) {
+    const uint tile = tileIndexOf(texel);
+    if (tile != ownTile && activeTiles[tile] == 0u) return Flux(0);
+    return fluxes[texelIndex(texel)];
+}
+
+void main() {
+    if (gl_LocalInvocationIndex == 0u) tileMoving = 0u;
+    barrier();
+
+    const uvec2 texel = listedTexel();
+    if (insideGrid(texel)) {
+        const uint index = texelIndex(texel);
+        const uint ownTile = tileList[gl_WorkGroupID.x];
+        const Flux own = fluxes[index];
+        Amount inflow = Amount(0);
+        if (texel.x > 0u) { const Flux f = neighbourFlux(texel - uvec2(1, 0), ownTile); if (f.x > 0) inflow += Amount(f.x); }
+        if (texel.x + 1u < pc.width) { const Flux f = neighbourFlux(texel + uvec2(1, 0), ownTile); if (f.x < 0) inflow += Amount(-f.x); }
+        if (texel.y > 0u) { const Flux f = neighbourFlux(texel - uvec2(0, 1), ownTile); if (f.y > 0) inflow += Amount(f.y); }
+        if (texel.y + 1u < pc.height) { const Flux f = neighbourFlux(texel + uvec2(0, 1), ownTile); if (f.y < 0) inflow += Amount(-f.y); }
+        const Amount kept = amounts[index] - Amount(abs(own.x)) - Amount(abs(own.y));
+        const Amount updated = kept + inflow;
+        amounts[index] = updated;
+        if (isMoving(updated)) atomicOr(tileMoving, 1u); // shared-memory integer atomic: order-free
+    }
+
+    barrier();
+    if (gl_LocalInvocationIndex == 0u) movingTiles[tileList[gl_WorkGroupID.x]] = tileMoving;
+}

@@ -1,0 +1,86 @@
+// The CPU models of the blood step: time-step planning, and the double reference's
+// own conservation and positivity (the GPU tests compare against it).
+#include "blood_scenes.hpp"
+#include "blood_scheme.hpp"
+#include "field_stats.hpp"
+#include "fixed_point.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+using namespace sw::sims;
+
+namespace {
+
+TEST(BloodSubsteps, AnyFrameTimeBecomesCflSafeSubsteps) {
+    const double speed = 60.0;
+    const double cfl = cflStep(speed);
+    EXPECT_EQ(planSubsteps(cfl, speed).count, 1u);
+    EXPECT_EQ(planSubsteps(10 * cfl, speed).count, 10u);
+    EXPECT_EQ(planSubsteps(10.5 * cfl, speed).count, 11u);
+    EXPECT_EQ(planSubsteps(0.1 * cfl, speed).count, 1u);
+    for (double dt : {1e-4, 1.0 / 144, 1.0 / 30, 0.25}) {
+        const SubstepPlan plan = planSubsteps(dt, speed);
+        EXPECT_LE(plan.speedTimesDt, kMaxCourantPerAxis) << dt;
+        EXPECT_NEAR(plan.substep * plan.count, dt, 1e-15) << dt;
+    }
+}
+
+TEST(BloodSubsteps, BadTimeStepsDoNothingAndHitchesAreCapped) {
+    for (double dt : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+        EXPECT_EQ(planSubsteps(dt, 60.0).count, 0u) << dt;
+    const SubstepPlan hitch = planSubsteps(3600.0, 60.0);
+    EXPECT_EQ(hitch.count, kMaxSubsteps);
+    EXPECT_LE(hitch.speedTimesDt, kMaxCourantPerAxis);
+}
+
+TEST(BloodReference, ConservesMassAndStaysPositiveOnANoisyNormalMap) {
+    const BloodSurface surface = scenes::noisySurface(48, 40, 1.5f);
+    std::vector<double> amounts = scenes::blob(surface, 0.2, 1.0);
+    const double before = totalMass(amounts);
+    BloodParams params;
+    for (int i = 0; i < 300; ++i) advanceReference(amounts, surface, params, cflStep(params.speed));
+    EXPECT_NEAR(totalMass(amounts), before, 1e-12 * before);
+    EXPECT_GE(minValue(amounts), 0.0);
+    EXPECT_LE(*std::max_element(amounts.begin(), amounts.end()), before);
+    EXPECT_GT(relativeL1(amounts, scenes::blob(surface, 0.2, 1.0)), 0.01) << "the blood must have moved";
+}
+
+TEST(BloodReference, BelowTheThresholdBloodStays) {
+    const BloodSurface surface = scenes::noisySurface(32, 32, 0.3f);
+    const std::vector<double> start = scenes::blob(surface, 0.1, 0.2);
+    std::vector<double> amounts = start;
+    BloodParams params;
+    params.threshold = 0.25;
+    for (int i = 0; i < 20; ++i) advanceReference(amounts, surface, params, cflStep(params.speed));
+    EXPECT_EQ(amounts, start);
+}
+
+TEST(BloodFixedCpu, ConservesEveryStep) {
+    const BloodSurface surface = scenes::noisySurface(40, 40, 2.0f);
+    std::vector<double> units = scenes::blob(surface, 0.3, 1.0);
+    std::vector<uint32_t> steps(units.size());
+    std::transform(units.begin(), units.end(), steps.begin(), toFixed);
+    const uint64_t before = totalSteps(steps);
+    BloodParams params;
+    params.gravityY = -3.0f;
+    for (int i = 0; i < 500; ++i) {
+        advanceFixed(steps, surface, params, cflStep(params.speed));
+        ASSERT_EQ(totalSteps(steps), before) << "step " << i;
+    }
+    EXPECT_LE(*std::max_element(steps.begin(), steps.end()), before);
+}
+
+TEST(BloodFixedPoint, ConversionsRoundAndRejectNonsense) {
+    EXPECT_EQ(toFixed(1.0), 1u << 24);
+    EXPECT_EQ(toFixed(-1.0), 0u);
+    EXPECT_EQ(toFixed(std::numeric_limits<double>::quiet_NaN()), 0u);
+    EXPECT_LT(toFixed(1e9), SW_BLOOD_ACCEPT_LIMIT);
+    EXPECT_EQ(thresholdSteps(0.0), 1u);
+    EXPECT_DOUBLE_EQ(fromFixed(toFixed(0.375)), 0.375);
+}
+
+} // namespace

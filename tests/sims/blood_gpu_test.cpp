@@ -1,0 +1,116 @@
+// The blood field on the GPU: exact mass, positivity, determinism, the CPU models, and
+// active tiles. Step counts are sized for lavapipe; swbench reports the 100k-step figure.
+#include "blood_gpu_fixture.hpp"
+#include "blood_scenes.hpp"
+#include "blood_scheme.hpp"
+#include "field_stats.hpp"
+#include "fixed_point.hpp"
+
+#include <algorithm>
+
+using namespace sw::sims;
+using sw::sims::testing::BloodGpuTest;
+using sw::sims::testing::quantised;
+
+namespace {
+
+TEST_F(BloodGpuTest, FixedPointMassIsExactAfterManySteps) {
+    const BloodSurface surface = scenes::noisySurface(64, 64, 1.5f);
+    GpuBlood blood(*context, surface, BloodStorage::Fixed32);
+    blood.setAmounts(scenes::blob(surface, 0.25, 1.0));
+    const std::vector<uint32_t> start = blood.fixedAmounts();
+    const uint64_t before = totalSteps(start);
+    BloodParams params;
+    const BloodRun run = blood.advance(cflStep(params.speed), params, 50000);
+    ASSERT_EQ(run.substeps, 50000u);
+    const std::vector<uint32_t> end = blood.fixedAmounts();
+    EXPECT_EQ(totalSteps(end), before);
+    EXPECT_NE(end, start) << "the blood must have moved";
+    EXPECT_LE(*std::max_element(end.begin(), end.end()), before) << "no texel above the total: nothing wrapped";
+}
+
+} // namespace
+
+namespace {
+
+// Runs `frames` frames of `dt` on the GPU in fixed point and returns the field.
+std::vector<uint32_t> runFixed(sw::vk::Context& context, const BloodSurface& surface, const std::vector<double>& start,
+                               const BloodParams& params, double dt, uint32_t frames) {
+    GpuBlood blood(context, surface, BloodStorage::Fixed32);
+    blood.setAmounts(start);
+    blood.advance(dt, params, frames);
+    return blood.fixedAmounts();
+}
+
+TEST_F(BloodGpuTest, TwoRunsAreBitIdentical) {
+    const BloodSurface surface = scenes::noisySurface(80, 72, 2.0f, 7);
+    const auto start = scenes::blob(surface, 0.3, 0.8);
+    BloodParams params;
+    params.threshold = 0.05;
+    const auto first = runFixed(*context, surface, start, params, 1.0 / 60, 300);
+    const auto second = runFixed(*context, surface, start, params, 1.0 / 60, 300);
+    EXPECT_EQ(first, second);
+    EXPECT_NE(first, quantised(start));
+}
+
+TEST_F(BloodGpuTest, FixedPointMatchesTheCpuModelBitForBit) {
+    // The CPU runs every texel, the GPU only the active tiles: equal fields also show
+    // that skipping idle tiles changes nothing. 70x50 has partial tiles at two edges.
+    const BloodSurface surface = scenes::noisySurface(70, 50, 1.2f, 3);
+    const auto start = scenes::blob(surface, 0.15, 1.0);
+    BloodParams params;
+    params.threshold = 0.02;
+    params.gravityX = 0.4f;
+    std::vector<uint32_t> cpu = quantised(start);
+    for (int i = 0; i < 400; ++i) advanceFixed(cpu, surface, params, 1.0 / 60);
+    EXPECT_EQ(runFixed(*context, surface, start, params, 1.0 / 60, 400), cpu);
+}
+
+TEST_F(BloodGpuTest, FixedPointMatchesTheDoubleReferenceWhereTheThresholdDoesNotAct) {
+    const BloodSurface surface = scenes::noisySurface(64, 64, 1.0f, 5);
+    const auto start = scenes::blob(surface, 0.3, 1.0);
+    BloodParams params; // threshold 0: every wet texel moves
+    std::vector<double> reference = start;
+    const double dt = cflStep(params.speed);
+    for (int i = 0; i < 1000; ++i) advanceReference(reference, surface, params, dt);
+    const double l1 = relativeL1(toUnits(runFixed(*context, surface, start, params, dt, 1000)), reference);
+    RecordProperty("relative_l1_fixed_vs_double", std::to_string(l1));
+    EXPECT_LE(l1, 1e-5);
+    EXPECT_GT(relativeL1(start, reference), 1e-2) << "the comparison is only worth something if the blood moved";
+}
+
+TEST_F(BloodGpuTest, Fp32StorageStaysNearTheReferenceAndPositive) {
+    const BloodSurface surface = scenes::noisySurface(64, 64, 1.0f, 5);
+    const auto start = scenes::blob(surface, 0.3, 1.0);
+    BloodParams params;
+    std::vector<double> reference = start;
+    const double dt = cflStep(params.speed);
+    for (int i = 0; i < 1000; ++i) advanceReference(reference, surface, params, dt);
+    GpuBlood blood(*context, surface, BloodStorage::Fp32);
+    blood.setAmounts(start);
+    blood.advance(dt, params, 1000);
+    const auto amounts = blood.amountsInUnits();
+    EXPECT_LE(relativeL1(amounts, reference), 1e-5);
+    EXPECT_GE(minValue(amounts), 0.0);
+}
+
+TEST_F(BloodGpuTest, OnlyTilesNearMovingBloodAreDispatched) {
+    const BloodSurface surface = scenes::noisySurface(256, 256, 0.2f);
+    GpuBlood blood(*context, surface, BloodStorage::Fixed32);
+    std::vector<double> start(surface.texels(), 0.0);
+    start[size_t{128} * 256 + 136] = 1.0; // one drop in tile (8, 8)
+    blood.setAmounts(start);
+    BloodParams params;
+    params.threshold = 0.3;
+    blood.advance(cflStep(params.speed), params, 1);
+    EXPECT_EQ(blood.activeTileCount(), 5u) << "the drop's tile and its four neighbours, of 256";
+    // The drop spreads until every texel is below the threshold; then nothing is dispatched.
+    blood.advance(cflStep(params.speed), params, 400);
+    const auto end = blood.fixedAmounts();
+    EXPECT_EQ(totalSteps(end), toFixed(1.0));
+    blood.advance(cflStep(params.speed), params, 1);
+    EXPECT_EQ(blood.activeTileCount(), 0u);
+    EXPECT_EQ(blood.fixedAmounts(), end) << "an idle field stays as it is: the trail";
+}
+
+} // namespace

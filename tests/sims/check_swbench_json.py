@@ -1,0 +1,50 @@
+#!/usr/bin/env python3
+"""Runs `swbench blood --json --quick --validation` and checks every line it prints."""
+import json
+import math
+import subprocess
+import sys
+
+KEYS = {"grid", "precision", "dt", "steps", "wet_fraction", "threshold", "ms_per_step",
+        "mass_drift_rel", "min_value", "l1_vs_reference"}
+
+
+def main() -> int:
+    run = subprocess.run([sys.argv[1], "blood", "--json", "--quick", "--validation"],
+                         capture_output=True, text=True, timeout=110)
+    if run.returncode != 0:
+        print(run.stdout, run.stderr, sep="\n")
+        print(f"swbench exited with {run.returncode}")
+        return 1
+    lines = [line for line in run.stdout.splitlines() if line.strip()]
+    if not lines:
+        print("swbench printed nothing")
+        return 1
+    precisions = set()
+    for line in lines:
+        row = json.loads(line)
+        if set(row) != KEYS:
+            print(f"keys {sorted(row)} differ from {sorted(KEYS)}")
+            return 1
+        precisions.add(row["precision"])
+        if not (row["ms_per_step"] > 0 and row["steps"] > 0 and row["dt"] > 0):
+            print(f"no time measured: {line}")
+            return 1
+        if row["min_value"] is None or row["min_value"] < 0:
+            print(f"negative or NaN amount: {line}")
+            return 1
+        if row["precision"] == "fixed32" and row["mass_drift_rel"] != 0:
+            print(f"fixed point must conserve mass exactly: {line}")
+            return 1
+        if row["l1_vs_reference"] is None or not math.isfinite(row["l1_vs_reference"]) or row["l1_vs_reference"] > 1e-4:
+            print(f"far from the double reference: {line}")
+            return 1
+    if precisions != {"fixed32", "fp32"}:
+        print(f"expected fixed32 and fp32 rows, got {precisions}")
+        return 1
+    print(f"{len(lines)} settings checked")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
