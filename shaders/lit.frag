@@ -56,14 +56,33 @@ void main() {
 }
 #else
 
-// 2x2 hardware-compare taps; outside the map the border compares as lit.
+// The sun's shadow, filtered as each tier can afford (outside the map the border
+// compares as lit). ps2.0: 2x2 hardware-compare taps. ps3.0: a 3x3 filter, with an
+// early out when four outer taps agree (fully lit or fully shadowed, most pixels);
+// the taps inside the branch take an explicit LOD: implicit-LOD sampling is not allowed
+// in non-uniform flow control.
+float shadowTap(vec2 offsetTexels) {
+    return texture(shadowMap, vec3(inShadowCoord.xy + offsetTexels * frame.shadowParams.y, inShadowCoord.z));
+}
+
+// Inside the early-out branch: explicit LOD (the map has one level).
+float shadowTapInBranch(vec2 offsetTexels) {
+    return textureLod(shadowMap, vec3(inShadowCoord.xy + offsetTexels * frame.shadowParams.y, inShadowCoord.z), 0.0);
+}
+
 float sunShadow() {
-    float texel = frame.shadowParams.y;
-    float lit = texture(shadowMap, vec3(inShadowCoord.xy + vec2(-0.5, -0.5) * texel, inShadowCoord.z));
-    lit += texture(shadowMap, vec3(inShadowCoord.xy + vec2(0.5, -0.5) * texel, inShadowCoord.z));
-    lit += texture(shadowMap, vec3(inShadowCoord.xy + vec2(-0.5, 0.5) * texel, inShadowCoord.z));
-    lit += texture(shadowMap, vec3(inShadowCoord.xy + vec2(0.5, 0.5) * texel, inShadowCoord.z));
+#if TIER >= 30
+    float outer = shadowTap(vec2(-1.0, -1.0)) + shadowTap(vec2(1.0, -1.0)) + shadowTap(vec2(-1.0, 1.0)) +
+                  shadowTap(vec2(1.0, 1.0));
+    if (outer == 0.0 || outer == 4.0) return outer * 0.25;
+    float lit = outer + shadowTapInBranch(vec2(0.0, 0.0)) + shadowTapInBranch(vec2(-1.0, 0.0)) +
+                shadowTapInBranch(vec2(1.0, 0.0)) + shadowTapInBranch(vec2(0.0, -1.0)) + shadowTapInBranch(vec2(0.0, 1.0));
+    return lit * (1.0 / 9.0);
+#else
+    float lit = shadowTap(vec2(-0.5, -0.5)) + shadowTap(vec2(0.5, -0.5)) + shadowTap(vec2(-0.5, 0.5)) +
+                shadowTap(vec2(0.5, 0.5));
     return lit * 0.25;
+#endif
 }
 
 // A point light's falloff: inverse square, windowed to zero at its range

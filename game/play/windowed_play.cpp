@@ -58,13 +58,14 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     loop.beforeFrame = [&](double seconds) {
         if (window.keyDown(GLFW_KEY_ESCAPE)) return false;
         const StepPlan plan = clock.advance(seconds);
-        for (int s = 0; s < plan.steps && world.status() != WorldStatus::Complete; ++s) {
+        const auto stepsLeft = [&] { return !options.maxSteps || world.stepCount() < options.maxSteps; };
+        for (int s = 0; s < plan.steps && world.status() != WorldStatus::Complete && stepsLeft(); ++s) {
             const InputFrame input = sampleInput(window, world.player().facing);
             world.step(input);
             recording.frames.push_back(input);
         }
         updateLevelScene(renderer, level, world, plan.alpha);
-        if (options.maxSteps && world.stepCount() >= options.maxSteps) return false;
+        if (!stepsLeft()) return false;
         return world.status() != WorldStatus::Complete;
     };
     render::runWindowLoop(windows, window, context, renderer, loop);

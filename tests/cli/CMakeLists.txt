@@ -5,3 +5,5 @@ foreach(case help bad-flags bad-files bad-shader screenshot tiers play window-pl
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sweetwater> ${SW_SOURCE_ROOT} ${SW_SHARED_ROOT})
   set_tests_properties(cli.${case} PROPERTIES ENVIRONMENT "${SW_TEST_ENV}" TIMEOUT 600)
 endforeach()
+# xvfb-run -a can hand two servers started at the same moment the same display number.
+set_tests_properties(cli.window-play cli.window-resize PROPERTIES RESOURCE_LOCK xvfb)
