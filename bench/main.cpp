@@ -1,12 +1,13 @@
-// swbench: the simulations' benchmarks. `swbench blood [--json] [--quick] [--validation]`
+// swbench: the simulations' benchmarks. `swbench blood|particles [--json] [--quick] [--validation]`
 // prints one line per setting (a JSON object with --json). Times are the device's own
-// timestamps; errors are against the double-precision CPU reference.
+// timestamps; errors are against the double-precision CPU reference (blood) or the
+// analytic path (particles).
 #include "blood_bench.hpp"
+#include "particle_bench.hpp"
 
 #include "context.hpp"
 
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <string>
 
@@ -14,7 +15,7 @@ namespace {
 
 int usage() {
     std::fprintf(stderr,
-                 "usage: swbench blood [--json] [--quick] [--validation]\n"
+                 "usage: swbench blood|particles [--json] [--quick] [--validation]\n"
                  "  --json        one JSON object per line, one line per setting\n"
                  "  --quick       a few small settings (CI smoke test)\n"
                  "  --validation  Vulkan validation on; any message makes the exit status 1\n");
@@ -24,7 +25,9 @@ int usage() {
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2 || std::strcmp(argv[1], "blood") != 0) return usage();
+    if (argc < 2) return usage();
+    const std::string sim = argv[1];
+    if (sim != "blood" && sim != "particles") return usage();
     bool json = false, quick = false, validation = false;
     for (int i = 2; i < argc; ++i) {
         const std::string arg = argv[i];
@@ -37,13 +40,24 @@ int main(int argc, char** argv) {
         sw::vk::ContextOptions options;
         options.validation = validation;
         sw::vk::Context context(options);
-        if (!json) std::printf("%s\n", sw::bench::bloodTableHeader().c_str());
-        for (const auto& setting : sw::bench::bloodSettings(quick)) {
-            const auto result = sw::bench::runBloodSetting(context, setting);
-            const std::string line =
-                json ? sw::bench::bloodJson(setting, result) : sw::bench::bloodTableRow(setting, result);
-            std::printf("%s\n", line.c_str());
-            std::fflush(stdout);
+        if (sim == "blood") {
+            if (!json) std::printf("%s\n", sw::bench::bloodTableHeader().c_str());
+            for (const auto& setting : sw::bench::bloodSettings(quick)) {
+                const auto result = sw::bench::runBloodSetting(context, setting);
+                const std::string line =
+                    json ? sw::bench::bloodJson(setting, result) : sw::bench::bloodTableRow(setting, result);
+                std::printf("%s\n", line.c_str());
+                std::fflush(stdout);
+            }
+        } else {
+            if (!json) std::printf("%s\n", sw::bench::particleTableHeader().c_str());
+            for (const auto& setting : sw::bench::particleSettings(quick)) {
+                const auto result = sw::bench::runParticleSetting(context, setting);
+                const std::string line =
+                    json ? sw::bench::particleJson(setting, result) : sw::bench::particleTableRow(setting, result);
+                std::printf("%s\n", line.c_str());
+                std::fflush(stdout);
+            }
         }
         if (validation && context.validationMessages() != 0) {
             std::fprintf(stderr, "swbench: %d validation messages\n", context.validationMessages());
