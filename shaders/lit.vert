@@ -39,7 +39,7 @@ void main() {
     vec4 shadowClip = frame.lightViewProjection * world;
     outShadowCoord = vec4(shadowClip.xy * 0.5 + 0.5, shadowClip.z - frame.shadowParams.x, 1.0);
 #if TIER == 11
-    vec3 n = normalize(mat3(draw.normalMatrix) * inNormal);
+    vec3 n = normalize(normalMatrix() * inNormal);
 #ifdef USES_TANGENT
     // Dot3 bump mapping, as ps1.1 hardware did it: the pixel shader takes one dp3 of the
     // normal map with this vector, so the vertex passes the sun's radiance undimmed.
@@ -53,20 +53,8 @@ void main() {
     float diffuse = max(dot(n, frame.sunDirection.xyz), 0.0) * frame.sunDirection.w;
     outWorldPosition = frame.sunColor.rgb * diffuse;
 #endif
-    // vs1.1 lights the point lights per vertex, as fixed-function hardware did, and
-    // passes them with the ambient term: no pixel slot left to spend on them. Unrolled
-    // (vs1.1 has no loops); unused slots hold zero intensity.
-    vec3 pointLight = vec3(0.0);
-    for (int i = 0; i < SW_MAX_POINT_LIGHTS; ++i) {
-        PointLight light = lights.pointLights[i];
-        vec3 toLight = light.positionRange.xyz - world.xyz;
-        float distance2 = max(dot(toLight, toLight), 1e-4);
-        float ratio2 = distance2 * light.coneScale.y;
-        float attenuation = clamp(1.0 - ratio2 * ratio2, 0.0, 1.0) / distance2;
-        float diffuse = max(dot(n, toLight * inversesqrt(distance2)), 0.0);
-        pointLight += light.colorIntensity.rgb * (light.colorIntensity.w * attenuation * diffuse);
-    }
-    outNormal = frame.ambientColor.rgb + pointLight;
+    // Point lights come in passes of their own (light_pass.vert).
+    outNormal = frame.ambientColor.rgb;
     vec3 v = normalize(frame.cameraPosition.xyz - world.xyz);
     vec3 h = normalize(frame.sunDirection.xyz + v);
     float highlight = pow(max(dot(n, h), 0.0), material.params.y) * material.params.x *
@@ -74,7 +62,7 @@ void main() {
     outSpecularEmissive = frame.sunColor.rgb * (frame.sunDirection.w * highlight) + material.emissiveNormalScale.rgb;
 #else
     outWorldPosition = world.xyz;
-    outNormal = mat3(draw.normalMatrix) * inNormal;
+    outNormal = normalMatrix() * inNormal;
 #ifdef USES_TANGENT
     outTangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w);
 #endif

@@ -16,7 +16,7 @@ layout(location = 3) out vec4 outShadowCoord;
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
-    vec3 n = normalize(mat3(draw.normalMatrix) * inNormal);
+    vec3 n = normalize(normalMatrix() * inNormal);
     vec3 t = normalize(mat3(draw.model) * inTangent.xyz);
     t = normalize(t - n * dot(n, t));
     vec3 b = cross(n, t) * inTangent.w;

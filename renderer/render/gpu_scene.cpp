@@ -163,8 +163,9 @@ void GpuScene::createMaterials(const scene::Scene& scene, const SceneLayouts& la
         gpu::MaterialUniforms u{};
         u.baseColorFactor = m.baseColorFactor;
         u.emissiveNormalScale = glm::vec4(m.emissiveFactor, m.normalScale);
-        u.params = glm::vec4(m.specularStrength, m.shininess, m.alphaMode == scene::AlphaMode::Mask ? m.alphaCutoff : 0.0f,
-                             m.shininess / 4.0f); // ps1.1's highlight remap (shaders/specular_pass.frag)
+        u.params = glm::vec4(m.specularStrength, m.shininess, m.alphaMode == scene::AlphaMode::Mask ? m.alphaCutoff : 0.0f, 0.0f);
+        // ps1.1's highlight remap (shaders/specular_pass.frag), computed here: a slot there.
+        u.highlightRemap = glm::vec4(m.shininess / 4.0f, 1.0f - m.shininess / 4.0f, 0.0f, 0.0f);
         std::memcpy(uniforms.data() + stride * i, &u, sizeof u);
     }
     materialUniforms_ = vk::GpuBuffer(device, context_.allocator(), uniforms.size(),

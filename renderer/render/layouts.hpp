@@ -6,7 +6,7 @@
 namespace sw::render {
 
 struct SceneLayouts {
-    vk::DescriptorSetLayout frame;    // set 0: frame uniforms, shadow map, lights
+    vk::DescriptorSetLayout frame;    // set 0: frame uniforms, shadow map, lights, normalization cube, light volume
     vk::DescriptorSetLayout material; // set 1: material uniforms, base colour, normal, emissive
     vk::PipelineLayout pipeline;      // both sets + DrawConstants push constants
 

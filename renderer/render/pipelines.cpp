@@ -130,6 +130,16 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
                                     {vertex, fragment, key.litVertexAttributes(),
                                      VkCullModeFlags(variant.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT),
                                      false, false, formats.color, formats.depth, name.c_str()}));
+        if (tier == tiers::Tier::PS11) {
+            const VkShaderModule lightVertex =
+                shaders.get({"light_pass.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier}).module.get();
+            const VkShaderModule lightFragment =
+                shaders.get({"light_pass.frag", shader::Stage::Fragment, key.defines(shader::Stage::Fragment), tier}).module.get();
+            lightPass_.emplace(variant, build(context, layouts,
+                                              {lightVertex, lightFragment, key.litVertexAttributes(),
+                                               VkCullModeFlags(variant.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT),
+                                               false, true, formats.color, formats.depth, ("ps1.1 light pass " + name).c_str()}));
+        }
         // ps1.1 spends its 8 slots on diffuse light: the normal map's highlight is a second pass.
         if (tier == tiers::Tier::PS11 && (key.featuresFor(shader::Stage::Fragment) & kNormalMap) &&
             !specular_.contains(variant.doubleSided)) {

@@ -40,11 +40,17 @@ public:
         return it == specular_.end() ? VK_NULL_HANDLE : it->second.get();
     }
     size_t litCount() const { return lit_.size(); }
+    // ps1.1's additive pass per point light; VK_NULL_HANDLE at tiers that light in one pass.
+    VkPipeline lightPass(const LitVariant& variant) const {
+        const auto it = lightPass_.find(variant);
+        return it == lightPass_.end() ? VK_NULL_HANDLE : it->second.get();
+    }
 
 private:
     std::map<LitVariant, vk::Pipeline> lit_;
     vk::Pipeline shadow_; // depth only, slope-scaled bias
     std::map<bool, vk::Pipeline> specular_; // by double-sidedness
+    std::map<LitVariant, vk::Pipeline> lightPass_;
 };
 
 } // namespace sw::render

@@ -2,6 +2,8 @@
 
 #include "barrier.hpp"
 #include "check.hpp"
+#include "light_volume.hpp"
+#include "normalization_cube.hpp"
 
 #include <cstring>
 #include <stdexcept>
@@ -51,6 +53,11 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
     vk::check(vkCreateSampler(device.get(), &info, nullptr, &sampler), "vkCreateSampler");
     shadowSampler_ = vk::Sampler(device.get(), sampler);
     device.setName(sampler, "shadow compare sampler");
+    normalizationCube_ = createNormalizationCube(context, 32);
+    lightVolume_ = createLightVolume(context);
+    cubeSampler_ = createSampler(device, scene::Sampler{scene::Filter::Linear, scene::Filter::Linear, scene::Filter::Nearest,
+                                                        false, scene::Wrap::ClampToEdge, scene::Wrap::ClampToEdge},
+                                 0.0f, "cube map and light volume sampler");
     createFrameResources();
 }
 
@@ -86,7 +93,7 @@ void SceneRenderer::createFrameResources() {
     const auto& device = context_.device();
     const uint32_t count = options_.framesInFlight;
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count * 2},
-                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}};
+                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 3}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = count;
     poolInfo.poolSizeCount = 2;
@@ -111,14 +118,20 @@ void SceneRenderer::createFrameResources() {
         const VkDescriptorBufferInfo buffer{frameUniforms_.back().get(), 0, sizeof(gpu::FrameUniforms)};
         const VkDescriptorImageInfo image{shadowSampler_.get(), shadowMap_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         const VkDescriptorBufferInfo lights{frameUniforms_.back().get(), lightsOffset_, sizeof(gpu::LightUniforms)};
-        VkWriteDescriptorSet writes[3]{};
+        const VkDescriptorImageInfo cube{cubeSampler_.get(), normalizationCube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        const VkDescriptorImageInfo volume{cubeSampler_.get(), lightVolume_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkWriteDescriptorSet writes[5]{};
         writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 0, 0, 1,
                      VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &buffer, nullptr};
         writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 1, 0, 1,
                      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &image, nullptr, nullptr};
         writes[2] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 2, 0, 1,
                      VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &lights, nullptr};
-        vkUpdateDescriptorSets(device.get(), 3, writes, 0, nullptr);
+        writes[3] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 3, 0, 1,
+                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &cube, nullptr, nullptr};
+        writes[4] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 4, 0, 1,
+                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &volume, nullptr, nullptr};
+        vkUpdateDescriptorSets(device.get(), 5, writes, 0, nullptr);
         device.setName(frameSets_[i], "frame set " + std::to_string(i));
     }
 }
@@ -149,14 +162,16 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
         shadowsDirty_ = false;
     }
     slot.timer->begin(slot.cmd, "lit");
-    recordLitPass(slot.cmd, uniforms, frameSet);
+    recordLitPass(slot.cmd, lighting, frameSet);
     slot.timer->end(slot.cmd);
 }
 
-void SceneRenderer::drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial) {
+void SceneRenderer::drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex) {
     gpu::DrawConstants constants{};
     constants.model = draw.world;
-    constants.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(draw.world))));
+    const glm::mat3 normal = glm::transpose(glm::inverse(glm::mat3(draw.world)));
+    for (int c = 0; c < 3; ++c) constants.normalColumns[c] = glm::vec4(normal[c], 0.0f);
+    constants.lightIndex = glm::vec4(static_cast<float>(lightIndex), 0.0f, 0.0f, 0.0f);
     vkCmdPushConstants(cmd, layouts_.pipeline.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof constants, &constants);
     if (bindMaterial) {
@@ -208,7 +223,8 @@ void SceneRenderer::recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUnifor
                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
 }
 
-void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet) {
+void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, VkDescriptorSet frameSet) {
+    const gpu::FrameUniforms& uniforms = lighting.frame;
     const auto& device = context_.device();
     vk::DebugLabel label(device, cmd, "lit pass");
     // Colour was last read by the previous frame's copy or blit; depth was last written by its lit pass.
@@ -276,6 +292,26 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const gpu::FrameUniforms&
         }
         drawMesh(cmd, draw, true);
         stats_.drawsSubmitted++;
+    }
+    // Tiers that add each point light in a pass of its own (ps1.1): only the draws the
+    // light reaches.
+    const uint32_t lightCount = static_cast<uint32_t>(lighting.lights.lightCount.x);
+    for (uint32_t light = 0; light < lightCount; ++light) {
+        const gpu::PointLight& point = lighting.lights.pointLights[light];
+        const glm::vec3 center(point.positionRange);
+        const float radius = 0.5f / point.passParams.w;
+        for (const Draw& draw : gpuScene_.draws()) {
+            const VkPipeline pipeline = pipelines_.lightPass({draw.features, draw.doubleSided});
+            if (!pipeline || !boxInFrustum(uniforms.viewProjection, draw.worldBounds)) continue;
+            const glm::vec3 nearest = glm::clamp(center, draw.worldBounds.min, draw.worldBounds.max);
+            if (glm::dot(nearest - center, nearest - center) > radius * radius) continue;
+            if (pipeline != bound) {
+                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+                bound = pipeline;
+            }
+            drawMesh(cmd, draw, true, light);
+            stats_.drawsSubmitted++;
+        }
     }
     device.fn().cmdEndRendering(cmd);
     vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,

@@ -53,8 +53,8 @@ private:
     void createTargets();
     void createFrameResources();
     void recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet);
-    void recordLitPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet);
-    void drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial);
+    void recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, VkDescriptorSet frameSet);
+    void drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex = 0);
 
     vk::Context& context_;
     const scene::Scene& scene_;
@@ -65,6 +65,9 @@ private:
     ScenePipelines pipelines_;
     vk::GpuImage color_, depth_, shadowMap_;
     vk::Sampler shadowSampler_;
+    vk::GpuImage normalizationCube_;
+    vk::GpuImage lightVolume_;
+    vk::Sampler cubeSampler_; // linear, clamped: the normalization cube and the light volume
     std::vector<vk::GpuBuffer> frameUniforms_; // one per frame in flight
     VkDeviceSize lightsOffset_ = 0;
     vk::DescriptorPool framePool_;

@@ -1,5 +1,7 @@
 #include "view.hpp"
 
+#include "light_volume.hpp"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -93,6 +95,11 @@ FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& boun
         p.positionRange = glm::vec4(glm::vec3(node.world[3]), light.range);
         p.colorIntensity = glm::vec4(light.color, light.intensity / (4.0f * 3.14159265f)); // candela from lumens-ish
         const float inverseRange2 = light.range > 0.0f ? 1.0f / (light.range * light.range) : 0.0f;
+        // ps1.1 reads the falloff from a volume texture scaled to this radius (light_volume.hpp).
+        const float candela = p.colorIntensity.w;
+        const float radius = lightPassRadius(light.range, candela);
+        const float near = kLightVolumeNearFraction * radius;
+        p.passParams = glm::vec4(light.color * (candela / (near * near)), 0.5f / radius);
         if (light.type == scene::LightType::Spot) {
             const float cosOuter = std::cos(light.outerConeAngle), cosInner = std::cos(light.innerConeAngle);
             p.directionCone = glm::vec4(forward, cosOuter);

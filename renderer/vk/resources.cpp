@@ -87,11 +87,12 @@ void GpuBuffer::invalidate(const Device& device) const {
 GpuImage::GpuImage(const Device& device, Allocator& allocator, const ImageDesc& desc, const std::string& name)
     : allocator_(&allocator), desc_(desc) {
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    info.imageType = VK_IMAGE_TYPE_2D;
+    info.imageType = desc.depth > 1 ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
     info.format = desc.format;
-    info.extent = {desc.width, desc.height, 1};
+    info.extent = {desc.width, desc.height, desc.depth};
     info.mipLevels = desc.mipLevels;
-    info.arrayLayers = 1;
+    info.arrayLayers = desc.cube ? 6 : 1;
+    if (desc.cube) info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
@@ -107,9 +108,9 @@ GpuImage::GpuImage(const Device& device, Allocator& allocator, const ImageDesc& 
 
     VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     viewInfo.image = handle;
-    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.viewType = desc.cube ? VK_IMAGE_VIEW_TYPE_CUBE : desc.depth > 1 ? VK_IMAGE_VIEW_TYPE_3D : VK_IMAGE_VIEW_TYPE_2D;
     viewInfo.format = desc.format;
-    viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, 1};
+    viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, desc.cube ? 6u : 1u};
     VkImageView view = VK_NULL_HANDLE;
     check(vkCreateImageView(device.get(), &viewInfo, nullptr, &view), "vkCreateImageView");
     view_ = ImageView(device.get(), view);

@@ -39,6 +39,8 @@ struct ImageDesc {
     uint32_t mipLevels = 1;
     VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    bool cube = false; // six square layers viewed as a cube map
+    uint32_t depth = 1; // > 1: a 3D (volume) image
 };
 
 class GpuImage {

@@ -30,10 +30,22 @@ void Uploader::toImage(const GpuImage& destination, std::span<const std::span<co
         VkBufferImageCopy region{};
         region.bufferOffset = stage(mips[level]);
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-        region.imageExtent = {width, height, 1};
+        region.imageExtent = {width, height, level == 0 ? destination.desc().depth : 1};
         copy.regions.push_back(region);
         width = width > 1 ? width / 2 : 1;
         height = height > 1 ? height / 2 : 1;
+    }
+    imageCopies_.push_back(std::move(copy));
+}
+
+void Uploader::toCubeImage(const GpuImage& destination, std::span<const std::span<const std::byte>, 6> faces) {
+    ImageCopy copy{&destination, {}};
+    for (uint32_t face = 0; face < 6; ++face) {
+        VkBufferImageCopy region{};
+        region.bufferOffset = stage(faces[face]);
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, face, 1};
+        region.imageExtent = {destination.desc().width, destination.desc().height, 1};
+        copy.regions.push_back(region);
     }
     imageCopies_.push_back(std::move(copy));
 }

@@ -14,9 +14,13 @@ public:
     Uploader(const Device& device, Allocator& allocator);
 
     void toBuffer(const GpuBuffer& destination, std::span<const std::byte> data, VkDeviceSize offset = 0);
-    // `mips` holds every level, largest first, tightly packed; the image ends in
+    // `mips` holds every level, largest first, tightly packed (a 3D image: one level, all
+    // its slices); the image ends in
     // SHADER_READ_ONLY_OPTIMAL for fragment-shader sampling.
     void toImage(const GpuImage& destination, std::span<const std::span<const std::byte>> mips);
+
+    // The six faces of a one-level cube map, +X, -X, +Y, -Y, +Z, -Z.
+    void toCubeImage(const GpuImage& destination, std::span<const std::span<const std::byte>, 6> faces);
 
     // Submits everything gathered so far and waits for it.
     void flush();

@@ -21,6 +21,7 @@ SW_STRUCT(PointLight) {
     vec4 colorIntensity;  // rgb linear colour, w intensity
     vec4 directionCone;   // xyz spot direction (towards where it shines), w cos(outer cone); -2 for point lights
     vec4 coneScale;       // x 1/(cos inner - cos outer), y 1/range^2 (0: unlimited), zw unused
+    vec4 passParams;      // ps1.1's per-light pass: rgb colour scaled for the falloff volume, w 1/(2 radius)
 };
 
 SW_STRUCT(FrameUniforms) {
@@ -43,12 +44,16 @@ SW_STRUCT(LightUniforms) {
 SW_STRUCT(MaterialUniforms) {
     vec4 baseColorFactor;
     vec4 emissiveNormalScale;  // rgb emissive factor, w normal scale
-    vec4 params;               // x specular strength, y shininess, z alpha cutoff (0: opaque), w shininess / 4 (ps1.1)
+    vec4 params;               // x specular strength, y shininess, z alpha cutoff (0: opaque), w unused
+    vec4 highlightRemap;       // ps1.1: x = shininess / 4, y = 1 - x (shaders/specular_pass.frag)
 };
 
 SW_STRUCT(DrawConstants) {
     mat4 model;
-    mat4 normalMatrix; // inverse transpose of the model's upper 3x3, in a mat4 for std430 simplicity
+    // The inverse transpose of the model's upper 3x3, as three columns (xyz used): the
+    // 16 bytes this saves against a mat4 hold the light index of a per-light pass.
+    vec4 normalColumns[3];
+    vec4 lightIndex;   // x: the point light a per-light pass adds (ps1.1)
 };
 
 #ifdef __cplusplus

@@ -217,6 +217,22 @@ TEST(RuleEdges, Ps11TextureReadsUseTextureRegisters) {
     EXPECT_TRUE(hasViolation(arithmetic, "temporaries")) << describe(arithmetic);
 }
 
+// vs1.1 indexes constants through a0 (mova): a float-to-int conversion used only as a
+// uniform array index is allowed; the same conversion used as a number is an integer op.
+TEST(RuleEdges, VertexAddressRegisterIndexing) {
+    const std::string prefix = header(Stage::Vertex) +
+        "layout(location = 0) in vec4 a;\n"
+        "layout(set = 0, binding = 0) uniform Block { vec4 which; vec4 table[8]; };\n";
+    const std::string indexed = prefix + "void main() {\n" +
+        writeResult(Stage::Vertex, "a * table[int(which.x)]") + "}\n";
+    const Report fits = analyzeGlsl(indexed, Stage::Vertex, Tier::PS11);
+    EXPECT_FALSE(hasViolation(fits, "integer instructions")) << describe(fits);
+    const std::string asNumber = prefix + "void main() {\n" +
+        writeResult(Stage::Vertex, "a * float(int(which.x) * 3)") + "}\n";
+    const Report exceeds = analyzeGlsl(asNumber, Stage::Vertex, Tier::PS11);
+    EXPECT_TRUE(hasViolation(exceeds, "integer instructions")) << describe(exceeds);
+}
+
 TEST(RuleEdges, FlowControlNesting) {
     const uint32_t limit = pixel(Tier::PS30).flowControlNesting;
     expectEdge(nestedLoops(limit), nestedLoops(limit + 1), Stage::Fragment, Tier::PS30,

@@ -204,6 +204,9 @@ private:
 
         CostKind kind = cost.kind;
         if (in.opcode == spv::OpSelect && isIntegerType(in.resultType)) kind = CostKind::Integer;
+        // Vertex shaders index constant arrays through the address register a0 (vs1.1's
+        // mova): a float-to-int conversion used only as such an index is that mova.
+        if (kind == CostKind::Integer && stage_ == Stage::Vertex && loadsAddressRegister(i)) kind = CostKind::Arithmetic;
         if (kind == CostKind::Integer) {
             ++report_.integerOps;
             if (limits_.integers == IntegerUse::LoopCountersOnly && cost.loopCounter) {
@@ -238,6 +241,26 @@ private:
         total_.add(slots, i, limits_.totalSlots);
 
         if (in.resultId != 0) roles_[i] = roleOf(i, slots, fused, kind);
+    }
+
+    // A float-to-int conversion whose every use is an index (not the base) of an access
+    // chain into uniform or push-constant memory.
+    bool loadsAddressRegister(size_t i) const {
+        const Instruction& in = body_[i];
+        if (in.opcode != spv::OpConvertFToS && in.opcode != spv::OpConvertFToU) return false;
+        bool used = false;
+        for (size_t j = 0; j < body_.size(); ++j) {
+            const auto& uses = operands_[j];
+            for (size_t k = 0; k < uses.size(); ++k) {
+                if (uses[k] != in.resultId) continue;
+                const bool chain = body_[j].opcode == spv::OpAccessChain || body_[j].opcode == spv::OpInBoundsAccessChain;
+                if (!chain || k == 0) return false;
+                const std::optional<uint32_t> storage = module_.storageClassOfVariable(rootVariable(module_, uses[0]));
+                if (storage != spv::StorageClassUniform && storage != spv::StorageClassPushConstant) return false;
+                used = true;
+            }
+        }
+        return used;
     }
 
     // Whether a result takes a temporary register (temporaries.hpp).

@@ -1,0 +1,28 @@
+#pragma once
+// The ps1.1 point-light pass reads a light's falloff from a 3D texture: the vertex
+// shader maps the offset from the light, divided by the light's radius, to [0, 1]^3, and
+// one volume lookup (an unmodified interpolant, as ps1.1 requires) returns the same
+// windowed inverse-square falloff the ps3.0 shader computes.
+#include "context.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace sw::render {
+
+// Distances below this fraction of the radius are lit as if at it: 1/d^2 stays finite
+// and the texture stays in [0, 1]; the pass's colour is scaled by 1 / kNearFraction^2.
+inline constexpr float kLightVolumeNearFraction = 0.05f;
+inline constexpr uint32_t kLightVolumeSize = 32;
+
+// window(u) * near^2 / max(u, near)^2 for u = |offset| / radius, window = clamp(1 - u^4);
+// 16-bit texels, x fastest, then y, then z.
+std::vector<uint16_t> lightVolumeTexels(uint32_t size);
+
+// The radius past which a light adds nothing: its range, or where an unlimited light
+// falls below 1/256 of full white (intensity in candela).
+float lightPassRadius(float range, float intensityCandela);
+
+vk::GpuImage createLightVolume(vk::Context& context);
+
+} // namespace sw::render
