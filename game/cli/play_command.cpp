@@ -3,7 +3,6 @@
 #include "play/headless_play.hpp"
 #include "play/level_scene.hpp"
 #include "play/windowed_play.hpp"
-#include "sim/test_level.hpp"
 #include "window.hpp"
 
 #include <cstdio>
@@ -30,8 +29,6 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
 }
 
 namespace {
-
-std::filesystem::path bundledDemo() { return render::sourceRoot() / "assets" / "data" / "demos" / "test_level.replay"; }
 
 PlayOptions playOptions(const PlayCommandOptions& options) {
     PlayOptions play;
@@ -91,8 +88,9 @@ int runPlay(const PlayCommandOptions& options) {
     PlayOptions play = playOptions(options);
     {
         // Calibrate on the level itself when asked for auto.
-        World world(makeTestLevel(), loadWeaponTable(render::sourceRoot() / "assets" / "data" / "weapons.json"), replay.seed);
-        const LevelScene level = buildLevelScene(world);
+        const PlayableLevel playable = loadPlayableLevel(replay.levelId);
+        World world(playable.level, loadShippedWeapons(), replay.seed);
+        const LevelScene level = buildLevelScene(world, playable);
         render::RendererOptions base;
         base.width = play.width;
         base.height = play.height;

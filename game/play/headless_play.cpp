@@ -2,7 +2,6 @@
 
 #include "headless.hpp"
 #include "level_scene.hpp"
-#include "sim/test_level.hpp"
 
 #include "sw/tiers/tier.hpp"
 
@@ -17,21 +16,13 @@
 namespace sw::game {
 namespace {
 
-WeaponTable defaultWeapons() { return loadWeaponTable(render::sourceRoot() / "assets" / "data" / "weapons.json"); }
-
-Level levelFor(const Replay& replay) {
-    Level level = makeTestLevel();
-    if (replay.levelId != level.id)
-        throw std::runtime_error("the replay is for level '" + replay.levelId + "'; the only level is '" + level.id + "'");
-    return level;
-}
-
 } // namespace
 
 PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, const Replay& replay,
                         const PlayOptions& options) {
-    World world(levelFor(replay), defaultWeapons(), replay.seed);
-    const LevelScene level = buildLevelScene(world);
+    const PlayableLevel playable = loadPlayableLevel(replay.levelId);
+    World world(playable.level, loadShippedWeapons(), replay.seed);
+    const LevelScene level = buildLevelScene(world, playable);
     render::RendererOptions rendererOptions;
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;

@@ -2,6 +2,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+
 namespace sw::game {
 namespace {
 
@@ -70,9 +72,12 @@ struct Palette {
 
 } // namespace
 
-LevelScene buildLevelScene(const World& world) {
+LevelScene buildLevelScene(const World& world, const PlayableLevel& playable) {
     LevelScene level;
+    level.cameraZones = playable.cameraZones;
     scene::Scene& s = level.scene;
+    const bool fromGltf = playable.scene.has_value();
+    if (fromGltf) s = *playable.scene;
     s.sourcePath = "level " + world.level().id;
     const Palette palette{addMaterial(s, "steel", {0.55f, 0.57f, 0.60f, 1.0f}, 0.35f),
                           addMaterial(s, "red platform", {0.85f, 0.12f, 0.10f, 1.0f}, 0.6f),
@@ -89,23 +94,27 @@ LevelScene buildLevelScene(const World& world) {
               guardMesh = meshFor(palette.guard), ammoMesh = meshFor(palette.ammo), weaponMesh = meshFor(palette.weapon),
               exitMesh = meshFor(palette.exit);
 
-    for (size_t i = 0; i < world.level().solids.size(); ++i) {
+    for (size_t i = 0; !fromGltf && i < world.level().solids.size(); ++i) {
         const Solid& solid = world.level().solids[i];
         const int node = addBox(s, "solid " + std::to_string(i), solid.oneWay ? oneWayMesh : steelMesh, {}, glm::vec3(1.0f));
         s.nodes[static_cast<size_t>(node)].world = boxTransform(solid.box, solid.oneWay ? 1.5f : kSolidDepth);
     }
-    const int exit = addBox(s, "exit", exitMesh, {}, glm::vec3(1.0f));
-    s.nodes[static_cast<size_t>(exit)].world = boxTransform(world.level().exit, 0.2f);
+    if (!fromGltf) {
+        const int exit = addBox(s, "exit", exitMesh, {}, glm::vec3(1.0f));
+        s.nodes[static_cast<size_t>(exit)].world = boxTransform(world.level().exit, 0.2f);
+    }
 
     level.playerNode = addBox(s, "player", playerMesh, {}, glm::vec3(1.0f));
     for (size_t i = 0; i < world.enemies().size(); ++i)
         level.enemyNodes.push_back(addBox(s, "guard " + std::to_string(i), guardMesh, {}, glm::vec3(1.0f)));
-    for (size_t i = 0; i < world.pickups().size(); ++i) {
-        const bool weapon = world.pickups()[i].item.kind == PickupKind::Weapon;
+    // Every guard can drop what it carried: room for the level's pickups and one drop each.
+    for (size_t i = 0; i < world.pickups().size() + world.enemies().size(); ++i) {
+        const bool weapon = i < world.pickups().size() && world.pickups()[i].item.kind == PickupKind::Weapon;
         level.pickupNodes.push_back(addBox(s, "pickup " + std::to_string(i), weapon ? weaponMesh : ammoMesh, {}, glm::vec3(1.0f)));
     }
     // Moving nodes start where the world has them, so bounds and the first frame are right.
     for (auto& node : s.nodes) node.local = node.world;
+    if (fromGltf) return level; // the level brings its own lights
 
     scene::Light sun;
     sun.name = "ship lights";
@@ -139,14 +148,17 @@ void updateLevelScene(render::SceneRenderer& renderer, const LevelScene& level, 
                                        : Aabb::fromFeet(feet, enemyTuning.standingHeight, 0.3f);
         renderer.setNodeWorld(level.enemyNodes[i], boxTransform(box, kCharacterDepth));
     }
-    for (size_t i = 0; i < world.pickups().size(); ++i) {
-        const Pickup& pickup = world.pickups()[i];
-        const Aabb box = pickup.taken ? Aabb::fromFeet({0.0f, kHiddenBelow}, 0.1f, 0.1f) : pickup.box();
-        renderer.setNodeWorld(level.pickupNodes[i], boxTransform(box, 0.6f));
+    const Aabb hidden = Aabb::fromFeet({0.0f, kHiddenBelow}, 0.1f, 0.1f);
+    for (size_t i = 0; i < level.pickupNodes.size(); ++i) {
+        const bool shown = i < world.pickups().size() && !world.pickups()[i].taken;
+        renderer.setNodeWorld(level.pickupNodes[i], boxTransform(shown ? world.pickups()[i].box() : hidden, 0.6f));
     }
-    // The side camera of a 2.5D game: level with the player, a little above, looking in.
+    // The side camera of a 2.5D game: level with the player, a little above, looking in;
+    // each room's camera zone sets how close.
+    const CameraZone* zone = cameraZoneAt(level.cameraZones, playerFeet);
+    const float distance = 16.0f / (zone ? std::max(zone->zoom, 0.1f) : 1.0f);
     const glm::vec3 target(playerFeet.x, playerFeet.y + 1.5f, 0.0f);
-    renderer.setCamera(glm::lookAtRH(target + glm::vec3(0.0f, 2.0f, 16.0f), target, glm::vec3(0, 1, 0)),
+    renderer.setCamera(glm::lookAtRH(target + glm::vec3(0.0f, distance * 0.125f, distance), target, glm::vec3(0, 1, 0)),
                        glm::radians(45.0f), 0.5f, 80.0f);
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// The game world as a renderer scene: the level's boxes as static geometry, the player,
-// guards and pickups as nodes that move every frame. Until levels come from glTF, this
-// is how the simulation's level is drawn.
+// The game world as a renderer scene: the level's own glTF scene (or, for the built-in
+// test level, its boxes), plus the player, guards and pickups as nodes that move every frame.
+#include "playable_level.hpp"
 #include "scene.hpp"
 #include "scene_renderer.hpp"
 #include "sim/world.hpp"
@@ -15,9 +15,10 @@ struct LevelScene {
     int playerNode = -1;
     std::vector<int> enemyNodes; // per world enemy
     std::vector<int> pickupNodes; // per world pickup
+    std::vector<CameraZone> cameraZones;
 };
 
-LevelScene buildLevelScene(const World& world);
+LevelScene buildLevelScene(const World& world, const PlayableLevel& level);
 
 // Places the moving nodes at the state `alpha` of the way from the last step's start to
 // its end, and points the side camera at the player.

@@ -2,7 +2,6 @@
 
 #include "level_scene.hpp"
 #include "sim/fixed_step.hpp"
-#include "sim/test_level.hpp"
 #include "windowed.hpp"
 
 #include <GLFW/glfw3.h>
@@ -40,8 +39,9 @@ InputFrame sampleInput(const render::Window& window, int facing) {
 PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& context, render::ShaderLibrary& shaders,
                         const WindowedPlayOptions& options) {
     const uint64_t seed = 2011;
-    World world(makeTestLevel(), loadWeaponTable(render::sourceRoot() / "assets" / "data" / "weapons.json"), seed);
-    const LevelScene level = buildLevelScene(world);
+    const PlayableLevel playable = loadPlayableLevel(kDefaultLevelId);
+    World world(playable.level, loadShippedWeapons(), seed);
+    const LevelScene level = buildLevelScene(world, playable);
     render::Window window(context.instance().get(), options.width, options.height, "Sweet Water");
     render::RendererOptions rendererOptions;
     rendererOptions.width = options.width;
