@@ -3,11 +3,13 @@
 #include "context.hpp"
 #include "headless.hpp"
 #include "shader_library.hpp"
+#include "effect_runner.hpp"
 #include "windowed.hpp"
 
 
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <stdexcept>
 
 namespace sw::game {
@@ -26,6 +28,7 @@ void addViewCommand(CLI::App& app, ViewOptions& options) {
     view->add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
     view->add_option("--resize-cycles", options.resizeCycles, "test aid: resize the window N times while rendering");
     addTierOptions(*view, options.tiers);
+    view->add_option("--effect", options.effect, "run this particle effect (assets/effects/*.json) above the model; reloaded on change");
     view->add_option("--summary", options.summary, "write a JSON summary of a headless run to this file");
     view->add_option("--cache-dir", options.cacheDir, "SPIR-V and pipeline cache folder (default: XDG cache)");
 }
@@ -81,6 +84,17 @@ render::RendererOptions chooseRendererOptions(const ViewOptions& options, vk::Co
 
 } // namespace
 
+// The effect runs at the centre of the model, stepped at 60 Hz per frame.
+std::unique_ptr<render::EffectRunner> startEffect(const ViewOptions& options, vk::Context& context,
+                                                  render::ShaderLibrary& shaders, render::SceneRenderer& renderer,
+                                                  const scene::Scene& scene) {
+    if (options.effect.empty()) return nullptr;
+    const scene::Bounds bounds = scene.worldBounds();
+    const glm::vec3 centre = (bounds.min + bounds.max) * 0.5f;
+    const std::array<float, 3> origin{centre.x, centre.y, centre.z};
+    return std::make_unique<render::EffectRunner>(context, shaders, renderer, options.effect, origin, 1.0 / 60.0);
+}
+
 int runView(const ViewOptions& options) {
     highestAllowedTier(options.tiers); // refuse a tier above the profile before any work
     const scene::Scene scene = scene::loadGltf(options.file);
@@ -100,6 +114,7 @@ int runView(const ViewOptions& options) {
         render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
         const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene);
         render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
+        const auto effect = startEffect(options, context, shaders, renderer, scene);
         const auto result = render::runWindowLoop(windows, window, context, renderer,
                                                   {options.frames, options.vsync, options.resizeCycles});
         std::printf("%s: presented %u frame(s), recreated the swapchain %u time(s)\n", options.file.c_str(),
@@ -111,6 +126,7 @@ int runView(const ViewOptions& options) {
     render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
     const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene);
     render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
+    const auto effect = startEffect(options, context, shaders, renderer, scene);
     const auto result = render::renderHeadless(context, renderer, options.frames ? options.frames : 1);
     if (!options.screenshot.empty()) render::writePng(options.screenshot, result.image);
 

@@ -22,6 +22,7 @@ struct ViewOptions {
     uint32_t resizeCycles = 0;
     std::string summary; // JSON summary of a headless run
     TierOptions tiers;
+    std::string effect; // a particle effect file to run at the model's centre
 };
 
 void addViewCommand(CLI::App& app, ViewOptions& options);

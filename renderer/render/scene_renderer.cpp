@@ -154,6 +154,11 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
 
     stats_ = {};
     const VkDescriptorSet frameSet = frameSets_[slotIndex];
+    if (hooks_.beforePasses) {
+        slot.timer->begin(slot.cmd, "simulate");
+        hooks_.beforePasses(slot.cmd);
+        slot.timer->end(slot.cmd);
+    }
     if (shadowsDirty_) {
         slot.timer->begin(slot.cmd, "shadow");
         recordShadowPass(slot.cmd, uniforms, frameSet);
@@ -162,7 +167,7 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
         shadowsDirty_ = false;
     }
     slot.timer->begin(slot.cmd, "lit");
-    recordLitPass(slot.cmd, lighting, frameSet);
+    recordLitPass(slot.cmd, lighting, view, frameSet);
     slot.timer->end(slot.cmd);
 }
 
@@ -223,7 +228,8 @@ void SceneRenderer::recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUnifor
                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
 }
 
-void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, VkDescriptorSet frameSet) {
+void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, const View& view,
+                                  VkDescriptorSet frameSet) {
     const gpu::FrameUniforms& uniforms = lighting.frame;
     const auto& device = context_.device();
     vk::DebugLabel label(device, cmd, "lit pass");
@@ -313,6 +319,7 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
             stats_.drawsSubmitted++;
         }
     }
+    if (hooks_.afterOpaque) hooks_.afterOpaque(cmd, view);
     device.fn().cmdEndRendering(cmd);
     vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
                      {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,

@@ -7,6 +7,7 @@
 
 #include "frame_ring.hpp"
 
+#include <functional>
 #include <optional>
 
 namespace sw::render {
@@ -17,6 +18,13 @@ struct RendererOptions {
     uint32_t shadowMapSize = 2048;
     uint32_t framesInFlight = 2;
     tiers::Tier tier = tiers::Tier::PS30;
+};
+
+// Work an application adds to a frame: compute (simulations) before the passes, and
+// draws into the lit pass after the opaque surfaces (particles).
+struct FrameHooks {
+    std::function<void(VkCommandBuffer)> beforePasses;
+    std::function<void(VkCommandBuffer, const View&)> afterOpaque;
 };
 
 struct FrameStatistics {
@@ -43,17 +51,19 @@ public:
     }
     // A camera set by the application (a game camera); without one, the scene's own or a framing.
     void setCamera(const glm::mat4& view, float yfov, float znear, float zfar);
+    void setHooks(FrameHooks hooks) { hooks_ = std::move(hooks); }
 
     const vk::GpuImage& colorTarget() const { return color_; }
     const FrameStatistics& statistics() const { return stats_; }
     const TargetFormats& formats() const { return formats_; }
     size_t litVariantCount() const { return pipelines_.litCount(); }
+    tiers::Tier tier() const { return options_.tier; }
 
 private:
     void createTargets();
     void createFrameResources();
     void recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet);
-    void recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, VkDescriptorSet frameSet);
+    void recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, const View& view, VkDescriptorSet frameSet);
     void drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex = 0);
 
     vk::Context& context_;
@@ -78,6 +88,7 @@ private:
     bool shadowsDirty_ = true;
     struct CameraOverride { glm::mat4 view; float yfov, znear, zfar; };
     std::optional<CameraOverride> camera_;
+    FrameHooks hooks_;
 };
 
 } // namespace sw::render

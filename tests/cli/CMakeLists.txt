@@ -1,6 +1,6 @@
 # The sweetwater command line end to end: help, bad flags, bad files, a broken shader,
 # a headless screenshot, tier selection and profiles, and 100 window resizes under Xvfb.
-foreach(case help bad-flags bad-files bad-shader screenshot tiers play window-play window-resize)
+foreach(case help bad-flags bad-files bad-shader screenshot tiers effect play window-play window-resize)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sweetwater> ${SW_SOURCE_ROOT} ${SW_SHARED_ROOT})
   set_tests_properties(cli.${case} PROPERTIES ENVIRONMENT "${SW_TEST_ENV}" TIMEOUT 600)

@@ -77,6 +77,13 @@ tiers)
     || fail "--profile geforce4 --tier auto exited $?: $(cat "$work/out")"
   grep -q "auto: chose ps1.1" "$work/out" || fail "auto under geforce4 must choose ps1.1: $(cat "$work/out")"
   expect_error 2 "tier" view "$samples/Box.gltf" --tier ps4.0 ;;
+effect)
+  "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --effect "$source_root/assets/effects/sparks.json" \
+    --frames 30 --headless --width 160 --height 90 >"$work/out" 2>"$work/err" || fail "--effect exited $?: $(cat "$work/err")"
+  grep -q "gpu simulate" "$work/out" || fail "no simulation pass in the frame: $(cat "$work/out")"
+  printf '{"name": "broken", "rate": -5}' >"$work/broken.json"
+  expect_error 1 "broken.json" view "$samples/Box.gltf" --headless --effect "$work/broken.json"
+  echo "ok: effect runs; a broken effect file is refused" ;;
 play)
   # The bundled demo completes at every tier with the same state hash, twice in a row.
   hashes=""

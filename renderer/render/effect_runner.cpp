@@ -1,0 +1,44 @@
+#include "effect_runner.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+namespace sw::render {
+
+EffectRunner::EffectRunner(vk::Context& context, ShaderLibrary& shaders, SceneRenderer& renderer,
+                           const std::filesystem::path& effect, std::array<float, 3> origin, double stepSeconds)
+    : file_(effect), particles_(context, 1u << 16),
+      pass_(context, shaders, renderer.tier(), renderer.formats().color, renderer.formats().depth, particles_),
+      clock_(file_.effect().rate), origin_(origin), stepSeconds_(stepSeconds) {
+    renderer.setHooks({[this](VkCommandBuffer cmd) {
+                           poll();
+                           sims::gpu::ParticleEmitter emitter = sims::emitterFor(file_.effect(), origin_, 1u + step_);
+                           emitter.requested = clock_.take(stepSeconds_) + (step_ == 0 ? file_.effect().burst : 0u);
+                           emitted_ += emitter.requested;
+                           particles_.recordStep(cmd, {emitter}, static_cast<float>(stepSeconds_));
+                           pass_.recordPrepare(cmd);
+                           ++step_;
+                       },
+                       [this](VkCommandBuffer cmd, const View& view) {
+                           ParticleCamera camera;
+                           const glm::mat4 viewProjection = view.projection * view.view;
+                           std::memcpy(camera.viewProjection.data(), &viewProjection, sizeof viewProjection);
+                           // The camera's right and up are the view matrix's first two rows.
+                           camera.right = {view.view[0][0], view.view[1][0], view.view[2][0]};
+                           camera.up = {view.view[0][1], view.view[1][1], view.view[2][1]};
+                           pass_.recordDraw(cmd, camera);
+                       }});
+}
+
+void EffectRunner::poll() {
+    if (file_.poll()) {
+        clock_ = sims::EmissionClock(file_.effect().rate);
+        std::printf("effect: reloaded %s\n", file_.path().c_str());
+        reportedError_.clear();
+    } else if (!file_.error().empty() && file_.error() != reportedError_) {
+        std::fprintf(stderr, "effect: %s (keeping the last good version)\n", file_.error().c_str());
+        reportedError_ = file_.error();
+    }
+}
+
+} // namespace sw::render

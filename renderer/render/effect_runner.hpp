@@ -1,0 +1,36 @@
+#pragma once
+// One particle effect from a data file, simulated on the GPU and drawn in the lit pass,
+// reloaded when the file changes: `sweetwater view MODEL --effect FILE`.
+#include "particle_pass.hpp"
+#include "scene_renderer.hpp"
+#include "particle_effect_file.hpp"
+#include "particle_emitters.hpp"
+#include "particle_pool.hpp"
+
+#include <array>
+#include <filesystem>
+
+namespace sw::render {
+
+class EffectRunner {
+public:
+    EffectRunner(vk::Context& context, ShaderLibrary& shaders, SceneRenderer& renderer, const std::filesystem::path& effect,
+                 std::array<float, 3> origin, double stepSeconds);
+
+    // Polls the file (a broken edit is reported once and the last good effect kept).
+    void poll();
+    uint32_t emittedTotal() const { return emitted_; }
+
+private:
+    sims::ParticleEffectFile file_;
+    sims::GpuParticles particles_;
+    ParticlePass pass_;
+    sims::EmissionClock clock_;
+    std::array<float, 3> origin_;
+    double stepSeconds_;
+    uint32_t step_ = 0;
+    uint32_t emitted_ = 0;
+    std::string reportedError_;
+};
+
+} // namespace sw::render
