@@ -53,8 +53,21 @@ void main() {
     float diffuse = max(dot(n, frame.sunDirection.xyz), 0.0) * frame.sunDirection.w;
     outWorldPosition = frame.sunColor.rgb * diffuse;
 #endif
-    // Point lights come in passes of their own (light_pass.vert).
-    outNormal = frame.ambientColor.rgb;
+    // The nearest point lights come in passes of their own (light_pass.vert); the rest are
+    // lit here per vertex, as fixed-function hardware did. Unrolled (vs1.1 has no loops);
+    // a light outside [per-pixel count, count) weighs 0.
+    vec3 pointLight = vec3(0.0);
+    for (int i = 0; i < SW_MAX_POINT_LIGHTS; ++i) {
+        PointLight light = lights.pointLights[i];
+        float weight = step(lights.lightCount.y, float(i)) * step(float(i) + 0.5, lights.lightCount.x);
+        vec3 toLight = light.positionRange.xyz - world.xyz;
+        float distance2 = max(dot(toLight, toLight), 1e-4);
+        // A quadratic window, one slot cheaper than the quartic per pixel: vs1.1's 128 are tight.
+        float attenuation = clamp(1.0 - distance2 * light.coneScale.y, 0.0, 1.0) / distance2;
+        float diffuse = max(dot(n, toLight * inversesqrt(distance2)), 0.0);
+        pointLight += light.colorIntensity.rgb * (weight * light.colorIntensity.w * attenuation * diffuse);
+    }
+    outNormal = frame.ambientColor.rgb + pointLight;
     vec3 v = normalize(frame.cameraPosition.xyz - world.xyz);
     vec3 h = normalize(frame.sunDirection.xyz + v);
     float highlight = pow(max(dot(n, h), 0.0), material.params.y) * material.params.x *

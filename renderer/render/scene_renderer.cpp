@@ -301,11 +301,14 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     }
     // Tiers that add each point light in a pass of its own (ps1.1): only the draws the
     // light reaches.
-    const uint32_t lightCount = static_cast<uint32_t>(lighting.lights.lightCount.x);
+    const uint32_t lightCount = static_cast<uint32_t>(lighting.lights.lightCount.y);
     for (uint32_t light = 0; light < lightCount; ++light) {
         const gpu::PointLight& point = lighting.lights.pointLights[light];
         const glm::vec3 center(point.positionRange);
         const float radius = 0.5f / point.passParams.w;
+        // A light whose reach is off screen costs no pass at all.
+        if (!boxInFrustum(uniforms.viewProjection, {center - glm::vec3(radius), center + glm::vec3(radius)})) continue;
+        stats_.lightPasses++;
         for (const Draw& draw : gpuScene_.draws()) {
             const VkPipeline pipeline = pipelines_.lightPass({draw.features, draw.doubleSided});
             if (!pipeline || !boxInFrustum(uniforms.viewProjection, draw.worldBounds)) continue;

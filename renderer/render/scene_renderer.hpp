@@ -32,6 +32,7 @@ struct FrameStatistics {
     uint32_t drawsCulled = 0;
     uint32_t shadowDraws = 0;
     bool shadowPassRun = false; // false when the map from an earlier frame still holds
+    uint32_t lightPasses = 0;   // per-light passes recorded (ps1.1), lights off screen skipped
 };
 
 class SceneRenderer {

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <vector>
 #include <cmath>
 
 namespace sw::render {
@@ -80,8 +81,17 @@ FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& boun
     glm::vec3 sunColor(1.0f);
     float sunIntensity = 1.35f;
     uint32_t points = 0;
-    for (const auto& node : scene.nodes) {
-        if (node.light < 0) continue;
+    // The point lights nearest the camera's focus get the few slots there are; a level
+    // has more lights than any frame can afford.
+    std::vector<const scene::Node*> lightNodes;
+    for (const auto& node : scene.nodes)
+        if (node.light >= 0) lightNodes.push_back(&node);
+    const glm::vec3 focus = view.position + glm::vec3(glm::inverse(view.view) * glm::vec4(0, 0, -10.0f, 0));
+    std::stable_sort(lightNodes.begin(), lightNodes.end(), [&](const scene::Node* a, const scene::Node* b) {
+        return glm::length(glm::vec3(a->world[3]) - focus) < glm::length(glm::vec3(b->world[3]) - focus);
+    });
+    for (const scene::Node* nodePointer : lightNodes) {
+        const scene::Node& node = *nodePointer;
         const scene::Light& light = scene.lights[static_cast<size_t>(node.light)];
         const glm::vec3 forward = glm::normalize(glm::vec3(node.world * glm::vec4(0, 0, -1, 0)));
         if (light.type == scene::LightType::Directional) {
@@ -109,7 +119,8 @@ FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& boun
             p.coneScale = glm::vec4(0, inverseRange2, 0, 0);
         }
     }
-    result.lights.lightCount = glm::vec4(static_cast<float>(points), 0, 0, 0);
+    // ps1.1 lights the nearest kPerPixelLightsPs11 per pixel, in passes, and the rest per vertex.
+    result.lights.lightCount = glm::vec4(static_cast<float>(points), static_cast<float>(std::min(points, kPerPixelLightsPs11)), 0, 0);
     u.sunDirection = glm::vec4(towardsSun, sunIntensity);
     u.sunColor = glm::vec4(sunColor, 1.0f);
     u.ambientColor = glm::vec4(0.16f, 0.17f, 0.19f, 1.0f);

@@ -37,7 +37,7 @@ SW_STRUCT(FrameUniforms) {
 // Apart from FrameUniforms, so the tiers that light only with the sun do not spend
 // their uniform constants on lights they never read.
 SW_STRUCT(LightUniforms) {
-    vec4 lightCount; // x number of point lights in use
+    vec4 lightCount; // x number of point lights in use, y how many of them ps1.1 lights per pixel (the first)
     PointLight pointLights[SW_MAX_POINT_LIGHTS];
 };
 
