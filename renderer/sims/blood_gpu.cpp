@@ -236,4 +236,25 @@ BloodRun GpuBlood::advance(double dt, const BloodParams& params, uint32_t frames
     return run;
 }
 
+uint64_t GpuBlood::addDeposits(const std::vector<BloodDepositAt>& deposits) {
+    if (deposits.empty()) return 0;
+    if (storage_ != BloodStorage::Fixed32)
+        throw std::runtime_error("GpuBlood::addDeposits: only the fixed-point storage conserves deposits exactly");
+    std::vector<uint32_t> field = fixedAmounts();
+    uint64_t added = 0;
+    for (const BloodDepositAt& deposit : deposits) {
+        if (!(deposit.u >= 0.0f && deposit.u < 1.0f && deposit.v >= 0.0f && deposit.v < 1.0f)) continue; // NaN too
+        const uint32_t x = std::min(static_cast<uint32_t>(deposit.u * static_cast<float>(surface_.width)), surface_.width - 1);
+        const uint32_t y = std::min(static_cast<uint32_t>(deposit.v * static_cast<float>(surface_.height)), surface_.height - 1);
+        uint32_t& texel = field[size_t{y} * surface_.width + x];
+        // Held below the accept limit like every other inflow, so no amount can wrap.
+        const uint32_t room = texel < SW_BLOOD_ACCEPT_LIMIT - 1 ? SW_BLOOD_ACCEPT_LIMIT - 1 - texel : 0u;
+        const uint32_t steps = std::min(toFixed(deposit.amount), room);
+        texel += steps;
+        added += steps;
+    }
+    setFixedAmounts(field);
+    return added;
+}
+
 } // namespace sw::sims

@@ -18,6 +18,12 @@ struct BloodRun {
     double gpuMilliseconds = 0.0; // timestamps around the substeps, summed over submissions
 };
 
+// Where landed spray adds blood: the texel under surface UV (u, v) in [0, 1).
+struct BloodDepositAt {
+    float u = 0.0f, v = 0.0f;
+    double amount = 0.0; // blood units
+};
+
 class GpuBlood {
 public:
     GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStorage storage);
@@ -39,6 +45,11 @@ public:
 
     // `frames` frames of `dt` seconds, each planSubsteps(dt) substeps, submitted in chunks.
     BloodRun advance(double dt, const BloodParams& params, uint32_t frames = 1);
+    // Adds landed blood spray (particle deposits for this surface) to the field, each
+    // amount quantised once: the field's total grows by exactly the sum of the quantised
+    // deposits. A host round trip, between steps; returns the steps added.
+    uint64_t addDeposits(const std::vector<BloodDepositAt>& deposits);
+
     // Tiles dispatched by the last substep.
     uint32_t activeTileCount();
 

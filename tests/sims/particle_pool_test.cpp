@@ -2,6 +2,8 @@
 // by the dead list, consistent counters, collisions and determinism.
 #include "particle_gpu_fixture.hpp"
 #include "particle_motion.hpp"
+#include "blood_gpu.hpp"
+#include "fixed_point.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -202,6 +204,48 @@ TEST_F(ParticleGpuTest, BloodSprayThatHitsASurfaceBecomesDeposits) {
     }
     pool.clearDeposits();
     EXPECT_TRUE(pool.deposits().empty());
+}
+
+} // namespace
+} // namespace sw::sims::testing
+
+namespace sw::sims::testing {
+namespace {
+
+// Spray lands, its deposits enter the blood field, and the field keeps every step of it.
+TEST_F(ParticleGpuTest, LandedSprayEntersTheBloodFieldExactly) {
+    GpuParticles pool(*context, 256, 1024);
+    gpu::ParticleBox floor = solidBox({0, -1, 0}, {4, 0, 4});
+    floor.surface = 0;
+    floor.uAxisX = 0.25f;
+    floor.vAxisZ = 0.25f;
+    pool.setBoxes({floor});
+    gpu::ParticleEmitter e = basicEmitter({2, 1, 2}, 3.0f, 10.0f, 9);
+    e.dirY = -1.0f;
+    e.coneCos = 0.8f;
+    e.accelY = static_cast<float>(kGravity);
+    e.flags = SW_PARTICLE_COLLIDE | SW_PARTICLE_DEPOSIT;
+    e.depositAmount = 0.25f;
+    pool.advance(60, 1.0f / 60.0f, burstAtStart(e, 200));
+
+    BloodSurface surface(64, 64);
+    GpuBlood blood(*context, surface, BloodStorage::Fixed32);
+    blood.setFixedAmounts(std::vector<uint32_t>(surface.texels(), 0));
+    std::vector<BloodDepositAt> landed;
+    for (const auto& d : pool.deposits()) landed.push_back({d.u, d.v, d.amount});
+    ASSERT_EQ(landed.size(), 200u);
+    const uint64_t added = blood.addDeposits(landed);
+    EXPECT_EQ(added, 200u * toFixed(0.25));
+    auto total = [&] {
+        uint64_t sum = 0;
+        for (uint32_t steps : blood.fixedAmounts()) sum += steps;
+        return sum;
+    };
+    EXPECT_EQ(total(), added);
+    BloodParams params; // gravity down the surface by default
+    blood.advance(1.0 / 60.0, params, 30);
+    EXPECT_EQ(total(), added) << "the blood field conserves what the spray brought";
+    EXPECT_THROW(GpuBlood(*context, surface, BloodStorage::Fp32).addDeposits(landed), std::runtime_error);
 }
 
 } // namespace
