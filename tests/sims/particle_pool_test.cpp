@@ -179,8 +179,8 @@ TEST_F(ParticleGpuTest, TwoRunsAreBitEqual) {
     EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(gpu::Particle)), 0);
 }
 
-TEST_F(ParticleGpuTest, BloodSprayThatHitsASurfaceBecomesDeposits) {
-    GpuParticles pool(*context, 256, 1024);
+// 200 drops of blood spray, 0.25 units each, onto a 4 m floor whose top face is blood surface 0.
+void sprayOntoFloor(GpuParticles& pool) {
     gpu::ParticleBox floor = solidBox({0, -1, 0}, {4, 0, 4});
     floor.surface = 0; // UV = xz / 4: the floor's top face maps onto [0, 1)^2
     floor.uAxisX = 0.25f;
@@ -193,6 +193,11 @@ TEST_F(ParticleGpuTest, BloodSprayThatHitsASurfaceBecomesDeposits) {
     e.flags = SW_PARTICLE_COLLIDE | SW_PARTICLE_DEPOSIT;
     e.depositAmount = 0.25f;
     pool.advance(60, 1.0f / 60.0f, burstAtStart(e, 200));
+}
+
+TEST_F(ParticleGpuTest, BloodSprayThatHitsASurfaceBecomesDeposits) {
+    GpuParticles pool(*context, 256, 1024);
+    sprayOntoFloor(pool);
     EXPECT_EQ(pool.counters().alive[pool.currentList()], 0u) << "every drop landed and was absorbed";
     const auto deposits = pool.deposits();
     ASSERT_EQ(deposits.size(), 200u);
@@ -206,27 +211,10 @@ TEST_F(ParticleGpuTest, BloodSprayThatHitsASurfaceBecomesDeposits) {
     EXPECT_TRUE(pool.deposits().empty());
 }
 
-} // namespace
-} // namespace sw::sims::testing
-
-namespace sw::sims::testing {
-namespace {
-
 // Spray lands, its deposits enter the blood field, and the field keeps every step of it.
 TEST_F(ParticleGpuTest, LandedSprayEntersTheBloodFieldExactly) {
     GpuParticles pool(*context, 256, 1024);
-    gpu::ParticleBox floor = solidBox({0, -1, 0}, {4, 0, 4});
-    floor.surface = 0;
-    floor.uAxisX = 0.25f;
-    floor.vAxisZ = 0.25f;
-    pool.setBoxes({floor});
-    gpu::ParticleEmitter e = basicEmitter({2, 1, 2}, 3.0f, 10.0f, 9);
-    e.dirY = -1.0f;
-    e.coneCos = 0.8f;
-    e.accelY = static_cast<float>(kGravity);
-    e.flags = SW_PARTICLE_COLLIDE | SW_PARTICLE_DEPOSIT;
-    e.depositAmount = 0.25f;
-    pool.advance(60, 1.0f / 60.0f, burstAtStart(e, 200));
+    sprayOntoFloor(pool);
 
     BloodSurface surface(64, 64);
     GpuBlood blood(*context, surface, BloodStorage::Fixed32);
