@@ -5,6 +5,7 @@
 #include "barrier.hpp"
 #include "check.hpp"
 #include "commands.hpp"
+#include "graphics_pipeline.hpp"
 
 #include <cstring>
 
@@ -22,9 +23,6 @@ constexpr float kCorners[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
 
 vk::Pipeline buildBillboardPipeline(vk::Context& context, VkPipelineLayout layout, VkShaderModule vertex,
                                     VkShaderModule fragment, bool premultipliedAlpha, VkFormat color, VkFormat depthFormat) {
-    const VkPipelineShaderStageCreateInfo stages[2] = {
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vertex, "main", nullptr},
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fragment, "main", nullptr}};
     const VkVertexInputBindingDescription bindings[] = {
         {0, 2 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX},
         {1, sizeof(sims::gpu::ParticleInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
@@ -32,64 +30,20 @@ vk::Pipeline buildBillboardPipeline(vk::Context& context, VkPipelineLayout layou
         {0, 0, VK_FORMAT_R32G32_SFLOAT, 0},
         {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(sims::gpu::ParticleInstance, x)},
         {2, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(sims::gpu::ParticleInstance, r)}};
-    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vertexInput.vertexBindingDescriptionCount = 2;
-    vertexInput.pVertexBindingDescriptions = bindings;
-    vertexInput.vertexAttributeDescriptionCount = 3;
-    vertexInput.pVertexAttributeDescriptions = attributes;
-    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    viewport.viewportCount = 1;
-    viewport.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_NONE; // a billboard has no back to cull
-    raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    depth.depthTestEnable = VK_TRUE;
-    depth.depthWriteEnable = VK_FALSE; // particles never hide each other by depth
-    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    VkPipelineColorBlendAttachmentState blendAttachment{};
-    blendAttachment.blendEnable = VK_TRUE;
-    blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
-    blendAttachment.dstColorBlendFactor = premultipliedAlpha ? VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
-    blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-    blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blendAttachment.colorBlendOp = blendAttachment.alphaBlendOp = VK_BLEND_OP_ADD;
-    blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                                     VK_COLOR_COMPONENT_A_BIT;
-    VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blend.attachmentCount = 1;
-    blend.pAttachments = &blendAttachment;
-    const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = 2;
-    dynamic.pDynamicStates = dynamicStates;
-    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachmentFormats = &color;
-    rendering.depthAttachmentFormat = depthFormat;
-    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-    info.pNext = &rendering;
-    info.stageCount = 2;
-    info.pStages = stages;
-    info.pVertexInputState = &vertexInput;
-    info.pInputAssemblyState = &assembly;
-    info.pViewportState = &viewport;
-    info.pRasterizationState = &raster;
-    info.pMultisampleState = &multisample;
-    info.pDepthStencilState = &depth;
-    info.pColorBlendState = &blend;
-    info.pDynamicState = &dynamic;
-    info.layout = layout;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    vk::check(vkCreateGraphicsPipelines(context.device().get(), context.pipelineCache().get(), 1, &info, nullptr, &pipeline),
-              "vkCreateGraphicsPipelines");
-    context.device().setName(pipeline, "particle billboards");
-    return vk::Pipeline(context.device().get(), pipeline);
+    vk::GraphicsPipelineDesc desc;
+    desc.layout = layout;
+    desc.vertex = vertex;
+    desc.fragment = fragment;
+    desc.bindings = bindings;
+    desc.attributes = attributes;
+    desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
+    desc.cull = VK_CULL_MODE_NONE; // a billboard has no back to cull
+    desc.depthWrite = false;       // particles never hide each other by depth
+    desc.blend = premultipliedAlpha ? vk::Blend::PremultipliedAlpha : vk::Blend::Additive;
+    desc.color = color;
+    desc.depth = depthFormat;
+    desc.name = "particle billboards";
+    return vk::createGraphicsPipeline(context, desc);
 }
 
 } // namespace
