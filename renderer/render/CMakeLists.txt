@@ -7,3 +7,7 @@ target_compile_definitions(sw_renderer PRIVATE SW_DEFAULT_SOURCE_ROOT="${SW_SOUR
 target_compile_definitions(sw_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_include_directories(sw_renderer PRIVATE /usr/include/stb)
 target_link_libraries(sw_renderer PUBLIC sw_sims sw_vk sw_scene sw_shader_compiler sw_tiers sw_tier_stage glm::glm PRIVATE stb glfw)
+
+# The 2D overlay: its font and quad list are plain C++, its pass a renderer pass.
+target_sources(sw_renderer PRIVATE ../overlay/overlay_font.cpp ../overlay/overlay_list.cpp ../overlay/overlay_pass.cpp)
+target_include_directories(sw_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../overlay)

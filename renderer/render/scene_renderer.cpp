@@ -169,6 +169,42 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
     slot.timer->begin(slot.cmd, "lit");
     recordLitPass(slot.cmd, lighting, view, frameSet);
     slot.timer->end(slot.cmd);
+    if (hooks_.overlay) {
+        slot.timer->begin(slot.cmd, "overlay");
+        recordOverlayPass(slot.cmd, slotIndex);
+        slot.timer->end(slot.cmd);
+    }
+    vk::imageBarrier(context_.device(), slot.cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                     {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+                     {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                      VK_ACCESS_2_TRANSFER_READ_BIT});
+}
+
+void SceneRenderer::recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex) {
+    const auto& device = context_.device();
+    vk::DebugLabel label(device, cmd, "overlay pass");
+    // The lit pass's colour writes before the overlay blends over them.
+    const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+    vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, attachment, attachment);
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = color_.view();
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, {options_.width, options_.height}};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    device.fn().cmdBeginRendering(cmd, &rendering);
+    const VkViewport viewport{0, 0, static_cast<float>(options_.width), static_cast<float>(options_.height), 0, 1};
+    const VkRect2D scissor{{0, 0}, {options_.width, options_.height}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    hooks_.overlay(cmd, slotIndex, {options_.width, options_.height});
+    device.fn().cmdEndRendering(cmd);
 }
 
 void SceneRenderer::drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex) {
@@ -324,11 +360,6 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     }
     if (hooks_.afterOpaque) hooks_.afterOpaque(cmd, view);
     device.fn().cmdEndRendering(cmd);
-    vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                     {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
-                     {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                      VK_ACCESS_2_TRANSFER_READ_BIT});
 }
 
 } // namespace sw::render

@@ -25,6 +25,9 @@ struct RendererOptions {
 struct FrameHooks {
     std::function<void(VkCommandBuffer)> beforePasses;
     std::function<void(VkCommandBuffer, const View&)> afterOpaque;
+    // Screen-space drawing (a HUD) in a pass of its own after the lit pass: colour only,
+    // loaded, no depth attachment. `slotIndex` is the frame in flight being recorded.
+    std::function<void(VkCommandBuffer, uint32_t slotIndex, VkExtent2D)> overlay;
 };
 
 struct FrameStatistics {
@@ -53,18 +56,21 @@ public:
     // A camera set by the application (a game camera); without one, the scene's own or a framing.
     void setCamera(const glm::mat4& view, float yfov, float znear, float zfar);
     void setHooks(FrameHooks hooks) { hooks_ = std::move(hooks); }
+    FrameHooks& hooks() { return hooks_; } // to add one hook and keep the others
 
     const vk::GpuImage& colorTarget() const { return color_; }
     const FrameStatistics& statistics() const { return stats_; }
     const TargetFormats& formats() const { return formats_; }
     size_t litVariantCount() const { return pipelines_.litCount(); }
     tiers::Tier tier() const { return options_.tier; }
+    uint32_t framesInFlight() const { return options_.framesInFlight; }
 
 private:
     void createTargets();
     void createFrameResources();
     void recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet);
     void recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, const View& view, VkDescriptorSet frameSet);
+    void recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex);
     void drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex = 0);
 
     vk::Context& context_;

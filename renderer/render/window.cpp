@@ -40,6 +40,19 @@ std::vector<const char*> WindowSystem::requiredInstanceExtensions() const {
 void WindowSystem::poll() const { glfwPollEvents(); }
 void WindowSystem::waitEvents() const { glfwWaitEvents(); }
 
+GamepadSnapshot WindowSystem::gamepad() const {
+    GamepadSnapshot snapshot;
+    for (int joystick = GLFW_JOYSTICK_1; joystick <= GLFW_JOYSTICK_LAST; ++joystick) {
+        GLFWgamepadstate state;
+        if (!glfwJoystickIsGamepad(joystick) || !glfwGetGamepadState(joystick, &state)) continue;
+        snapshot.connected = true;
+        for (size_t b = 0; b < snapshot.buttons.size(); ++b) snapshot.buttons[b] = state.buttons[b] == GLFW_PRESS;
+        for (size_t a = 0; a < snapshot.axes.size(); ++a) snapshot.axes[a] = state.axes[a];
+        break;
+    }
+    return snapshot;
+}
+
 Window::Window(VkInstance instance, uint32_t width, uint32_t height, const std::string& title) : instance_(instance) {
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);

@@ -3,6 +3,7 @@
 // GLFW 3.3 has no null platform and would fail without a display.
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,13 @@ namespace sw::render {
 // True when an X11 or Wayland display is named in the environment (GLFW is not touched).
 bool displayAvailable();
 
+// A gamepad in GLFW's standard layout (GLFW_GAMEPAD_BUTTON_* and GLFW_GAMEPAD_AXIS_* index these).
+struct GamepadSnapshot {
+    bool connected = false;
+    std::array<bool, 15> buttons{};
+    std::array<float, 6> axes{}; // sticks -1 to 1 (y down), triggers -1 (released) to 1
+};
+
 class WindowSystem {
 public:
     WindowSystem();  // glfwInit; throws with GLFW's message when it fails
@@ -22,6 +30,8 @@ public:
     std::vector<const char*> requiredInstanceExtensions() const;
     void poll() const;
     void waitEvents() const;
+    // The first joystick with a gamepad mapping, or a snapshot with connected = false.
+    GamepadSnapshot gamepad() const;
 };
 
 class Window {

@@ -25,6 +25,7 @@ public:
 
     VkExtent2D extent() const { return extent_; }
     VkFormat format() const { return format_; }
+    bool canCapture() const { return canCapture_; } // images can be copied from (TRANSFER_SRC)
     VkImage image(uint32_t index) const { return images_[index]; }
     uint32_t imageCount() const { return static_cast<uint32_t>(images_.size()); }
     // Semaphore signalled when rendering into image `index` is done: one per image, so
@@ -38,6 +39,7 @@ private:
     VkSurfaceKHR surface_;
     bool vsync_;
     VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+    bool canCapture_ = false;
     VkFormat format_ = VK_FORMAT_UNDEFINED;
     VkExtent2D extent_{};
     std::vector<VkImage> images_;

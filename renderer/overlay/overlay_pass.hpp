@@ -1,0 +1,40 @@
+#pragma once
+// Draws an OverlayList over a frame: one instanced draw of screen-space quads, alpha
+// blended (premultiplied), no depth test. Record it inside a dynamic-rendering pass
+// whose formats were given at construction, after everything it should cover.
+#include "overlay_list.hpp"
+#include "shader_library.hpp"
+
+#include "resources.hpp"
+
+#include <vector>
+
+namespace sw::render {
+
+class OverlayPass {
+public:
+    static constexpr uint32_t kMaxQuads = 4096;
+
+    OverlayPass(vk::Context& context, ShaderLibrary& shaders, tiers::Tier tier, VkFormat colorFormat,
+                VkFormat depthFormat, uint32_t framesInFlight);
+
+    // `slotIndex` names the frame in flight whose buffer this frame may overwrite;
+    // quads past kMaxQuads are dropped (and counted).
+    void record(VkCommandBuffer cmd, uint32_t slotIndex, VkExtent2D target, const OverlayList& list);
+    uint64_t droppedQuads() const { return dropped_; }
+
+private:
+    vk::Context& context_;
+    vk::GpuImage atlas_;
+    vk::Sampler sampler_;
+    vk::DescriptorSetLayout setLayout_;
+    vk::DescriptorPool pool_;
+    VkDescriptorSet set_ = VK_NULL_HANDLE;
+    vk::PipelineLayout layout_;
+    vk::Pipeline pipeline_;
+    vk::GpuBuffer corners_;
+    std::vector<vk::GpuBuffer> instances_; // one per frame in flight, host-written
+    uint64_t dropped_ = 0;
+};
+
+} // namespace sw::render

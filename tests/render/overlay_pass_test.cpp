@@ -1,0 +1,113 @@
+// The overlay pass on the device: quads land on exact pixels, opaque ones replace the
+// scene, translucent ones blend in linear light, glyphs draw their texels, and pixels
+// outside every quad keep the scene; with validation (synchronization included) on.
+#include "context.hpp"
+#include "headless.hpp"
+#include "overlay_font.hpp"
+#include "overlay_pass.hpp"
+#include "shader_library.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+using namespace sw::render;
+
+namespace {
+
+constexpr uint32_t kSize = 96;
+
+struct Rendered {
+    Rgba8Image plain, overlaid;
+    int validationMessages = 0;
+};
+
+const uint8_t* pixel(const Rgba8Image& image, uint32_t x, uint32_t y) { return &image.pixels[(size_t{y} * image.width + x) * 4]; }
+
+uint8_t toSrgb8(double linear) {
+    const double encoded = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+    return static_cast<uint8_t>(std::lround(std::clamp(encoded, 0.0, 1.0) * 255.0));
+}
+double fromSrgb8(uint8_t value) {
+    const double c = value / 255.0;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+Rendered render(sw::tiers::Tier tier, const OverlayList& list) {
+    sw::vk::ContextOptions options;
+    options.validation = true;
+    sw::vk::Context context(options);
+    ShaderLibrary shaders(context.device(), fs::path(SW_SOURCE_DIR) / "shaders", sw::shader::SpirvCache::defaultDirectory());
+    const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SHARED_DIR) / "assets" / "gltf-samples" / "Box.gltf").string());
+    RendererOptions rendererOptions;
+    rendererOptions.width = rendererOptions.height = kSize;
+    rendererOptions.tier = tier;
+    SceneRenderer renderer(context, shaders, scene, rendererOptions);
+    Rendered out;
+    out.plain = renderHeadless(context, renderer, 2).image;
+    OverlayPass pass(context, shaders, tier, renderer.formats().color, VK_FORMAT_UNDEFINED, renderer.framesInFlight());
+    renderer.hooks().overlay = [&](VkCommandBuffer cmd, uint32_t slot, VkExtent2D target) { pass.record(cmd, slot, target, list); };
+    const HeadlessResult result = renderHeadless(context, renderer, 3);
+    out.overlaid = result.image;
+    bool timed = false;
+    for (const auto& time : result.passTimes) timed = timed || time.name == "overlay";
+    EXPECT_TRUE(timed) << "the overlay pass has its own GPU timing";
+    out.validationMessages = context.validationMessages();
+    return out;
+}
+
+} // namespace
+
+class OverlayPassTest : public ::testing::TestWithParam<sw::tiers::Tier> {};
+
+TEST_P(OverlayPassTest, QuadsCoverExactlyTheirPixels) {
+    OverlayList list;
+    list.rect(8, 8, 16, 16, {1.0f, 0.0f, 0.0f, 1.0f});    // opaque red
+    list.rect(40, 8, 16, 16, {0.0f, 0.0f, 1.0f, 0.5f});   // half blue
+    list.text(8, 40, 4, "H", {0.0f, 1.0f, 0.0f, 1.0f});   // 4x4-pixel font texels
+    const Rendered r = render(GetParam(), list);
+    EXPECT_EQ(r.validationMessages, 0);
+
+    for (uint32_t y = 8; y < 24; ++y)
+        for (uint32_t x = 8; x < 24; ++x) {
+            const uint8_t* p = pixel(r.overlaid, x, y);
+            ASSERT_EQ(p[0], 255) << x << "," << y;
+            ASSERT_EQ(p[1], 0);
+            ASSERT_EQ(p[2], 0);
+        }
+    // Translucent: blended in linear light, written back as sRGB.
+    for (uint32_t y = 9; y < 23; y += 4)
+        for (uint32_t x = 41; x < 55; x += 4) {
+            const uint8_t* scene = pixel(r.plain, x, y);
+            const uint8_t* p = pixel(r.overlaid, x, y);
+            EXPECT_NEAR(p[0], toSrgb8(fromSrgb8(scene[0]) * 0.5), 1);
+            EXPECT_NEAR(p[2], toSrgb8(fromSrgb8(scene[2]) * 0.5 + 0.5), 1);
+        }
+    // The H: its left stem (font column 0) is lit, the gap between the stems (column 2
+    // on row 0) shows the scene.
+    for (uint32_t row = 0; row < 7; ++row) {
+        const uint8_t* stem = pixel(r.overlaid, 8 + 1, 40 + row * 4 + 1);
+        EXPECT_EQ(stem[1], 255) << "row " << row;
+        EXPECT_EQ(stem[0], 0);
+    }
+    const uint8_t* gap = pixel(r.overlaid, 8 + 2 * 4 + 1, 40 + 1);
+    const uint8_t* gapScene = pixel(r.plain, 8 + 2 * 4 + 1, 40 + 1);
+    EXPECT_EQ(std::vector<uint8_t>(gap, gap + 3), std::vector<uint8_t>(gapScene, gapScene + 3));
+    // Away from every quad the scene is untouched.
+    for (uint32_t y = 0; y < kSize; y += 5)
+        for (uint32_t x = 60; x < kSize; x += 5)
+            ASSERT_EQ(std::vector<uint8_t>(pixel(r.overlaid, x, y), pixel(r.overlaid, x, y) + 4),
+                      std::vector<uint8_t>(pixel(r.plain, x, y), pixel(r.plain, x, y) + 4))
+                << x << "," << y;
+}
+
+INSTANTIATE_TEST_SUITE_P(Tiers, OverlayPassTest,
+                         ::testing::Values(sw::tiers::Tier::PS11, sw::tiers::Tier::PS20, sw::tiers::Tier::PS30),
+                         [](const auto& param) {
+                             std::string name(sw::tiers::tierName(param.param));
+                             name.erase(std::remove(name.begin(), name.end(), '.'), name.end());
+                             return name;
+                         });
