@@ -12,6 +12,7 @@ namespace sw::game {
 
 void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
     addTierOptions(app, options.tiers);
+    options.tierFlag = app.get_option("--tier");
     app.add_flag("--headless", options.headless, "play a replay without a window (the default with no display)");
     app.add_option("--replay", options.replay, "the replay to play (default: the bundled demo)");
     app.add_option("--record", options.record, "in a window: record the inputs to this replay file");
@@ -19,13 +20,20 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
     app.add_option("--screenshot-every", options.screenshotEvery, "headless: write every Nth frame as PNG into DIR")
         ->expected(2)
         ->type_name("N DIR");
-    app.add_option("--width", options.width, "frame width in pixels")->check(CLI::Range(16u, 8192u));
-    app.add_option("--height", options.height, "frame height in pixels")->check(CLI::Range(16u, 8192u));
+    options.widthFlag = app.add_option("--width", options.width, "frame width in pixels")->check(CLI::Range(16u, 8192u));
+    options.heightFlag = app.add_option("--height", options.height, "frame height in pixels")->check(CLI::Range(16u, 8192u));
     app.add_option("--device", options.device, "use the first Vulkan device whose name contains this text");
     app.add_flag("--validation,!--no-validation", options.validation,
                  "enable the Khronos validation layer; any message fails the run");
-    app.add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
+    options.vsyncFlag = app.add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
     app.add_option("--max-steps", options.maxSteps, "in a window: quit after this many simulation steps");
+    app.add_option("--steps-per-frame", options.stepsPerFrame,
+                   "in a window: run this many steps per frame instead of following the clock (tests)")
+        ->check(CLI::Range(1u, 16u));
+    app.add_option("--window-screenshot", options.windowScreenshot,
+                   "in a window: write the last frame, as the window shows it, to this PNG");
+    app.add_option("--settings", options.settingsFile,
+                   "settings file (default: $XDG_CONFIG_HOME/sweetwater/settings.json)");
 }
 
 namespace {
@@ -63,6 +71,11 @@ int runPlay(const PlayCommandOptions& options) {
     contextOptions.deviceName = options.device;
     contextOptions.cacheDirectory = shader::SpirvCache::defaultDirectory();
 
+    // Read (and so checked) on every run: a broken file is reported, never replaced.
+    const std::filesystem::path settingsFile =
+        options.settingsFile.empty() ? defaultSettingsPath() : std::filesystem::path(options.settingsFile);
+    const Settings settings = loadSettings(settingsFile);
+
     if (!headless) {
         render::WindowSystem windows;
         contextOptions.instanceExtensions = windows.requiredInstanceExtensions();
@@ -70,15 +83,24 @@ int runPlay(const PlayCommandOptions& options) {
         vk::Context context(contextOptions);
         render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
         WindowedPlayOptions windowed;
-        windowed.width = options.width;
-        windowed.height = options.height;
-        windowed.vsync = options.vsync;
+        // A flag on the command line wins over the settings file for this run.
+        const auto given = [](const CLI::Option* flag) { return flag && flag->count() > 0; };
+        windowed.width = given(options.widthFlag) ? options.width : settings.video.width;
+        windowed.height = given(options.heightFlag) ? options.height : settings.video.height;
+        windowed.vsync = given(options.vsyncFlag) ? options.vsync : settings.video.vsync;
         windowed.record = options.record;
         windowed.tiers = options.tiers;
+        if (!given(options.tierFlag)) windowed.tiers.tier = settings.video.tier;
+        highestAllowedTier(windowed.tiers);
         windowed.maxSteps = options.maxSteps;
+        windowed.stepsPerFrame = options.stepsPerFrame;
+        windowed.screenshot = options.windowScreenshot;
+        windowed.settings = settings;
+        windowed.settingsFile = settingsFile;
         const PlayResult result = playWindowed(windows, context, shaders, windowed);
         std::printf("sweetwater: %s after %llu steps (state %016llx)\n", result.result.c_str(),
                     static_cast<unsigned long long>(result.steps), static_cast<unsigned long long>(result.stateHash));
+        for (const std::string& shot : result.screenshots) std::printf("  wrote %s\n", shot.c_str());
         return reportValidation(context);
     }
 

@@ -22,6 +22,14 @@ struct PlayCommandOptions {
     bool validation = false;
     bool vsync = true;
     uint64_t maxSteps = 0; // in a window: quit after this many steps (0: play on)
+    uint32_t stepsPerFrame = 0;  // in a window: fixed steps per frame instead of the clock (a test aid)
+    std::string windowScreenshot; // in a window: write the last frame as the window shows it
+    std::string settingsFile;     // default: the XDG config location
+    // Set by addPlayOptions: whether a flag was given, so the settings file fills in the rest.
+    const CLI::Option* tierFlag = nullptr;
+    const CLI::Option* widthFlag = nullptr;
+    const CLI::Option* heightFlag = nullptr;
+    const CLI::Option* vsyncFlag = nullptr;
 };
 
 void addPlayOptions(CLI::App& app, PlayCommandOptions& options);

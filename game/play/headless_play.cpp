@@ -1,6 +1,7 @@
 #include "headless_play.hpp"
 
 #include "headless.hpp"
+#include "hud_layer.hpp"
 #include "level_scene.hpp"
 
 #include "sw/tiers/tier.hpp"
@@ -14,10 +15,6 @@
 #include <stdexcept>
 
 namespace sw::game {
-namespace {
-
-} // namespace
-
 PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, const Replay& replay,
                         const PlayOptions& options) {
     const PlayableLevel playable = loadPlayableLevel(replay.levelId);
@@ -28,6 +25,7 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     rendererOptions.height = options.height;
     rendererOptions.tier = options.tier;
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
+    HudLayer hud(context, shaders, renderer);
 
     render::HeadlessPresenter presenter(context, renderer.colorTarget().extent());
     PlayResult result;
@@ -39,9 +37,13 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     };
     while (!finished()) {
         const auto start = std::chrono::steady_clock::now();
-        for (uint32_t s = 0; s < options.stepsPerFrame && !finished(); ++s) world.step(replay.frames[input++]);
+        for (uint32_t s = 0; s < options.stepsPerFrame && !finished(); ++s) {
+            world.step(replay.frames[input++]);
+            hud.observeStep(world);
+        }
         // Headless frames fall on step boundaries: the interpolation is at its end.
         updateLevelScene(renderer, level, world, 1.0f);
+        hud.compose(world, nullptr);
         const bool screenshot = options.screenshotEvery && result.frames % options.screenshotEvery == 0;
         const auto image = presenter.frame(renderer, screenshot);
         if (image) {

@@ -1,5 +1,7 @@
 #include "windowed_play.hpp"
 
+#include "hud_layer.hpp"
+#include "input_mapping.hpp"
 #include "level_scene.hpp"
 #include "sim/fixed_step.hpp"
 #include "windowed.hpp"
@@ -11,28 +13,33 @@
 namespace sw::game {
 namespace {
 
-// Default key bindings: A/D or arrows move, W/Space jump, S/Ctrl crouch, J or the left
-// mouse button fire, R reload, Q/E switch weapons, Escape quits.
-InputFrame sampleInput(const render::Window& window, int facing) {
-    InputFrame input;
-    auto any = [&](std::initializer_list<int> keys) {
-        for (int key : keys)
-            if (window.keyDown(key)) return true;
-        return false;
-    };
-    if (any({GLFW_KEY_A, GLFW_KEY_LEFT})) input.press(Button::Left);
-    if (any({GLFW_KEY_D, GLFW_KEY_RIGHT})) input.press(Button::Right);
-    if (any({GLFW_KEY_W, GLFW_KEY_SPACE, GLFW_KEY_UP})) input.press(Button::Jump);
-    if (any({GLFW_KEY_S, GLFW_KEY_LEFT_CONTROL, GLFW_KEY_DOWN})) input.press(Button::Crouch);
-    if (any({GLFW_KEY_J}) || window.mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT)) input.press(Button::Fire);
-    if (any({GLFW_KEY_R})) input.press(Button::Reload);
-    if (any({GLFW_KEY_E})) input.press(Button::NextWeapon);
-    if (any({GLFW_KEY_Q})) input.press(Button::PreviousWeapon);
-    // Aim: up/down keys tilt the aim from the facing direction.
-    const float tilt = window.keyDown(GLFW_KEY_I) ? 0.7f : window.keyDown(GLFW_KEY_K) ? -0.7f : 0.0f;
-    input.aim = glm::vec2(static_cast<float>(facing), tilt);
-    return input;
-}
+// Presses (not holds) of the keys the menu reads, so one tap moves one item.
+class MenuKeys {
+public:
+    MenuInput sample(const render::Window& window, const render::GamepadSnapshot& pad) {
+        MenuInput input;
+        input.up = edge(0, window.keyDown(GLFW_KEY_UP) || window.keyDown(GLFW_KEY_W) || padButton(pad, GLFW_GAMEPAD_BUTTON_DPAD_UP));
+        input.down = edge(1, window.keyDown(GLFW_KEY_DOWN) || window.keyDown(GLFW_KEY_S) ||
+                                 padButton(pad, GLFW_GAMEPAD_BUTTON_DPAD_DOWN));
+        input.left = edge(2, window.keyDown(GLFW_KEY_LEFT) || window.keyDown(GLFW_KEY_A) ||
+                                 padButton(pad, GLFW_GAMEPAD_BUTTON_DPAD_LEFT));
+        input.right = edge(3, window.keyDown(GLFW_KEY_RIGHT) || window.keyDown(GLFW_KEY_D) ||
+                                  padButton(pad, GLFW_GAMEPAD_BUTTON_DPAD_RIGHT));
+        input.confirm = edge(4, window.keyDown(GLFW_KEY_ENTER) || window.keyDown(GLFW_KEY_SPACE) ||
+                                    padButton(pad, GLFW_GAMEPAD_BUTTON_A));
+        input.back = edge(5, padButton(pad, GLFW_GAMEPAD_BUTTON_B));
+        return input;
+    }
+
+private:
+    static bool padButton(const render::GamepadSnapshot& pad, int b) { return pad.connected && pad.buttons[size_t(b)]; }
+    bool edge(int index, bool down) {
+        const bool pressed = down && !held_[size_t(index)];
+        held_[size_t(index)] = down;
+        return pressed;
+    }
+    std::array<bool, 6> held_{};
+};
 
 } // namespace
 
@@ -48,34 +55,69 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     rendererOptions.height = options.height;
     rendererOptions.tier = chooseTier(options.tiers, context, shaders, level.scene, rendererOptions);
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
+    HudLayer hud(context, shaders, renderer);
 
     Replay recording;
     recording.seed = seed;
     recording.levelId = world.level().id;
     FixedStepClock clock;
+    PauseMenu menu(options.settings);
+    bool paused = false, pauseWasHeld = true, quit = false, captured = false;
+    MenuKeys menuKeys;
+    const KeyDown keyDown = [&](int key) { return window.keyDown(key); };
+
     render::WindowedOptions loop;
     loop.vsync = options.vsync;
+    loop.onCapture = [&](const render::Rgba8Image& image) {
+        render::writePng(options.screenshot, image);
+        captured = true;
+    };
     loop.beforeFrame = [&](double seconds) {
-        if (window.keyDown(GLFW_KEY_ESCAPE)) return false;
-        const StepPlan plan = clock.advance(seconds);
+        const render::GamepadSnapshot pad = windows.gamepad();
+        const bool pauseHeldNow = pauseHeld(menu.settings(), keyDown, pad);
+        if (pauseHeldNow && !pauseWasHeld) paused = !paused;
+        pauseWasHeld = pauseHeldNow;
+        if (paused) {
+            const MenuOutcome outcome = menu.handle(menuKeys.sample(window, pad));
+            if (outcome == MenuOutcome::Resume) paused = false;
+            if (outcome == MenuOutcome::Quit) quit = true;
+            if (menu.takeChanged() && !options.settingsFile.empty()) saveSettings(options.settingsFile, menu.settings());
+        } else {
+            menuKeys.sample(window, pad); // keep the edges current while playing
+        }
+        if (quit) return render::FrameRequest::Stop;
+        // Paused: the clock does not run, so resuming does not replay the paused time.
+        const StepPlan plan = paused ? StepPlan{0, clock.alpha()}
+                              : options.stepsPerFrame ? StepPlan{static_cast<int>(options.stepsPerFrame), 1.0f}
+                                                      : clock.advance(seconds);
         const auto stepsLeft = [&] { return !options.maxSteps || world.stepCount() < options.maxSteps; };
+        const bool wasRunning = stepsLeft() && world.status() != WorldStatus::Complete;
         for (int s = 0; s < plan.steps && world.status() != WorldStatus::Complete && stepsLeft(); ++s) {
-            const InputFrame input = sampleInput(window, world.player().facing);
+            const InputFrame input = gameInput(menu.settings(), keyDown, window.mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT), pad,
+                                               world.player().facing);
             world.step(input);
+            hud.observeStep(world);
             recording.frames.push_back(input);
         }
         updateLevelScene(renderer, level, world, plan.alpha);
-        if (!stepsLeft()) return false;
-        return world.status() != WorldStatus::Complete;
+        hud.compose(world, paused ? &menu : nullptr);
+        const bool running = stepsLeft() && world.status() != WorldStatus::Complete;
+        if (running) return render::FrameRequest::Render;
+        // The last frame: shown (and captured when asked) once, then the loop ends.
+        if (!options.screenshot.empty() && !captured) return render::FrameRequest::RenderAndCapture;
+        return wasRunning ? render::FrameRequest::Render : render::FrameRequest::Stop;
     };
     render::runWindowLoop(windows, window, context, renderer, loop);
     if (!options.record.empty()) writeReplay(options.record, recording);
+    if (!options.screenshot.empty() && !captured && !quit)
+        throw std::runtime_error(options.screenshot.string() + ": the window closed before the screenshot was taken");
 
     PlayResult result;
     result.steps = world.stepCount();
     result.stateHash = world.stateHash();
     result.deaths = world.deaths();
     result.result = world.status() == WorldStatus::Complete ? "complete" : "quit";
+    if (captured) result.screenshots.push_back(options.screenshot.string());
     return result;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// The game in a window: keyboard and mouse (gamepads through GLFW) sampled once per
-// 60 Hz step, rendering decoupled and interpolated; the inputs can be recorded.
+// The game in a window: keyboard, mouse and gamepad sampled once per 60 Hz step,
+// rendering decoupled and interpolated, the HUD over it, a pause menu whose changes are
+// saved to the settings file; the inputs can be recorded.
 #include "headless_play.hpp"
+#include "settings/settings.hpp"
 #include "window.hpp"
 #include "../cli/tier_selection.hpp"
 
@@ -13,6 +15,12 @@ struct WindowedPlayOptions {
     std::string record; // replay file to write, or empty
     TierOptions tiers;
     uint64_t maxSteps = 0; // 0: until the window closes or the level is complete
+    // Test aids: a fixed number of steps per frame instead of the wall clock (0: real
+    // time), and a screenshot of the window's last frame.
+    uint32_t stepsPerFrame = 0;
+    std::filesystem::path screenshot;
+    Settings settings;
+    std::filesystem::path settingsFile; // where the pause menu saves
 };
 
 PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& context, render::ShaderLibrary& shaders,

@@ -24,6 +24,8 @@ public:
 
     // frameSeconds: real time since the previous frame; negative values count as 0.
     StepPlan advance(double frameSeconds);
+    // Where between the last two states the clock stands now (advance's last alpha).
+    float alpha() const { return static_cast<float>(accumulated_ * kStepsPerSecond); }
 
 private:
     double accumulated_ = 0.0; // double: hours of frames do not drift

@@ -4,6 +4,8 @@ set -uo pipefail
 case_name=$1 sweetwater=$2 source_root=$3 shared_root=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# The developer's own settings file must not change what a test sees.
+export XDG_CONFIG_HOME="$work/config"
 samples="$shared_root/assets/gltf-samples"
 
 fail() { echo "FAIL: $*"; exit 1; }
@@ -123,5 +125,40 @@ window-resize)
   recreated=$(sed -n 's/.*recreated the swapchain \([0-9]*\) time.*/\1/p' "$work/out")
   [ -n "$recreated" ] && [ "$recreated" -ge 100 ] || fail "swapchain recreated ${recreated:-0} times, expected >= 100: $(cat "$work/out")"
   echo "ok: $(cat "$work/out")" ;;
+window-screenshot)
+  command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
+  # Four seconds of the level in a window, two steps a frame so the state is the same
+  # every run; the window's own image must show the level, the player, the HUD and
+  # shadows: tests/goldens/window/prison_ship.png, same tolerance as the render goldens.
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" --tier ps3.0 --max-steps 240 \
+    --steps-per-frame 2 --no-vsync --width 480 --height 270 --window-screenshot "$work/window.png" \
+    >"$work/out" 2>"$work/err" || fail "windowed play exited $?: $(tail -n 20 "$work/err")"
+  grep -q "wrote $work/window.png" "$work/out" || fail "no screenshot reported: $(cat "$work/out")"
+  "$IMAGE_COMPARE" "$work/window.png" "$source_root/tests/goldens/window/prison_ship.png" \
+    "${SW_TEST_OUTPUT_DIR:-$work}/window" || fail "the window does not match its golden"
+  [ ! -e "$work/config/sweetwater/settings.json" ] || fail "playing without changing a setting wrote the settings file"
+  echo "ok: $(head -n1 "$work/out")" ;;
+settings)
+  # A broken settings file: one clear line naming the file and the field, exit 1, and
+  # the file left exactly as it was.
+  config="$work/config/sweetwater"
+  mkdir -p "$config"
+  check_broken() {
+    printf '%s' "$1" >"$config/settings.json"
+    cp "$config/settings.json" "$work/before.json"
+    expect_error 1 "$config/settings.json: $2" --headless --width 64 --height 64
+    cmp -s "$config/settings.json" "$work/before.json" || fail "the broken settings file was changed"
+  }
+  check_broken '{"video": {"width": 3}}' "video.width: 3 is outside"
+  check_broken '{"video": {"tier": "ps4.0"}}' "video.tier: must be"
+  check_broken '{"audio": {"master": 2}}' "audio.master: must be from 0 to 1"
+  check_broken '{"bindings": {"jump": ["SPACEBAR"]}}' "bindings.jump: .SPACEBAR. is not a key name"
+  check_broken '{"vidoe": {}}' "vidoe: unknown setting"
+  check_broken '{"video": ' "not valid JSON"
+  printf '{"video": {"width": 640}}' >"$work/elsewhere.json"
+  "$sweetwater" --settings "$work/elsewhere.json" --headless --width 64 --height 64 \
+    --replay "$source_root/assets/data/demos/test_level.replay" >"$work/out" 2>"$work/err" \
+    || fail "--settings with a good file exited $?: $(cat "$work/err")"
+  echo "ok: broken settings refused, files kept" ;;
 *) fail "unknown case $case_name" ;;
 esac

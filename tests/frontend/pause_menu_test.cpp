@@ -1,0 +1,87 @@
+// The pause menu as pure state: navigation, each setting's steps and limits, and the
+// changed flag that decides when the settings are saved.
+#include "ui/pause_menu.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace sw::game;
+using Item = PauseMenu::Item;
+
+namespace {
+
+MenuInput press(bool MenuInput::*key) {
+    MenuInput input;
+    input.*key = true;
+    return input;
+}
+
+void selectItem(PauseMenu& menu, Item item) {
+    while (menu.selected() != item) menu.handle(press(&MenuInput::down));
+}
+
+} // namespace
+
+TEST(PauseMenu, NavigationWrapsBothWays) {
+    PauseMenu menu{Settings{}};
+    EXPECT_EQ(menu.selected(), Item::Resume);
+    menu.handle(press(&MenuInput::up));
+    EXPECT_EQ(menu.selected(), Item::Quit);
+    menu.handle(press(&MenuInput::down));
+    EXPECT_EQ(menu.selected(), Item::Resume);
+}
+
+TEST(PauseMenu, ResumeQuitAndBack) {
+    PauseMenu menu{Settings{}};
+    EXPECT_EQ(menu.handle(press(&MenuInput::confirm)), MenuOutcome::Resume);
+    EXPECT_EQ(menu.handle(press(&MenuInput::back)), MenuOutcome::Resume);
+    selectItem(menu, Item::Quit);
+    EXPECT_EQ(menu.handle(press(&MenuInput::confirm)), MenuOutcome::Quit);
+    EXPECT_FALSE(menu.takeChanged());
+}
+
+TEST(PauseMenu, VolumesStepByTenthsAndStopAtTheEnds) {
+    Settings settings;
+    settings.audio.master = 0.8f;
+    PauseMenu menu{settings};
+    selectItem(menu, Item::Master);
+    menu.handle(press(&MenuInput::right));
+    EXPECT_FLOAT_EQ(menu.settings().audio.master, 0.9f);
+    EXPECT_TRUE(menu.takeChanged());
+    EXPECT_FALSE(menu.takeChanged()); // once per change
+    for (int i = 0; i < 5; ++i) menu.handle(press(&MenuInput::right));
+    EXPECT_FLOAT_EQ(menu.settings().audio.master, 1.0f);
+    for (int i = 0; i < 15; ++i) menu.handle(press(&MenuInput::left));
+    EXPECT_FLOAT_EQ(menu.settings().audio.master, 0.0f);
+    EXPECT_EQ(menu.label(Item::Master), "MASTER VOLUME  < 0% >");
+    menu.takeChanged();
+    menu.handle(press(&MenuInput::left)); // already at 0: nothing changes, nothing to save
+    EXPECT_FALSE(menu.takeChanged());
+}
+
+TEST(PauseMenu, TierAndResolutionCycle) {
+    PauseMenu menu{Settings{}};
+    selectItem(menu, Item::Tier);
+    menu.handle(press(&MenuInput::right));
+    EXPECT_EQ(menu.settings().video.tier, "ps1.1");
+    menu.handle(press(&MenuInput::left));
+    menu.handle(press(&MenuInput::left));
+    EXPECT_EQ(menu.settings().video.tier, "ps3.0");
+    selectItem(menu, Item::Resolution);
+    menu.handle(press(&MenuInput::right));
+    EXPECT_EQ(menu.settings().video.width, 1600u);
+    EXPECT_EQ(menu.settings().video.height, 900u);
+    selectItem(menu, Item::Vsync);
+    menu.handle(press(&MenuInput::confirm));
+    EXPECT_FALSE(menu.settings().video.vsync);
+    EXPECT_TRUE(menu.takeChanged());
+}
+
+TEST(PauseMenu, DrawsEveryItem) {
+    PauseMenu menu{Settings{}};
+    sw::render::OverlayList overlay;
+    menu.draw(overlay, 640, 360);
+    size_t glyphs = 0;
+    for (int i = 0; i < PauseMenu::kItemCount; ++i)
+        for (char c : menu.label(static_cast<Item>(i))) glyphs += c != ' ';
+    EXPECT_GT(overlay.quads().size(), glyphs); // every label's glyphs, plus the shade and highlight
+}
