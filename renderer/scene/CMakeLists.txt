@@ -8,6 +8,9 @@ add_library(sw_scene STATIC
   vertex_generation.cpp # flat/smooth normals, tangents
   material_conversion.cpp # images, samplers, textures, materials
   scene_graph.cpp       # nodes, cameras, lights, hierarchy, default scene
+  skin_animation.cpp    # skins, animations: references and key data checked
+  animation_sampling.cpp # a sampler's value at a time; skinning of vertices
+  scene_merge.cpp       # one scene appended to another (characters in a level)
   extras_json.cpp       # tinygltf::Value to JSON text
   load_context.cpp      # error messages
   scene.cpp             # Scene::worldBounds, firstCameraNode

@@ -237,15 +237,30 @@ std::vector<float> readFloatAccessor(const LoadContext& context, int accessorInd
     }
     const int ct = accessor.componentType;
     bool allowed = ct == TINYGLTF_COMPONENT_TYPE_FLOAT;
-    if (rule == ComponentRule::FloatOrNormalizedUnsigned && accessor.normalized &&
-        (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)) {
-        allowed = true;
-    }
+    const bool unsignedSmall = ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    const bool signedSmall = ct == TINYGLTF_COMPONENT_TYPE_BYTE || ct == TINYGLTF_COMPONENT_TYPE_SHORT;
+    if (rule == ComponentRule::FloatOrNormalizedUnsigned && accessor.normalized && unsignedSmall) allowed = true;
+    if (rule == ComponentRule::FloatOrNormalized && accessor.normalized && (unsignedSmall || signedSmall)) allowed = true;
     if (!allowed) {
         context.fail(element, "componentType " + std::to_string(ct) + (accessor.normalized ? " (normalized)" : "") +
                                   " is not allowed for " + user);
     }
     return readAccessor<float>(context, accessorIndex, user, true);
+}
+
+std::vector<uint32_t> readJointAccessor(const LoadContext& context, int accessorIndex, const std::string& user) {
+    const auto& accessor = accessorAt(context, accessorIndex, user);
+    const std::string element = elementName("accessors", static_cast<std::size_t>(accessorIndex));
+    if (accessor.type != TINYGLTF_TYPE_VEC4)
+        context.fail(element, std::string("type ") + typeName(accessor.type) + " is not VEC4 as " + user + " requires");
+    const int ct = accessor.componentType;
+    if (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+        context.fail(element, "componentType " + std::to_string(ct) + " is not unsigned byte or short as " + user + " requires");
+    return readAccessor<uint32_t>(context, accessorIndex, user, false);
+}
+
+std::vector<float> readMatrixAccessor(const LoadContext& context, int accessorIndex, const std::string& user) {
+    return readFloatAccessor(context, accessorIndex, user, TINYGLTF_TYPE_MAT4, ComponentRule::FloatOnly);
 }
 
 std::vector<uint32_t> readIndexAccessor(const LoadContext& context, int accessorIndex, const std::string& user) {

@@ -16,7 +16,8 @@ constexpr uint64_t kMaxElementsWithoutStorage = uint64_t{1} << 24;
 
 enum class ComponentRule {
     FloatOnly,                  // POSITION, NORMAL, TANGENT
-    FloatOrNormalizedUnsigned,  // TEXCOORD_n: float, or normalized unsigned byte/short
+    FloatOrNormalizedUnsigned,  // TEXCOORD_n, WEIGHTS_n: float, or normalized unsigned byte/short
+    FloatOrNormalized,          // animation rotations: float, or any normalized byte/short
 };
 
 // Returns count * components floats, normalised integers mapped to [0,1] / [-1,1].
@@ -24,6 +25,12 @@ enum class ComponentRule {
 // e.g. "meshes[0].primitives[1].attributes.NORMAL".
 std::vector<float> readFloatAccessor(const LoadContext& context, int accessorIndex, const std::string& user,
                                      int requiredType, ComponentRule rule);
+
+// JOINTS_n: VEC4 of unsigned byte or short, never normalized.
+std::vector<uint32_t> readJointAccessor(const LoadContext& context, int accessorIndex, const std::string& user);
+
+// MAT4 floats (inverse bind matrices), 16 per element, column-major.
+std::vector<float> readMatrixAccessor(const LoadContext& context, int accessorIndex, const std::string& user);
 
 // Scalar unsigned byte/short/int indices.
 std::vector<uint32_t> readIndexAccessor(const LoadContext& context, int accessorIndex, const std::string& user);

@@ -7,6 +7,7 @@
 #include "material_conversion.hpp"
 #include "mesh_conversion.hpp"
 #include "scene_graph.hpp"
+#include "skin_animation.hpp"
 
 #include <new>
 
@@ -27,6 +28,8 @@ Scene loadGltf(const std::string& path) {
         scene.cameras = detail::convertCameras(context);
         scene.lights = detail::convertLights(context);
         detail::convertNodeHierarchy(context, scene);
+        scene.skins = detail::convertSkins(context, scene);
+        scene.animations = detail::convertAnimations(context, scene);
         return scene;
     } catch (const LoadError&) {
         throw;

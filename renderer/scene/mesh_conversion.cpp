@@ -105,6 +105,22 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const tiny
         readMatchingAttribute(context, element, attributeAccessor(source, "TEXCOORD_0"), "TEXCOORD_0",
                               TINYGLTF_TYPE_VEC2, ComponentRule::FloatOrNormalizedUnsigned, vertexCount, 2);
 
+    const auto jointsAccessor = attributeAccessor(source, "JOINTS_0");
+    const auto weightsAccessor = attributeAccessor(source, "WEIGHTS_0");
+    if (jointsAccessor.has_value() != weightsAccessor.has_value())
+        context.fail(element, std::string("has ") + (jointsAccessor ? "JOINTS_0 without WEIGHTS_0" : "WEIGHTS_0 without JOINTS_0"));
+    std::vector<uint32_t> joints;
+    if (jointsAccessor) {
+        joints = readJointAccessor(context, *jointsAccessor, element + ".attributes.JOINTS_0");
+        if (joints.size() / 4 != vertexCount)
+            context.fail(elementName("accessors", static_cast<std::size_t>(*jointsAccessor)),
+                         "count " + std::to_string(joints.size() / 4) + " for " + element +
+                             ".attributes.JOINTS_0 differs from the POSITION count " + std::to_string(vertexCount));
+    }
+    const std::vector<float> weights =
+        readMatchingAttribute(context, element, weightsAccessor, "WEIGHTS_0", TINYGLTF_TYPE_VEC4,
+                              ComponentRule::FloatOrNormalizedUnsigned, vertexCount, 4);
+
     Primitive primitive;
     if (source.material >= 0 || source.material < -1) {
         if (source.material < 0 || static_cast<std::size_t>(source.material) >= context.model->materials.size()) {
@@ -141,6 +157,26 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const tiny
             vertex.tangent = {tangents[v * 4], tangents[v * 4 + 1], tangents[v * 4 + 2], tangents[v * 4 + 3]};
         }
         if (!uvs.empty()) vertex.uv = {uvs[v * 2], uvs[v * 2 + 1]};
+    }
+
+    if (!joints.empty()) {
+        primitive.joints.resize(vertexCount);
+        primitive.weights.resize(vertexCount);
+        for (std::size_t v = 0; v < vertexCount; ++v) {
+            glm::vec4 w(weights[v * 4], weights[v * 4 + 1], weights[v * 4 + 2], weights[v * 4 + 3]);
+            for (int c = 0; c < 4; ++c)
+                if (!std::isfinite(w[c]) || w[c] < 0.0f)
+                    context.fail(element + ".attributes.WEIGHTS_0", "vertex " + std::to_string(v) + " has a weight that is negative or not finite");
+            const float sum = w.x + w.y + w.z + w.w;
+            // The spec asks for a sum of 1; exporters round. A vertex with no weight at all
+            // follows the skin's first joint rather than collapsing to the origin.
+            primitive.weights[v] = sum > 1e-6f ? w / sum : glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
+            for (int c = 0; c < 4; ++c) {
+                const uint32_t joint = joints[v * 4 + std::size_t(c)];
+                if (joint > 0xFFFFu) context.fail(element + ".attributes.JOINTS_0", "joint index " + std::to_string(joint) + " too large");
+                primitive.joints[v][c] = static_cast<uint16_t>(joint);
+            }
+        }
     }
 
     // glTF 2.0 §3.7.2.1: without normals, tangents are ignored too.

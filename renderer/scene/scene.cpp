@@ -57,6 +57,28 @@ Bounds Scene::worldBounds() const {
     return any ? Bounds{lo, hi} : Bounds{};
 }
 
+glm::mat4 Transform::matrix() const {
+    // T * R * S, as glTF composes them.
+    glm::mat4 m = glm::mat4_cast(rotation);
+    m[0] *= scale.x;
+    m[1] *= scale.y;
+    m[2] *= scale.z;
+    m[3] = glm::vec4(translation, 1.0f);
+    return m;
+}
+
+int Scene::findNode(std::string_view name) const {
+    for (size_t i = 0; i < nodes.size(); ++i)
+        if (nodes[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+int Scene::findAnimation(std::string_view name) const {
+    for (size_t i = 0; i < animations.size(); ++i)
+        if (animations[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
 std::optional<int> Scene::firstCameraNode() const {
     std::optional<int> found;
     forEachNodeDepthFirst(*this, [&](int index) {

@@ -1,11 +1,13 @@
 #pragma once
 // A glTF 2.0 scene as CPU data, validated and ready for upload. No Vulkan here.
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sw::scene {
@@ -38,6 +40,11 @@ struct Primitive {
     std::vector<uint32_t> indices; // always a triangle list after loading
     int material = -1;             // -1: the default material
     Bounds bounds;
+    // Skinning (JOINTS_0 / WEIGHTS_0), one per vertex, or empty: indices into the skin's
+    // joints, and weights that the loader normalised to sum to 1.
+    std::vector<glm::u16vec4> joints;
+    std::vector<glm::vec4> weights;
+    bool skinned() const { return !joints.empty(); }
 };
 
 struct Mesh {
@@ -108,8 +115,18 @@ struct Light {
     float outerConeAngle = 0.7853982f;
 };
 
+// A node's local transform as glTF splits it; animation replaces its parts.
+struct Transform {
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f}; // w, x, y, z
+    glm::vec3 scale{1.0f};
+    glm::mat4 matrix() const;
+};
+
 struct Node {
     std::string name;
+    Transform trs;          // the TRS parts (for a node given as a matrix: identity, and not animatable)
+    bool hasMatrix = false; // the file gave a matrix: `local` holds it, `trs` does not
     glm::mat4 local{1.0f};
     glm::mat4 world{1.0f}; // filled by the loader from the hierarchy
     int parent = -1;
@@ -117,7 +134,38 @@ struct Node {
     int mesh = -1;
     int camera = -1;
     int light = -1;
+    int skin = -1;
     std::string extrasJson; // the node's "extras" as JSON text, "" when absent
+};
+
+struct Skin {
+    std::string name;
+    std::vector<int> joints;                     // nodes
+    std::vector<glm::mat4> inverseBindMatrices;  // one per joint (identity when the file has none)
+    int skeleton = -1;                           // the common root, when the file names one
+};
+
+enum class AnimationPath { Translation, Rotation, Scale };
+enum class Interpolation { Linear, Step, CubicSpline };
+
+struct AnimationSampler {
+    std::vector<float> times;       // seconds, strictly increasing
+    std::vector<glm::vec4> values;  // per key (three per key for CUBICSPLINE: in-tangent, value, out-tangent);
+                                    // rotations as (x, y, z, w)
+    Interpolation interpolation = Interpolation::Linear;
+};
+
+struct AnimationChannel {
+    int node = -1;
+    AnimationPath path = AnimationPath::Translation;
+    int sampler = -1;
+};
+
+struct Animation {
+    std::string name;
+    std::vector<AnimationSampler> samplers;
+    std::vector<AnimationChannel> channels; // morph-target weights channels are dropped
+    float duration = 0.0f;                  // the last key time of any sampler
 };
 
 struct Scene {
@@ -131,6 +179,11 @@ struct Scene {
     std::vector<Light> lights;
     std::vector<Node> nodes;
     std::vector<int> roots; // nodes of the default scene
+    std::vector<Skin> skins;
+    std::vector<Animation> animations;
+
+    int findNode(std::string_view name) const;           // -1 when absent
+    int findAnimation(std::string_view name) const;      // -1 when absent
 
     // World-space bounds of every mesh instance in the default scene.
     Bounds worldBounds() const;

@@ -21,7 +21,8 @@ void checkReference(const LoadContext& context, const std::string& element, cons
     }
 }
 
-glm::mat4 localTransform(const LoadContext& context, const std::string& element, const tinygltf::Node& node) {
+// Reads the node's matrix or TRS parts into `node` (local, trs, hasMatrix).
+void readLocalTransform(const LoadContext& context, const std::string& element, const tinygltf::Node& source, Node& node) {
     auto checkLength = [&](const std::vector<double>& values, std::size_t expected, const char* name) {
         if (!values.empty() && values.size() != expected) {
             context.fail(element, std::string(name) + " has " + std::to_string(values.size()) +
@@ -31,29 +32,29 @@ glm::mat4 localTransform(const LoadContext& context, const std::string& element,
             if (!std::isfinite(v)) context.fail(element, std::string(name) + " is not finite");
         }
     };
-    checkLength(node.matrix, 16, "matrix");
-    checkLength(node.translation, 3, "translation");
-    checkLength(node.rotation, 4, "rotation");
-    checkLength(node.scale, 3, "scale");
+    checkLength(source.matrix, 16, "matrix");
+    checkLength(source.translation, 3, "translation");
+    checkLength(source.rotation, 4, "rotation");
+    checkLength(source.scale, 3, "scale");
 
-    if (!node.matrix.empty()) {
-        glm::mat4 matrix(1.0f);
+    if (!source.matrix.empty()) {
         // glTF stores matrices column-major, as glm does.
-        for (int i = 0; i < 16; ++i) glm::value_ptr(matrix)[i] = static_cast<float>(node.matrix[std::size_t(i)]);
-        return matrix;
+        for (int i = 0; i < 16; ++i) glm::value_ptr(node.local)[i] = static_cast<float>(source.matrix[std::size_t(i)]);
+        node.hasMatrix = true;
+        return;
     }
-    glm::mat4 transform(1.0f);
-    if (!node.translation.empty()) {
-        transform = glm::translate(transform, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
-    }
-    if (!node.rotation.empty()) {
+    if (!source.translation.empty())
+        node.trs.translation = glm::vec3(source.translation[0], source.translation[1], source.translation[2]);
+    if (!source.rotation.empty()) {
         // glTF quaternions are (x, y, z, w); glm's constructor takes w first.
-        const glm::quat rotation(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
-                                 static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]));
-        transform *= glm::mat4_cast(rotation);
+        node.trs.rotation = glm::quat(static_cast<float>(source.rotation[3]), static_cast<float>(source.rotation[0]),
+                                      static_cast<float>(source.rotation[1]), static_cast<float>(source.rotation[2]));
+        const float length = glm::length(node.trs.rotation);
+        if (!(length > 1e-6f)) context.fail(element, "rotation is a zero quaternion");
+        node.trs.rotation /= length;
     }
-    if (!node.scale.empty()) transform = glm::scale(transform, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
-    return transform;
+    if (!source.scale.empty()) node.trs.scale = glm::vec3(source.scale[0], source.scale[1], source.scale[2]);
+    node.local = node.trs.matrix();
 }
 
 int lightReference(const LoadContext& context, const std::string& element, const tinygltf::Node& node,
@@ -140,7 +141,7 @@ void convertNodeHierarchy(const LoadContext& context, Scene& scene) {
         const std::string element = elementName("nodes", i);
         Node& node = scene.nodes[i];
         node.name = source.name;
-        node.local = localTransform(context, element, source);
+        readLocalTransform(context, element, source, node);
         if (source.mesh != -1) checkReference(context, element, "mesh", source.mesh, scene.meshes.size(), "meshes");
         if (source.camera != -1) {
             checkReference(context, element, "camera", source.camera, scene.cameras.size(), "cameras");
@@ -148,6 +149,11 @@ void convertNodeHierarchy(const LoadContext& context, Scene& scene) {
         node.mesh = source.mesh;
         node.camera = source.camera;
         node.light = lightReference(context, element, source, scene.lights.size());
+        if (source.skin != -1) {
+            checkReference(context, element, "skin", source.skin, context.model->skins.size(), "skins");
+            if (source.mesh == -1) context.fail(element, "has a skin but no mesh");
+        }
+        node.skin = source.skin;
         node.extrasJson = extrasToJson(source.extras);
         node.children = source.children;
     }

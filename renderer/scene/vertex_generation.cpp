@@ -25,6 +25,18 @@ glm::vec3 anyPerpendicular(glm::vec3 n) {
 void generateFlatNormals(Primitive& primitive) {
     std::vector<Vertex> corners;
     corners.reserve(primitive.indices.size());
+    // The skin attributes follow their vertices into the unshared corners.
+    std::vector<glm::u16vec4> joints;
+    std::vector<glm::vec4> weights;
+    if (primitive.skinned()) {
+        for (std::size_t i = 0; i + 2 < primitive.indices.size(); i += 3)
+            for (std::size_t k = 0; k < 3; ++k) {
+                joints.push_back(primitive.joints[primitive.indices[i + k]]);
+                weights.push_back(primitive.weights[primitive.indices[i + k]]);
+            }
+        primitive.joints = std::move(joints);
+        primitive.weights = std::move(weights);
+    }
     for (std::size_t i = 0; i + 2 < primitive.indices.size(); i += 3) {
         Vertex a = primitive.vertices[primitive.indices[i]];
         Vertex b = primitive.vertices[primitive.indices[i + 1]];

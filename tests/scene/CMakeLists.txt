@@ -6,7 +6,8 @@ add_executable(sw_scene_tests
   malformed_corpus_test.cpp
   glb_loading_test.cpp
   vertex_generation_test.cpp
-  scene_features_test.cpp)
+  scene_features_test.cpp
+  skin_animation_test.cpp)
 target_link_libraries(sw_scene_tests PRIVATE sw_scene sw_warnings GTest::gtest_main ${SW_STB_LIBRARY})
 target_compile_definitions(sw_scene_tests PRIVATE
   SW_GLTF_SAMPLES_DIR="${SW_SHARED_ROOT}/assets/gltf-samples")

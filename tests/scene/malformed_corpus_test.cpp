@@ -288,6 +288,51 @@ std::vector<CorruptCase> corpus() {
                          return path;
                      },
                      {"byteLength"}});
+    // Skins and animations (SimpleSkin: node 0 skinned, joints 1 and 2; accessor 5 key
+    // times, 6 rotations).
+    cases.push_back({"SkinJointOutOfRange", mutate("SimpleSkin.gltf", [](Json& d) { d["skins"][0]["joints"][1] = 17; }),
+                     {"skins[0]", "joint 17 out of range"}});
+    cases.push_back({"SkinJointTwice", mutate("SimpleSkin.gltf", [](Json& d) { d["skins"][0]["joints"][1] = 1; }),
+                     {"skins[0]", "listed twice"}});
+    cases.push_back({"SkinTooFewInverseBindMatrices",
+                     mutate("SimpleSkin.gltf", [](Json& d) { d["skins"][0]["joints"].push_back(0); }),
+                     {"skins[0]", "inverseBindMatrices has 2 matrices for 3 joints"}});
+    cases.push_back({"NodeSkinOutOfRange", mutate("SimpleSkin.gltf", [](Json& d) { d["nodes"][0]["skin"] = 4; }),
+                     {"nodes[0]", "skin 4 out of range"}});
+    cases.push_back({"VertexNamesMissingJoint", mutate("SimpleSkin.gltf", [](Json& d) { d["skins"][0]["joints"].erase(1); }),
+                     {"JOINTS_0", "names joint 1 of a skin with 1"}});
+    cases.push_back({"JointsWithoutWeights", mutate("SimpleSkin.gltf", [](Json& d) {
+                         d["meshes"][0]["primitives"][0]["attributes"].erase("WEIGHTS_0");
+                     }),
+                     {"meshes[0].primitives[0]", "JOINTS_0 without WEIGHTS_0"}});
+    cases.push_back({"JointsAsFloat", mutate("SimpleSkin.gltf", [](Json& d) { d["accessors"][2]["componentType"] = 5126; }),
+                     {"accessors[2]", "JOINTS_0"}});
+    cases.push_back({"SkinnedMeshWithoutJoints", mutate("SimpleSkin.gltf", [](Json& d) {
+                         d["meshes"][0]["primitives"][0]["attributes"].erase("WEIGHTS_0");
+                         d["meshes"][0]["primitives"][0]["attributes"].erase("JOINTS_0");
+                     }),
+                     {"meshes[0].primitives[0]", "has no JOINTS_0"}});
+    cases.push_back({"AnimationKeyTimesDecrease", mutate("SimpleSkin.gltf", [](Json& d) {
+                         d["accessors"][5]["byteOffset"] = 48; // the rotations' bytes, read as times: 0, 0, ...
+                     }),
+                     {"animations[0].samplers[0].input", "key times must increase (key 1)"}});
+    cases.push_back({"AnimationOutputCountWrong", mutate("SimpleSkin.gltf", [](Json& d) { d["accessors"][6]["count"] = 11; }),
+                     {"animations[0].samplers[0]", "11 values for 12 keys"}});
+    cases.push_back({"AnimationUnknownInterpolation", mutate("SimpleSkin.gltf", [](Json& d) {
+                         d["animations"][0]["samplers"][0]["interpolation"] = "BEZIER";
+                     }),
+                     {"animations[0].samplers[0]", "BEZIER"}});
+    cases.push_back({"AnimationTargetsMatrixNode", mutate("SimpleSkin.gltf", [](Json& d) {
+                         d["nodes"][2].erase("rotation");
+                         d["nodes"][2]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+                     }),
+                     {"animations[0].channels[0]", "has a matrix"}});
+    cases.push_back({"AnimationRotationAsVec3", mutate("SimpleSkin.gltf", [](Json& d) { d["accessors"][6]["type"] = "VEC3"; }),
+                     {"accessors[6]", "VEC3"}});
+    cases.push_back({"AnimationSamplerOutOfRange", mutate("SimpleSkin.gltf", [](Json& d) {
+                         d["animations"][0]["channels"][0]["sampler"] = 3;
+                     }),
+                     {"animations[0].channels[0]", "sampler 3 out of range"}});
     return cases;
 }
 
