@@ -1,10 +1,12 @@
 #include "gpu_scene.hpp"
 
+#include "animation_sampling.hpp"
 #include "check.hpp"
 #include "mipmaps.hpp"
 #include "shared_types.h"
 
 #include <cstring>
+#include <stdexcept>
 
 namespace sw::render {
 namespace {
@@ -41,8 +43,10 @@ vk::Sampler createSampler(const vk::Device& device, const scene::Sampler& desc, 
     return vk::Sampler(device.get(), sampler);
 }
 
-GpuScene::GpuScene(vk::Context& context, const SceneLayouts& layouts, const scene::Scene& scene) : context_(context) {
+GpuScene::GpuScene(vk::Context& context, const SceneLayouts& layouts, const scene::Scene& scene, uint32_t framesInFlight)
+    : context_(context) {
     uploadGeometry(scene);
+    setupSkinning(scene, framesInFlight);
     createDefaultTextures();
     for (size_t i = 0; i < scene.samplers.size(); ++i)
         samplers_.push_back(createSampler(context.device(), scene.samplers[i], VK_LOD_CLAMP_NONE, "sampler " + std::to_string(i)));
@@ -54,13 +58,19 @@ GpuScene::GpuScene(vk::Context& context, const SceneLayouts& layouts, const scen
 void GpuScene::uploadGeometry(const scene::Scene& scene) {
     std::vector<scene::Vertex> vertices;
     std::vector<uint32_t> indices;
-    struct Range { uint32_t firstIndex, indexCount; int32_t vertexOffset; int material; scene::Bounds bounds; };
+    struct Range {
+        uint32_t firstIndex, indexCount;
+        int32_t vertexOffset;
+        int material;
+        scene::Bounds bounds;
+        const scene::Primitive* primitive;
+    };
     std::vector<std::vector<Range>> meshRanges(scene.meshes.size());
     for (size_t m = 0; m < scene.meshes.size(); ++m)
         for (const auto& primitive : scene.meshes[m].primitives) {
             if (primitive.indices.empty()) continue;
             meshRanges[m].push_back({static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(primitive.indices.size()),
-                                     static_cast<int32_t>(vertices.size()), primitive.material, primitive.bounds});
+                                     static_cast<int32_t>(vertices.size()), primitive.material, primitive.bounds, &primitive});
             vertices.insert(vertices.end(), primitive.vertices.begin(), primitive.vertices.end());
             indices.insert(indices.end(), primitive.indices.begin(), primitive.indices.end());
         }
@@ -82,6 +92,10 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
             draw.world = node.world;
             draw.localBounds = range.bounds;
             draw.worldBounds = scene::transformBounds(range.bounds, node.world);
+            if (node.skin >= 0 && range.primitive->skinned()) {
+                draw.skinnedNode = static_cast<int>(nodeIndex);
+                draw.source = range.primitive;
+            }
             nodeDraws_[nodeIndex].push_back(draws_.size());
             bounds_ = first ? draw.worldBounds
                             : scene::Bounds{glm::min(bounds_.min, draw.worldBounds.min), glm::max(bounds_.max, draw.worldBounds.max)};
@@ -104,8 +118,67 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
     context_.uploader().toBuffer(indices_, bytesOf(indices));
 }
 
+void GpuScene::setupSkinning(const scene::Scene& scene, uint32_t framesInFlight) {
+    const std::vector<glm::mat4> worlds = scene::nodeWorlds(scene, scene::restPose(scene));
+    for (Draw& draw : draws_) {
+        if (draw.skinnedNode < 0) continue;
+        draw.skinnedVertexOffset = static_cast<int32_t>(skinnedVertexCount_);
+        skinnedVertexCount_ += draw.source->vertices.size();
+        // Skinned vertices come out in world space: the draw's own matrix stays identity.
+        draw.world = glm::mat4(1.0f);
+        const int skin = scene.nodes[static_cast<size_t>(draw.skinnedNode)].skin;
+        skinPoses_[draw.skinnedNode] = scene::jointMatrices(scene.skins[static_cast<size_t>(skin)], worlds);
+    }
+    if (skinnedVertexCount_ == 0) return;
+    for (uint32_t slot = 0; slot < framesInFlight; ++slot)
+        skinnedVertices_.emplace_back(context_.device(), context_.allocator(), skinnedVertexCount_ * sizeof(scene::Vertex),
+                                      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vk::MemoryUse::HostUpload,
+                                      "skinned vertices " + std::to_string(slot));
+    slotPoseVersion_.assign(framesInFlight, 0);
+    prepareFrame(0); // the bounds of the rest pose, before any frame culls with them
+    slotPoseVersion_[0] = 0;
+    // The scene's bounds (which fit the shadow map) hold the skinned vertices where they are.
+    for (const Draw& draw : draws_)
+        if (draw.skinnedVertexOffset >= 0)
+            bounds_ = {glm::min(bounds_.min, draw.worldBounds.min), glm::max(bounds_.max, draw.worldBounds.max)};
+}
+
+void GpuScene::setSkinPose(int node, std::span<const glm::mat4> jointMatrices) {
+    auto it = skinPoses_.find(node);
+    if (it == skinPoses_.end()) throw std::invalid_argument("node " + std::to_string(node) + " has no skinned mesh");
+    if (jointMatrices.size() != it->second.size())
+        throw std::invalid_argument("node " + std::to_string(node) + ": " + std::to_string(jointMatrices.size()) +
+                                    " joint matrices for a skin of " + std::to_string(it->second.size()));
+    it->second.assign(jointMatrices.begin(), jointMatrices.end());
+    ++poseVersion_;
+}
+
+void GpuScene::prepareFrame(uint32_t slot) {
+    if (skinnedVertexCount_ == 0 || slotPoseVersion_.at(slot) == poseVersion_) return;
+    const vk::GpuBuffer& buffer = skinnedVertices_[slot];
+    auto* vertices = static_cast<scene::Vertex*>(buffer.mapped());
+    for (Draw& draw : draws_) {
+        if (draw.skinnedVertexOffset < 0) continue;
+        const std::span<scene::Vertex> out(vertices + draw.skinnedVertexOffset, draw.source->vertices.size());
+        scene::skinPrimitive(*draw.source, skinPoses_.at(draw.skinnedNode), out);
+        scene::Bounds bounds{out.front().position, out.front().position};
+        for (const scene::Vertex& v : out) {
+            bounds.min = glm::min(bounds.min, v.position);
+            bounds.max = glm::max(bounds.max, v.position);
+        }
+        draw.localBounds = draw.worldBounds = bounds;
+    }
+    buffer.flush(context_.device());
+    slotPoseVersion_[slot] = poseVersion_;
+}
+
+VkBuffer GpuScene::vertexBufferFor(const Draw& draw, uint32_t slot) const {
+    return draw.skinnedVertexOffset >= 0 ? skinnedVertices_.at(slot).get() : vertices_.get();
+}
+
 void GpuScene::setNodeWorld(int node, const glm::mat4& world) {
     for (size_t index : nodeDraws_.at(static_cast<size_t>(node))) {
+        if (draws_[index].skinnedVertexOffset >= 0) continue; // posed by its joints, in world space
         draws_[index].world = world;
         draws_[index].worldBounds = scene::transformBounds(draws_[index].localBounds, world);
     }

@@ -8,6 +8,7 @@
 #include "variant_key.hpp"
 
 #include <map>
+#include <span>
 
 namespace sw::render {
 
@@ -21,11 +22,16 @@ struct Draw {
     scene::Bounds worldBounds;
     bool doubleSided = false;
     uint32_t features = 0; // the material's variant features (variant_key.hpp)
+    // Skinned draws read world-space vertices skinned on the CPU each time the pose
+    // changes, from the frame's own dynamic buffer at this vertex offset; -1: static.
+    int32_t skinnedVertexOffset = -1;
+    int skinnedNode = -1;  // the scene node with the skin
+    const scene::Primitive* source = nullptr; // for skinned draws
 };
 
 class GpuScene {
 public:
-    GpuScene(vk::Context& context, const SceneLayouts& layouts, const scene::Scene& scene);
+    GpuScene(vk::Context& context, const SceneLayouts& layouts, const scene::Scene& scene, uint32_t framesInFlight);
 
     const std::vector<Draw>& draws() const { return draws_; }
     VkBuffer vertexBuffer() const { return vertices_.get(); }
@@ -34,6 +40,17 @@ public:
     scene::Bounds bounds() const { return bounds_; } // of the scene as loaded
     // Moves a node's draws (animated entities); the scene bounds that fit the shadow map stay.
     void setNodeWorld(int node, const glm::mat4& world);
+    // Poses a skinned node: one matrix per joint of its skin (scene::jointMatrices), in
+    // world space. The next prepareFrame of each frame in flight skins its vertices.
+    void setSkinPose(int node, std::span<const glm::mat4> jointMatrices);
+    // Skins what changed into frame `slot`'s dynamic vertices; updates skinned bounds.
+    void prepareFrame(uint32_t slot);
+    // The buffer a draw reads its vertices from in frame `slot`, and its vertex offset there.
+    VkBuffer vertexBufferFor(const Draw& draw, uint32_t slot) const;
+    int32_t vertexOffsetFor(const Draw& draw) const {
+        return draw.skinnedVertexOffset >= 0 ? draw.skinnedVertexOffset : draw.vertexOffset;
+    }
+    bool hasSkins() const { return skinnedVertexCount_ > 0; }
 
 private:
     const vk::GpuImage& textureImage(const scene::Scene& scene, int texture, bool srgb);
@@ -42,8 +59,17 @@ private:
     void createDefaultTextures();
     void createMaterials(const scene::Scene& scene, const SceneLayouts& layouts);
 
+    void setupSkinning(const scene::Scene& scene, uint32_t framesInFlight);
+
     vk::Context& context_;
     vk::GpuBuffer vertices_, indices_, materialUniforms_;
+    // Skinning: per skinned node its joint matrices; per frame in flight a dynamic
+    // vertex buffer and the pose version it last holds.
+    std::map<int, std::vector<glm::mat4>> skinPoses_;
+    std::vector<vk::GpuBuffer> skinnedVertices_;
+    std::vector<uint64_t> slotPoseVersion_;
+    uint64_t poseVersion_ = 1;
+    size_t skinnedVertexCount_ = 0;
     std::vector<Draw> draws_;
     std::vector<std::vector<size_t>> nodeDraws_; // per scene node, its draws
     scene::Bounds bounds_;

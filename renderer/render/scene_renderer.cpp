@@ -35,7 +35,7 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
                pickDepthFormat(context.device(), VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT),
                pickDepthFormat(context.device(),
                                VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)},
-      layouts_(context.device()), gpuScene_(context, layouts_, scene),
+      layouts_(context.device()), gpuScene_(context, layouts_, scene, options.framesInFlight),
       pipelines_(context, shaders, layouts_, formats_, options.tier, usedLitVariants(gpuScene_)) {
     const auto& device = context.device();
     if (!device.supportsFormat(formats_.color, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
@@ -141,6 +141,8 @@ void SceneRenderer::setCamera(const glm::mat4& view, float yfov, float znear, fl
 }
 
 void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
+    slotIndex_ = slotIndex;
+    gpuScene_.prepareFrame(slotIndex);
     const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
     const View view = camera_ ? applicationView(camera_->view, camera_->yfov, aspect, camera_->znear, camera_->zfar)
                               : sceneView(scene_, gpuScene_.bounds(), aspect);
@@ -219,7 +221,14 @@ void SceneRenderer::drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMat
         const VkDescriptorSet set = gpuScene_.materialSet(draw.material);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 1, 1, &set, 0, nullptr);
     }
-    vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, draw.vertexOffset, 0);
+    // Static draws share the scene's vertex buffer; skinned ones read this frame's dynamic one.
+    const VkBuffer vertices = gpuScene_.vertexBufferFor(draw, slotIndex_);
+    if (vertices != boundVertices_) {
+        const VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
+        boundVertices_ = vertices;
+    }
+    vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, gpuScene_.vertexOffsetFor(draw), 0);
 }
 
 void SceneRenderer::recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet) {
@@ -249,9 +258,7 @@ void SceneRenderer::recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUnifor
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 0, nullptr);
-    const VkBuffer vertexBuffer = gpuScene_.vertexBuffer();
-    const VkDeviceSize offset = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
+    boundVertices_ = VK_NULL_HANDLE;
     vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
     for (const Draw& draw : gpuScene_.draws()) {
         if (!boxInFrustum(uniforms.lightViewProjection, draw.worldBounds)) continue;
@@ -306,9 +313,7 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 0, nullptr);
-    const VkBuffer vertexBuffer = gpuScene_.vertexBuffer();
-    const VkDeviceSize offset = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &offset);
+    boundVertices_ = VK_NULL_HANDLE;
     vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
     VkPipeline bound = VK_NULL_HANDLE;
     for (const Draw& draw : gpuScene_.draws()) {

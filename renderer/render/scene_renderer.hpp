@@ -53,6 +53,12 @@ public:
         gpuScene_.setNodeWorld(node, world);
         shadowsDirty_ = true;
     }
+    // Poses a skinned node (one world-space matrix per joint, scene::jointMatrices);
+    // its shadow is re-rendered.
+    void setSkinPose(int node, std::span<const glm::mat4> jointMatrices) {
+        gpuScene_.setSkinPose(node, jointMatrices);
+        shadowsDirty_ = true;
+    }
     // A camera set by the application (a game camera); without one, the scene's own or a framing.
     void setCamera(const glm::mat4& view, float yfov, float znear, float zfar);
     void setHooks(FrameHooks hooks) { hooks_ = std::move(hooks); }
@@ -96,6 +102,8 @@ private:
     struct CameraOverride { glm::mat4 view; float yfov, znear, zfar; };
     std::optional<CameraOverride> camera_;
     FrameHooks hooks_;
+    uint32_t slotIndex_ = 0;                  // the frame in flight being recorded
+    VkBuffer boundVertices_ = VK_NULL_HANDLE; // within the pass being recorded
 };
 
 } // namespace sw::render

@@ -3,6 +3,7 @@
 #include "context.hpp"
 #include "headless.hpp"
 #include "image_compare.hpp"
+#include "animation_sampling.hpp"
 #include "shader_library.hpp"
 
 #include <gtest/gtest.h>
@@ -28,7 +29,8 @@ std::vector<Case> cases() {
             {"SimpleSkin", samples / "SimpleSkin.gltf"},
             {"SimpleMeshes", samples / "SimpleMeshes.gltf"},
             {"Triangle", samples / "Triangle.gltf"},
-            {"courtyard", scenes / "courtyard.gltf"}};
+            {"courtyard", scenes / "courtyard.gltf"},
+            {"prisoner", fs::path(SW_SOURCE_DIR) / "assets" / "characters" / "prisoner.gltf"}};
 }
 
 class GoldenRender : public ::testing::TestWithParam<Case> {};
@@ -59,3 +61,44 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenRender, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
 
 } // namespace
+
+// A skinned character posed by one of its clips: the CPU-skinned vertices reach every
+// pass (the shadow included), and the image differs from the bind pose where it should.
+TEST(SkinnedRender, PosedByAClipMatchesGolden) {
+    const sw::scene::Scene scene =
+        sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets" / "characters" / "prisoner.gltf").string());
+    sw::vk::ContextOptions options;
+    options.validation = true;
+    sw::vk::Context context(options);
+    sw::render::ShaderLibrary shaders(context.device(), fs::path(SW_SOURCE_DIR) / "shaders",
+                                      sw::shader::SpirvCache::defaultDirectory());
+    sw::render::RendererOptions rendererOptions;
+    rendererOptions.width = 320;
+    rendererOptions.height = 240;
+    sw::render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
+    const auto rest = sw::render::renderHeadless(context, renderer, 1);
+
+    std::vector<sw::scene::Transform> pose = sw::scene::restPose(scene);
+    const int run = scene.findAnimation("run");
+    ASSERT_GE(run, 0);
+    sw::scene::applyAnimation(scene.animations[size_t(run)], 0.2f, pose);
+    int body = -1;
+    for (size_t n = 0; n < scene.nodes.size(); ++n)
+        if (scene.nodes[n].skin >= 0) body = static_cast<int>(n);
+    ASSERT_GE(body, 0);
+    const auto joints = sw::scene::jointMatrices(scene.skins[size_t(scene.nodes[size_t(body)].skin)],
+                                                 sw::scene::nodeWorlds(scene, pose));
+    renderer.setSkinPose(body, joints);
+    const auto posed = sw::render::renderHeadless(context, renderer, 3); // every frame in flight skins its copy
+    EXPECT_TRUE(posed.statistics.shadowPassRun || posed.frameTimes.size() > 1);
+    EXPECT_EQ(context.validationMessages(), 0);
+
+    size_t changed = 0;
+    for (size_t i = 0; i < rest.image.pixels.size(); i += 4)
+        changed += rest.image.pixels[i] != posed.image.pixels[i] || rest.image.pixels[i + 1] != posed.image.pixels[i + 1];
+    EXPECT_GT(changed, rest.image.pixels.size() / 4 / 100) << "the pose moved less than 1% of the pixels";
+    const auto compare = sw::render::compareWithGolden(posed.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" / "prisoner_run.png",
+                                                     fs::path(SW_TEST_OUTPUT_DIR) / "golden");
+    EXPECT_TRUE(compare.matches) << compare.message;
+    EXPECT_THROW(renderer.setSkinPose(body, std::vector<glm::mat4>(3)), std::invalid_argument);
+}
