@@ -26,14 +26,16 @@ set_tests_properties(level.gltf_validator PROPERTIES SKIP_RETURN_CODE 77)
 
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
-  foreach(check IN ITEMS "generator_reproducible;make_level.py;assets/levels/prison_ship.gltf"
-                         "demo_script_reproducible;make_demo.py;assets/demos/prison_ship.replay")
+  foreach(check IN ITEMS "generator_reproducible;level/make_level.py;assets/levels/prison_ship.gltf"
+                         "demo_script_reproducible;level/make_demo.py;assets/demos/prison_ship.replay"
+                         "prisoner_reproducible;characters/make_characters.py;assets/characters/prisoner.gltf"
+                         "guard_reproducible;characters/make_characters.py;assets/characters/guard.gltf")
     list(GET check 0 name)
     list(GET check 1 script)
     list(GET check 2 committed)
     get_filename_component(committed_name ${committed} NAME)
     add_test(NAME level.${name}
-             COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${SW_SOURCE_ROOT}/tools/level/${script}
+             COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${SW_SOURCE_ROOT}/tools/${script}
                      -DCOMMITTED=${SW_SOURCE_ROOT}/${committed} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/regenerated_${committed_name}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated_file.cmake)
   endforeach()

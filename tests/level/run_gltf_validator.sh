@@ -1,7 +1,9 @@
 #!/bin/sh
 # CTest level.gltf_validator: the Khronos glTF validator must report 0 errors on every
-# shipped level. Exit 77 (SKIP_RETURN_CODE) only when node is not installed at all; a
-# missing validator package is a failure (install it: npm ci --prefix tools/level).
+# shipped level (assets/levels, at least one required) and every shipped character
+# (assets/characters/*.gltf, see docs/characters.md). Exit 77 (SKIP_RETURN_CODE) only
+# when node is not installed at all; a missing validator package is a failure (install
+# it: npm ci --prefix tools/level).
 source_root="$1"
 if ! command -v node >/dev/null 2>&1; then
     echo "SKIPPED: node is not installed, so the glTF validator cannot run (apt-get install nodejs npm)"
@@ -14,5 +16,8 @@ if [ -z "$levels" ]; then
     echo "no levels found under $source_root/assets/levels"
     exit 1
 fi
-# shellcheck disable=SC2086 # the level paths have no spaces (they are ours)
-exec node "$source_root/tools/level/validate_gltf.mjs" $levels
+set -- "$source_root"/assets/characters/*.gltf
+characters=""
+for character in "$@"; do [ -e "$character" ] && characters="$characters $character"; done
+# shellcheck disable=SC2086 # the asset paths have no spaces (they are ours)
+exec node "$source_root/tools/level/validate_gltf.mjs" $levels $characters
