@@ -2,14 +2,19 @@ find_package(CLI11 CONFIG REQUIRED)
 add_subdirectory(sim) # sw_game_sim: the deterministic game core (no Vulkan)
 add_subdirectory(level) # sw_game_level: glTF level files -> Level, camera zones, emitters
 find_package(nlohmann_json CONFIG REQUIRED)
+# sw_game_anim: characters' clips, layers and cross-fades (CPU only, on sw_scene).
+add_library(sw_game_anim STATIC anim/character_rig.cpp anim/animation_layer.cpp anim/character_animator.cpp)
+target_include_directories(sw_game_anim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sw_game_anim PUBLIC sw_scene PRIVATE sw_warnings)
 # sw_game_frontend: what sits between the player and the game core without needing a
 # GPU: settings, key bindings and gamepad mapping, the HUD and the pause menu.
 add_library(sw_game_frontend STATIC settings/settings.cpp settings/key_names.cpp ui/hud.cpp ui/pause_menu.cpp
   play/input_mapping.cpp)
 target_include_directories(sw_game_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sw_game_frontend PUBLIC sw_renderer sw_game_sim PRIVATE nlohmann_json::nlohmann_json glfw sw_warnings)
+target_link_libraries(sw_game_frontend PUBLIC sw_renderer sw_game_sim sw_game_anim PRIVATE nlohmann_json::nlohmann_json glfw sw_warnings)
 add_executable(sweetwater main.cpp cli/view_command.cpp cli/tier_selection.cpp cli/play_command.cpp
-  play/playable_level.cpp play/level_scene.cpp play/headless_play.cpp play/windowed_play.cpp play/hud_layer.cpp)
+  play/playable_level.cpp play/level_scene.cpp play/headless_play.cpp play/windowed_play.cpp play/hud_layer.cpp
+  play/character_presenter.cpp)
 target_include_directories(sweetwater PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sweetwater PRIVATE sw_game_frontend sw_renderer sw_game_level sw_game_sim CLI11::CLI11
   nlohmann_json::nlohmann_json glfw sw_warnings)

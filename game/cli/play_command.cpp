@@ -112,7 +112,8 @@ int runPlay(const PlayCommandOptions& options) {
         // Calibrate on the level itself when asked for auto.
         const PlayableLevel playable = loadPlayableLevel(replay.levelId);
         World world(playable.level, loadShippedWeapons(), replay.seed);
-        const LevelScene level = buildLevelScene(world, playable);
+        const CharacterRigs rigs = loadCharacterRigs();
+    const LevelScene level = buildLevelScene(world, playable, rigs);
         render::RendererOptions base;
         base.width = play.width;
         base.height = play.height;

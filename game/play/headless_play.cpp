@@ -3,6 +3,7 @@
 #include "headless.hpp"
 #include "hud_layer.hpp"
 #include "level_scene.hpp"
+#include "sim/fixed_step.hpp"
 
 #include "sw/tiers/tier.hpp"
 
@@ -19,13 +20,15 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
                         const PlayOptions& options) {
     const PlayableLevel playable = loadPlayableLevel(replay.levelId);
     World world(playable.level, loadShippedWeapons(), replay.seed);
-    const LevelScene level = buildLevelScene(world, playable);
+    const CharacterRigs rigs = loadCharacterRigs();
+    const LevelScene level = buildLevelScene(world, playable, rigs);
     render::RendererOptions rendererOptions;
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
     rendererOptions.tier = options.tier;
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
     HudLayer hud(context, shaders, renderer);
+    CharacterPresenter characters(rigs, level.player, level.enemies);
 
     render::HeadlessPresenter presenter(context, renderer.colorTarget().extent());
     PlayResult result;
@@ -37,12 +40,15 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     };
     while (!finished()) {
         const auto start = std::chrono::steady_clock::now();
-        for (uint32_t s = 0; s < options.stepsPerFrame && !finished(); ++s) {
+        uint32_t steps = 0;
+        for (; steps < options.stepsPerFrame && !finished(); ++steps) {
             world.step(replay.frames[input++]);
             hud.observeStep(world);
+            characters.observeStep(world);
         }
         // Headless frames fall on step boundaries: the interpolation is at its end.
         updateLevelScene(renderer, level, world, 1.0f);
+        characters.present(renderer, world, 1.0f, static_cast<float>(steps) * kStepSeconds);
         hud.compose(world, nullptr);
         const bool screenshot = options.screenshotEvery && result.frames % options.screenshotEvery == 0;
         const auto image = presenter.frame(renderer, screenshot);

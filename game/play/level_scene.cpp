@@ -1,5 +1,7 @@
 #include "level_scene.hpp"
 
+#include "scene_merge.hpp"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -9,8 +11,7 @@ namespace {
 
 // The level's plane is z = 0; boxes get depth so they read as walls and floors.
 constexpr float kSolidDepth = 4.0f;
-constexpr float kCharacterDepth = 0.6f;
-constexpr float kHiddenBelow = -1000.0f; // taken pickups and the dead are moved out of sight
+constexpr float kHiddenBelow = -1000.0f; // taken pickups are moved out of sight
 
 // A unit cube centred on the origin, with per-face normals, tangents and UVs.
 scene::Mesh unitCube(int material) {
@@ -67,12 +68,17 @@ glm::mat4 boxTransform(const Aabb& box, float depth) {
 
 // The art direction: neutral greys for the ship, bright primaries for what matters to play.
 struct Palette {
-    int steel, oneWay, player, guard, ammo, weapon, exit;
+    int steel, oneWay, ammo, weapon, exit;
 };
+
+CharacterNodes addCharacter(scene::Scene& scene, const CharacterRig& rig) {
+    const scene::AppendedScene copy = scene::appendScene(scene, rig.scene());
+    return {copy.nodeOffset, copy.nodeOffset + rig.bodyNode()};
+}
 
 } // namespace
 
-LevelScene buildLevelScene(const World& world, const PlayableLevel& playable) {
+LevelScene buildLevelScene(const World& world, const PlayableLevel& playable, const CharacterRigs& rigs) {
     LevelScene level;
     level.cameraZones = playable.cameraZones;
     scene::Scene& s = level.scene;
@@ -81,8 +87,6 @@ LevelScene buildLevelScene(const World& world, const PlayableLevel& playable) {
     s.sourcePath = "level " + world.level().id;
     const Palette palette{addMaterial(s, "steel", {0.55f, 0.57f, 0.60f, 1.0f}, 0.35f),
                           addMaterial(s, "red platform", {0.85f, 0.12f, 0.10f, 1.0f}, 0.6f),
-                          addMaterial(s, "inmate", {0.95f, 0.55f, 0.10f, 1.0f}, 0.3f),
-                          addMaterial(s, "guard", {0.15f, 0.25f, 0.70f, 1.0f}, 0.4f),
                           addMaterial(s, "ammo", {0.95f, 0.85f, 0.10f, 1.0f}, 0.5f, {0.3f, 0.25f, 0.0f}),
                           addMaterial(s, "weapon", {0.10f, 0.80f, 0.30f, 1.0f}, 0.5f, {0.0f, 0.25f, 0.05f}),
                           addMaterial(s, "exit", {0.20f, 0.95f, 0.40f, 1.0f}, 0.2f, {0.1f, 0.6f, 0.2f})};
@@ -90,9 +94,8 @@ LevelScene buildLevelScene(const World& world, const PlayableLevel& playable) {
         s.meshes.push_back(unitCube(material));
         return static_cast<int>(s.meshes.size()) - 1;
     };
-    const int steelMesh = meshFor(palette.steel), oneWayMesh = meshFor(palette.oneWay), playerMesh = meshFor(palette.player),
-              guardMesh = meshFor(palette.guard), ammoMesh = meshFor(palette.ammo), weaponMesh = meshFor(palette.weapon),
-              exitMesh = meshFor(palette.exit);
+    const int steelMesh = meshFor(palette.steel), oneWayMesh = meshFor(palette.oneWay), ammoMesh = meshFor(palette.ammo),
+              weaponMesh = meshFor(palette.weapon), exitMesh = meshFor(palette.exit);
 
     for (size_t i = 0; !fromGltf && i < world.level().solids.size(); ++i) {
         const Solid& solid = world.level().solids[i];
@@ -104,16 +107,17 @@ LevelScene buildLevelScene(const World& world, const PlayableLevel& playable) {
         s.nodes[static_cast<size_t>(exit)].world = boxTransform(world.level().exit, 0.2f);
     }
 
-    level.playerNode = addBox(s, "player", playerMesh, {}, glm::vec3(1.0f));
-    for (size_t i = 0; i < world.enemies().size(); ++i)
-        level.enemyNodes.push_back(addBox(s, "guard " + std::to_string(i), guardMesh, {}, glm::vec3(1.0f)));
+    level.player = addCharacter(s, rigs.prisoner);
+    for (size_t i = 0; i < world.enemies().size(); ++i) level.enemies.push_back(addCharacter(s, rigs.guard));
     // Every guard can drop what it carried: room for the level's pickups and one drop each.
     for (size_t i = 0; i < world.pickups().size() + world.enemies().size(); ++i) {
         const bool weapon = i < world.pickups().size() && world.pickups()[i].item.kind == PickupKind::Weapon;
         level.pickupNodes.push_back(addBox(s, "pickup " + std::to_string(i), weapon ? weaponMesh : ammoMesh, {}, glm::vec3(1.0f)));
     }
     // Moving nodes start where the world has them, so bounds and the first frame are right.
-    for (auto& node : s.nodes) node.local = node.world;
+    // (The characters' copies keep their hierarchy; their poses come from the presenter.)
+    for (auto& node : s.nodes)
+        if (node.parent < 0 && node.skin < 0) node.local = node.world;
     if (fromGltf) return level; // the level brings its own lights
 
     scene::Light sun;
@@ -132,22 +136,8 @@ LevelScene buildLevelScene(const World& world, const PlayableLevel& playable) {
 }
 
 void updateLevelScene(render::SceneRenderer& renderer, const LevelScene& level, const World& world, float alpha) {
-    const PlayerTuning& playerTuning = world.config().player;
-    const EnemyTuning& enemyTuning = world.config().enemy;
     const Player& player = world.player();
     const glm::vec2 playerFeet = glm::mix(player.previousFeet, player.feet, alpha);
-    const float playerHeight = player.alive() ? player.height(playerTuning) : 0.0f;
-    const Aabb playerBox = player.alive() ? Aabb::fromFeet(playerFeet, playerTuning.width, playerHeight)
-                                          : Aabb::fromFeet({playerFeet.x, kHiddenBelow}, 0.1f, 0.1f);
-    renderer.setNodeWorld(level.playerNode, boxTransform(playerBox, kCharacterDepth));
-    for (size_t i = 0; i < world.enemies().size(); ++i) {
-        const Enemy& enemy = world.enemies()[i];
-        const glm::vec2 feet = glm::mix(enemy.previousFeet, enemy.feet, alpha);
-        // A dead guard lies on the floor: a flat box where it fell.
-        const Aabb box = enemy.alive() ? Aabb::fromFeet(feet, enemyTuning.width, enemy.height(enemyTuning))
-                                       : Aabb::fromFeet(feet, enemyTuning.standingHeight, 0.3f);
-        renderer.setNodeWorld(level.enemyNodes[i], boxTransform(box, kCharacterDepth));
-    }
     const Aabb hidden = Aabb::fromFeet({0.0f, kHiddenBelow}, 0.1f, 0.1f);
     for (size_t i = 0; i < level.pickupNodes.size(); ++i) {
         const bool shown = i < world.pickups().size() && !world.pickups()[i].taken;

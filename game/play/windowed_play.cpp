@@ -48,7 +48,8 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     const uint64_t seed = 2011;
     const PlayableLevel playable = loadPlayableLevel(kDefaultLevelId);
     World world(playable.level, loadShippedWeapons(), seed);
-    const LevelScene level = buildLevelScene(world, playable);
+    const CharacterRigs rigs = loadCharacterRigs();
+    const LevelScene level = buildLevelScene(world, playable, rigs);
     render::Window window(context.instance().get(), options.width, options.height, "Sweet Water");
     render::RendererOptions rendererOptions;
     rendererOptions.width = options.width;
@@ -56,6 +57,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     rendererOptions.tier = chooseTier(options.tiers, context, shaders, level.scene, rendererOptions);
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
     HudLayer hud(context, shaders, renderer);
+    CharacterPresenter characters(rigs, level.player, level.enemies);
 
     Replay recording;
     recording.seed = seed;
@@ -92,14 +94,18 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
                                                       : clock.advance(seconds);
         const auto stepsLeft = [&] { return !options.maxSteps || world.stepCount() < options.maxSteps; };
         const bool wasRunning = stepsLeft() && world.status() != WorldStatus::Complete;
-        for (int s = 0; s < plan.steps && world.status() != WorldStatus::Complete && stepsLeft(); ++s) {
+        int steps = 0;
+        for (; steps < plan.steps && world.status() != WorldStatus::Complete && stepsLeft(); ++steps) {
             const InputFrame input = gameInput(menu.settings(), keyDown, window.mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT), pad,
                                                world.player().facing);
             world.step(input);
             hud.observeStep(world);
+            characters.observeStep(world);
             recording.frames.push_back(input);
         }
         updateLevelScene(renderer, level, world, plan.alpha);
+        // Animation runs on simulation time: paused, it stops; a replay looks the same at any frame rate.
+        characters.present(renderer, world, plan.alpha, static_cast<float>(steps) * kStepSeconds);
         hud.compose(world, paused ? &menu : nullptr);
         const bool running = stepsLeft() && world.status() != WorldStatus::Complete;
         if (running) return render::FrameRequest::Render;

@@ -131,7 +131,7 @@ window-screenshot)
   # every run; the window's own image must show the level, the player, the HUD and
   # shadows: tests/goldens/window/prison_ship.png, same tolerance as the render goldens.
   xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" --tier ps3.0 --max-steps 240 \
-    --steps-per-frame 2 --no-vsync --width 480 --height 270 --window-screenshot "$work/window.png" \
+    --steps-per-frame 2 --no-vsync --width 640 --height 360 --window-screenshot "$work/window.png" \
     >"$work/out" 2>"$work/err" || fail "windowed play exited $?: $(tail -n 20 "$work/err")"
   grep -q "wrote $work/window.png" "$work/out" || fail "no screenshot reported: $(cat "$work/out")"
   "$IMAGE_COMPARE" "$work/window.png" "$source_root/tests/goldens/window/prison_ship.png" \
