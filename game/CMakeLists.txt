@@ -8,10 +8,12 @@ target_include_directories(sw_game_anim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sw_game_anim PUBLIC sw_scene PRIVATE sw_warnings)
 # sw_game_frontend: what sits between the player and the game core without needing a
 # GPU: settings, key bindings and gamepad mapping, the HUD and the pause menu.
+find_package(OpenAL REQUIRED)
 add_library(sw_game_frontend STATIC settings/settings.cpp settings/key_names.cpp ui/hud.cpp ui/pause_menu.cpp
-  play/input_mapping.cpp)
+  play/input_mapping.cpp audio/sound_synth.cpp audio/audio_engine.cpp audio/game_sounds.cpp)
 target_include_directories(sw_game_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sw_game_frontend PUBLIC sw_renderer sw_game_sim sw_game_anim PRIVATE nlohmann_json::nlohmann_json glfw sw_warnings)
+target_link_libraries(sw_game_frontend PUBLIC sw_renderer sw_game_sim sw_game_anim
+  PRIVATE nlohmann_json::nlohmann_json glfw OpenAL::OpenAL sw_warnings)
 add_executable(sweetwater main.cpp cli/view_command.cpp cli/tier_selection.cpp cli/play_command.cpp
   play/playable_level.cpp play/level_scene.cpp play/headless_play.cpp play/windowed_play.cpp play/hud_layer.cpp
   play/character_presenter.cpp)

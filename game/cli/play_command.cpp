@@ -32,6 +32,7 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
         ->check(CLI::Range(1u, 16u));
     app.add_option("--window-screenshot", options.windowScreenshot,
                    "in a window: write the last frame, as the window shows it, to this PNG");
+    app.add_flag("!--no-sound", options.sound, "in a window: no sound (it is also silent without an audio device)");
     app.add_option("--settings", options.settingsFile,
                    "settings file (default: $XDG_CONFIG_HOME/sweetwater/settings.json)");
 }
@@ -96,6 +97,7 @@ int runPlay(const PlayCommandOptions& options) {
         windowed.stepsPerFrame = options.stepsPerFrame;
         windowed.screenshot = options.windowScreenshot;
         windowed.settings = settings;
+        windowed.sound = options.sound;
         windowed.settingsFile = settingsFile;
         const PlayResult result = playWindowed(windows, context, shaders, windowed);
         std::printf("sweetwater: %s after %llu steps (state %016llx)\n", result.result.c_str(),

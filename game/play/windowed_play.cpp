@@ -1,5 +1,7 @@
 #include "windowed_play.hpp"
 
+#include "audio/audio_engine.hpp"
+#include "audio/game_sounds.hpp"
 #include "hud_layer.hpp"
 #include "input_mapping.hpp"
 #include "level_scene.hpp"
@@ -41,6 +43,10 @@ private:
     std::array<bool, 6> held_{};
 };
 
+Volumes volumesOf(const Settings& settings) {
+    return {settings.audio.master, settings.audio.music, settings.audio.effects};
+}
+
 } // namespace
 
 PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& context, render::ShaderLibrary& shaders,
@@ -58,6 +64,11 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
     HudLayer hud(context, shaders, renderer);
     CharacterPresenter characters(rigs, level.player, level.enemies);
+
+    AudioEngine audio(options.sound, volumesOf(options.settings));
+    std::printf("sweetwater: %s\n", audio.status().c_str());
+    audio.startMusic();
+    GameSounds sounds;
 
     Replay recording;
     recording.seed = seed;
@@ -83,7 +94,10 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
             const MenuOutcome outcome = menu.handle(menuKeys.sample(window, pad));
             if (outcome == MenuOutcome::Resume) paused = false;
             if (outcome == MenuOutcome::Quit) quit = true;
-            if (menu.takeChanged() && !options.settingsFile.empty()) saveSettings(options.settingsFile, menu.settings());
+            if (menu.takeChanged()) {
+                audio.setVolumes(volumesOf(menu.settings())); // heard at once; the rest applies at the next start
+                if (!options.settingsFile.empty()) saveSettings(options.settingsFile, menu.settings());
+            }
         } else {
             menuKeys.sample(window, pad); // keep the edges current while playing
         }
@@ -101,6 +115,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
             world.step(input);
             hud.observeStep(world);
             characters.observeStep(world);
+            for (const SoundCue& cue : sounds.cues(world)) audio.play(cue.sound, cue.pan, cue.gain);
             recording.frames.push_back(input);
         }
         updateLevelScene(renderer, level, world, plan.alpha);

@@ -19,6 +19,7 @@ struct WindowedPlayOptions {
     // time), and a screenshot of the window's last frame.
     uint32_t stepsPerFrame = 0;
     std::filesystem::path screenshot;
+    bool sound = true; // false: no OpenAL at all (--no-sound)
     Settings settings;
     std::filesystem::path settingsFile; // where the pause menu saves
 };
