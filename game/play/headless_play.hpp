@@ -28,6 +28,8 @@ struct PlayResult {
     uint64_t stateHash = 0;
     int deaths = 0;
     double msPerFrame = 0.0; // median wall time of a frame (simulation + rendering)
+    double gpuMsPerFrame = 0.0; // median GPU time of a frame, from timestamps
+    std::vector<std::pair<std::string, double>> gpuMsPerPass; // median per pass, in frame order
     std::vector<std::string> screenshots;
 };
 

@@ -123,6 +123,7 @@ void GpuScene::setupSkinning(const scene::Scene& scene, uint32_t framesInFlight)
     for (Draw& draw : draws_) {
         if (draw.skinnedNode < 0) continue;
         draw.skinnedVertexOffset = static_cast<int32_t>(skinnedVertexCount_);
+        markDynamic(draw);
         skinnedVertexCount_ += draw.source->vertices.size();
         // Skinned vertices come out in world space: the draw's own matrix stays identity.
         draw.world = glm::mat4(1.0f);
@@ -176,9 +177,17 @@ VkBuffer GpuScene::vertexBufferFor(const Draw& draw, uint32_t slot) const {
     return draw.skinnedVertexOffset >= 0 ? skinnedVertices_.at(slot).get() : vertices_.get();
 }
 
+void GpuScene::markDynamic(Draw& draw) {
+    if (draw.dynamic) return;
+    draw.dynamic = true;
+    ++dynamicDraws_;
+    ++staticVersion_;
+}
+
 void GpuScene::setNodeWorld(int node, const glm::mat4& world) {
     for (size_t index : nodeDraws_.at(static_cast<size_t>(node))) {
         if (draws_[index].skinnedVertexOffset >= 0) continue; // posed by its joints, in world space
+        markDynamic(draws_[index]);
         draws_[index].world = world;
         draws_[index].worldBounds = scene::transformBounds(draws_[index].localBounds, world);
     }

@@ -27,6 +27,7 @@ struct Draw {
     int32_t skinnedVertexOffset = -1;
     int skinnedNode = -1;  // the scene node with the skin
     const scene::Primitive* source = nullptr; // for skinned draws
+    bool dynamic = false; // moved or posed since loading: its shadow is not cached with the level's
 };
 
 class GpuScene {
@@ -51,6 +52,9 @@ public:
         return draw.skinnedVertexOffset >= 0 ? draw.skinnedVertexOffset : draw.vertexOffset;
     }
     bool hasSkins() const { return skinnedVertexCount_ > 0; }
+    bool hasDynamicDraws() const { return dynamicDraws_ > 0; }
+    // Changes when a draw stops being static: a cached shadow of the static draws is stale.
+    uint64_t staticVersion() const { return staticVersion_; }
 
 private:
     const vk::GpuImage& textureImage(const scene::Scene& scene, int texture, bool srgb);
@@ -70,6 +74,9 @@ private:
     std::vector<uint64_t> slotPoseVersion_;
     uint64_t poseVersion_ = 1;
     size_t skinnedVertexCount_ = 0;
+    size_t dynamicDraws_ = 0;
+    uint64_t staticVersion_ = 1;
+    void markDynamic(Draw& draw);
     std::vector<Draw> draws_;
     std::vector<std::vector<size_t>> nodeDraws_; // per scene node, its draws
     scene::Bounds bounds_;

@@ -78,7 +78,7 @@ void SceneRenderer::createTargets() {
         vk::ImageDesc shadow = depth;
         shadow.format = formats_.shadow;
         shadow.width = shadow.height = options_.shadowMapSize;
-        shadow.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+        shadow.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
         shadowMap_ = vk::GpuImage(device, context_.allocator(), shadow, "sun shadow map");
     }
 }
@@ -229,46 +229,6 @@ void SceneRenderer::drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMat
         boundVertices_ = vertices;
     }
     vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, gpuScene_.vertexOffsetFor(draw), 0);
-}
-
-void SceneRenderer::recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet) {
-    const auto& device = context_.device();
-    vk::DebugLabel label(device, cmd, "shadow pass");
-    const vk::ImageState attachment{VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
-    // The previous frame sampled the map in its lit pass: wait for that before overwriting it.
-    vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
-                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE}, attachment);
-
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = shadowMap_.view();
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, {options_.shadowMapSize, options_.shadowMapSize}};
-    rendering.layerCount = 1;
-    rendering.pDepthAttachment = &depth;
-    device.fn().cmdBeginRendering(cmd, &rendering);
-    const VkViewport viewport{0, 0, static_cast<float>(options_.shadowMapSize), static_cast<float>(options_.shadowMapSize), 0, 1};
-    const VkRect2D scissor{{0, 0}, {options_.shadowMapSize, options_.shadowMapSize}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 0, nullptr);
-    boundVertices_ = VK_NULL_HANDLE;
-    vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
-    for (const Draw& draw : gpuScene_.draws()) {
-        if (!boxInFrustum(uniforms.lightViewProjection, draw.worldBounds)) continue;
-        drawMesh(cmd, draw, false);
-        stats_.shadowDraws++;
-    }
-    device.fn().cmdEndRendering(cmd);
-    vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, attachment,
-                     {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
 }
 
 void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, const View& view,

@@ -35,6 +35,8 @@ struct FrameStatistics {
     uint32_t drawsCulled = 0;
     uint32_t shadowDraws = 0;
     bool shadowPassRun = false; // false when the map from an earlier frame still holds
+    bool staticShadowsReused = false; // the pass copied the cached map of what never moves
+    uint32_t shadowTilesCopied = 0;   // of the cache's 64x64 tiles, how many this frame restored
     uint32_t lightPasses = 0;   // per-light passes recorded (ps1.1), lights off screen skipped
 };
 
@@ -75,6 +77,9 @@ private:
     void createTargets();
     void createFrameResources();
     void recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet);
+    enum class Casters { All, Static, Dynamic };
+    void recordCasters(VkCommandBuffer cmd, const vk::GpuImage& target, bool clear, Casters casters,
+                       const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet);
     void recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, const View& view, VkDescriptorSet frameSet);
     void recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex);
     void drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex = 0);
@@ -87,6 +92,13 @@ private:
     GpuScene gpuScene_;
     ScenePipelines pipelines_;
     vk::GpuImage color_, depth_, shadowMap_;
+    // What never moves casts into a map of its own, rendered once; a frame where only
+    // characters moved copies it and adds their shadows (shadow_pass.cpp).
+    vk::GpuImage staticShadowMap_;
+    uint64_t staticShadowVersion_ = 0; // GpuScene::staticVersion() the static map holds; 0: none
+    uint64_t copiedShadowVersion_ = 0; // the static map version the working map was last filled from
+    std::vector<uint8_t> lastDynamicTiles_; // shadow-map tiles the moving casters covered last time
+    std::vector<uint8_t> dynamicShadowTiles(const glm::mat4& lightViewProjection) const;
     vk::Sampler shadowSampler_;
     vk::GpuImage normalizationCube_;
     vk::GpuImage lightVolume_;
