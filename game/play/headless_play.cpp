@@ -1,6 +1,7 @@
 #include "headless_play.hpp"
 
 #include "headless.hpp"
+#include "game_effects.hpp"
 #include "hud_layer.hpp"
 #include "level_scene.hpp"
 #include "sim/fixed_step.hpp"
@@ -58,6 +59,7 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
     HudLayer hud(context, shaders, renderer);
     CharacterPresenter characters(rigs, level.player, level.enemies);
+    GameEffects effects(context, shaders, renderer, world);
 
     render::HeadlessPresenter presenter(context, renderer.colorTarget().extent());
     PlayResult result;
@@ -74,10 +76,12 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
             world.step(replay.frames[input++]);
             hud.observeStep(world);
             characters.observeStep(world);
+            effects.observeStep(world);
         }
         // Headless frames fall on step boundaries: the interpolation is at its end.
         updateLevelScene(renderer, level, world, 1.0f);
         characters.present(renderer, world, 1.0f, static_cast<float>(steps) * kStepSeconds);
+        effects.beginFrame(static_cast<float>(steps) * kStepSeconds);
         hud.compose(world, nullptr);
         const bool screenshot = options.screenshotEvery && result.frames % options.screenshotEvery == 0;
         const auto image = presenter.frame(renderer, screenshot);
@@ -93,6 +97,8 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     }
     presenter.waitIdle();
     summarizeGpuTimes(presenter.ring().history(), result);
+    result.particlesEmitted = effects.emitted();
+    result.particleFrames = effects.framesSimulated();
     result.steps = world.stepCount();
     result.stateHash = world.stateHash();
     result.deaths = world.deaths();
@@ -122,6 +128,8 @@ void writePlaySummary(const std::filesystem::path& file, const PlayOptions& opti
     nlohmann::json passes = nlohmann::json::object();
     for (const auto& [name, ms] : result.gpuMsPerPass) passes[name] = ms;
     summary["gpu_ms_per_pass"] = passes;
+    summary["particles_emitted"] = result.particlesEmitted;
+    summary["particle_frames"] = result.particleFrames;
     summary["width"] = options.width;
     summary["height"] = options.height;
     summary["screenshots"] = result.screenshots;

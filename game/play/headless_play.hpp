@@ -31,6 +31,8 @@ struct PlayResult {
     double gpuMsPerFrame = 0.0; // median GPU time of a frame, from timestamps
     std::vector<std::pair<std::string, double>> gpuMsPerPass; // median per pass, in frame order
     std::vector<std::string> screenshots;
+    uint64_t particlesEmitted = 0;
+    uint64_t particleFrames = 0; // frames whose particle simulation ran (the rest had nothing alive)
 };
 
 PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, const Replay& replay,

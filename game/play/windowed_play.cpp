@@ -2,6 +2,7 @@
 
 #include "audio/audio_engine.hpp"
 #include "audio/game_sounds.hpp"
+#include "game_effects.hpp"
 #include "hud_layer.hpp"
 #include "input_mapping.hpp"
 #include "level_scene.hpp"
@@ -64,6 +65,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
     HudLayer hud(context, shaders, renderer);
     CharacterPresenter characters(rigs, level.player, level.enemies);
+    GameEffects effects(context, shaders, renderer, world);
 
     AudioEngine audio(options.sound, volumesOf(options.settings));
     std::printf("sweetwater: %s\n", audio.status().c_str());
@@ -115,12 +117,14 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
             world.step(input);
             hud.observeStep(world);
             characters.observeStep(world);
+            effects.observeStep(world);
             for (const SoundCue& cue : sounds.cues(world)) audio.play(cue.sound, cue.pan, cue.gain);
             recording.frames.push_back(input);
         }
         updateLevelScene(renderer, level, world, plan.alpha);
         // Animation runs on simulation time: paused, it stops; a replay looks the same at any frame rate.
         characters.present(renderer, world, plan.alpha, static_cast<float>(steps) * kStepSeconds);
+        effects.beginFrame(static_cast<float>(steps) * kStepSeconds);
         hud.compose(world, paused ? &menu : nullptr);
         const bool running = stepsLeft() && world.status() != WorldStatus::Complete;
         if (running) return render::FrameRequest::Render;

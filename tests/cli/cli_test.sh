@@ -99,6 +99,9 @@ for key in ("tier", "result", "frames", "steps", "state_hash", "ms_per_frame", "
     assert key in s, key
 assert s["tier"] == sys.argv[2] and s["result"] == "complete" and s["validation_messages"] == 0, s
 assert s["steps"] > 0 and s["frames"] > 0 and len(s["screenshots"]) >= 1, s
+# Shots, impacts and wounds emit particles; frames with nothing alive simulate nothing.
+assert s["particles_emitted"] > 0 and 0 < s["particle_frames"] < s["frames"], s
+assert set(s["gpu_ms_per_pass"]) >= {"lit", "shadow", "overlay", "simulate"}, s
 PY
     hashes="$hashes $(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['state_hash'])" "$work/play-$tier.json")"
   done

@@ -1,0 +1,100 @@
+#include "game_effects.hpp"
+
+#include "shader_library.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cstring>
+
+namespace sw::game {
+namespace {
+
+constexpr uint32_t kParticleCapacity = 1u << 15;
+constexpr float kBoxDepth = 2.0f; // the level's boxes reach this far either side of the play plane
+// The effect files are sized for a close look (view --effect); the game's camera stands
+// about 16 m back, where a 2 cm droplet would be half a pixel.
+constexpr float kGameSizeScale = 3.0f;
+
+sims::ParticleEffect loadEffect(const char* name) {
+    return sims::loadParticleEffect(render::sourceRoot() / "assets" / "effects" / (std::string(name) + ".json"));
+}
+
+std::vector<sims::gpu::ParticleBox> levelBoxes(const Level& level) {
+    std::vector<sims::gpu::ParticleBox> boxes;
+    for (const Solid& solid : level.solids) {
+        if (boxes.size() == sims::ParticleLimits::maxBoxes) break;
+        sims::gpu::ParticleBox box{};
+        box.minX = solid.box.min.x;
+        box.minY = solid.box.min.y;
+        box.minZ = -kBoxDepth;
+        box.maxX = solid.box.max.x;
+        box.maxY = solid.box.max.y;
+        box.maxZ = kBoxDepth;
+        box.surface = -1;
+        boxes.push_back(box);
+    }
+    return boxes;
+}
+
+} // namespace
+
+GameEffects::GameEffects(vk::Context& context, render::ShaderLibrary& shaders, render::SceneRenderer& renderer,
+                         const World& world)
+    : renderer_(renderer), particles_(context, kParticleCapacity),
+      pass_(context, shaders, renderer.tier(), renderer.formats().color, renderer.formats().depth, particles_),
+      muzzleFlash_(loadEffect("muzzle_flash")), sparks_(loadEffect("sparks")), bloodSpray_(loadEffect("blood_spray")) {
+    particles_.setBoxes(levelBoxes(world.level()));
+    for (const auto* effect : {&muzzleFlash_, &sparks_, &bloodSpray_})
+        longestLifetime_ = std::max(longestLifetime_, effect->lifetime[1]);
+    renderer.hooks().beforePasses = [this](VkCommandBuffer cmd) {
+        // Idle when idle: no emitters and every particle past its lifetime means no dispatch.
+        if (pending_.empty() && quietSeconds_ > longestLifetime_) return;
+        quietSeconds_ = pending_.empty() ? quietSeconds_ + frameSeconds_ : 0.0f;
+        particles_.recordStep(cmd, std::move(pending_), std::max(frameSeconds_, 1e-4f));
+        pending_.clear();
+        pass_.recordPrepare(cmd);
+        ++framesSimulated_;
+    };
+    renderer.hooks().afterOpaque = [this](VkCommandBuffer cmd, const render::View& view) {
+        if (framesSimulated_ == 0 || quietSeconds_ > longestLifetime_) return;
+        render::ParticleCamera camera;
+        const glm::mat4 viewProjection = view.projection * view.view;
+        std::memcpy(camera.viewProjection.data(), &viewProjection, sizeof viewProjection);
+        camera.right = {view.view[0][0], view.view[1][0], view.view[2][0]};
+        camera.up = {view.view[0][1], view.view[1][1], view.view[2][1]};
+        pass_.recordDraw(cmd, camera);
+    };
+}
+
+GameEffects::~GameEffects() {
+    renderer_.hooks().beforePasses = nullptr;
+    renderer_.hooks().afterOpaque = nullptr;
+}
+
+void GameEffects::emit(const sims::ParticleEffect& effect, glm::vec2 position, glm::vec2 direction, float scale) {
+    if (pending_.size() >= sims::ParticleLimits::maxEmitters) return; // a frame this busy will not miss one more
+    sims::gpu::ParticleEmitter emitter = sims::emitterFor(effect, {position.x, position.y, 0.0f}, ++seed_);
+    const float length = glm::length(direction);
+    const glm::vec2 d = length > 1e-6f ? direction / length : glm::vec2(0.0f, 1.0f);
+    emitter.dirX = d.x;
+    emitter.dirY = d.y;
+    emitter.dirZ = 0.15f; // a little toward the camera, so a spray reads as a spray
+    for (float& size : emitter.size) size *= kGameSizeScale;
+    emitter.requested = std::max(1u, static_cast<uint32_t>(static_cast<float>(effect.burst) * scale));
+    emitted_ += emitter.requested;
+    pending_.push_back(emitter);
+}
+
+void GameEffects::observeStep(const World& world) {
+    for (const GameEvent& event : world.events()) {
+        switch (event.kind) {
+        case EventKind::Shot: emit(muzzleFlash_, event.position, event.direction, 1.0f); break;
+        case EventKind::Impact: emit(sparks_, event.position, -event.direction, 0.5f); break;
+        case EventKind::BloodSpray: emit(bloodSpray_, event.position, event.direction, std::clamp(event.amount, 0.25f, 3.0f) * 0.5f); break;
+        default: break;
+        }
+    }
+}
+
+} // namespace sw::game

@@ -1,0 +1,44 @@
+#pragma once
+// The game's particles on the GPU: a muzzle flash for every shot, sparks where a round
+// hits the hull, and a blood spray where one hits a guard or the player, all from the
+// effect files in assets/effects and colliding with the level's boxes. When nothing is
+// alive and nothing was asked for, the simulation records no work at all.
+#include "particle_effect.hpp"
+#include "particle_pass.hpp"
+#include "particle_pool.hpp"
+#include "scene_renderer.hpp"
+#include "sim/world.hpp"
+
+namespace sw::game {
+
+class GameEffects {
+public:
+    GameEffects(vk::Context& context, render::ShaderLibrary& shaders, render::SceneRenderer& renderer, const World& world);
+    ~GameEffects();
+    GameEffects(const GameEffects&) = delete;
+    GameEffects& operator=(const GameEffects&) = delete;
+
+    // Once per simulation step: the step's events become emitters for the next frame.
+    void observeStep(const World& world);
+    // Once per frame, before it is recorded: how much time its particle step covers.
+    void beginFrame(float seconds) { frameSeconds_ = seconds; }
+
+    uint64_t emitted() const { return emitted_; }
+    uint64_t framesSimulated() const { return framesSimulated_; }
+
+private:
+    void emit(const sims::ParticleEffect& effect, glm::vec2 position, glm::vec2 direction, float scale);
+
+    render::SceneRenderer& renderer_;
+    sims::GpuParticles particles_;
+    render::ParticlePass pass_;
+    sims::ParticleEffect muzzleFlash_, sparks_, bloodSpray_;
+    std::vector<sims::gpu::ParticleEmitter> pending_;
+    float frameSeconds_ = 0.0f;
+    float quietSeconds_ = 1e9f; // since the last emission: past the longest lifetime, nothing is alive
+    float longestLifetime_ = 0.0f;
+    uint32_t seed_ = 1;
+    uint64_t emitted_ = 0, framesSimulated_ = 0;
+};
+
+} // namespace sw::game
