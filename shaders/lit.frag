@@ -6,7 +6,9 @@
 //            hardware shadow compare, base texture (8 slots).
 // Output is linear; the sRGB target encodes it.
 // Optional material features (HAS_BASE_COLOR_MAP, HAS_NORMAL_MAP, HAS_EMISSIVE_MAP,
-// ALPHA_MASK) compile in only for the materials that have them.
+// ALPHA_MASK) compile in only for the materials that have them. POINT_LIGHTS (ps2.0 and
+// ps3.0) is how many point lights reach the draw: compiled in, never a uniform branch
+// (renderer/render/variant_key.hpp says why).
 #include "include/bindings.glsl"
 #include "include/features.glsl"
 
@@ -40,6 +42,10 @@ vec3 emission() {
 }
 
 layout(location = 0) out vec4 outColor;
+
+#if TIER >= 20 && !defined(POINT_LIGHTS)
+#error "POINT_LIGHTS must be defined: the number of point lights the draw adds per pixel"
+#endif
 
 #if TIER == 11
 void main() {
@@ -131,32 +137,28 @@ void main() {
     vec3 color = frame.ambientColor.rgb * base.rgb;
     color += blinnPhong(n, v, frame.sunDirection.xyz, frame.sunColor.rgb * frame.sunDirection.w * sunShadow(), base.rgb);
 
-#if TIER == 20
-    // ps2.0 has no loops and 64 slots: the first point light, diffuse only, unrolled.
+#if TIER == 20 && POINT_LIGHTS >= 1
+    // ps2.0 has no loops and 64 slots: the nearest point light that reaches the draw,
+    // diffuse only.
     {
         PointLight light = lights.pointLights[0];
         vec3 toLight = light.positionRange.xyz - inWorldPosition;
         float distance2 = max(dot(toLight, toLight), 1e-4);
         vec3 l = toLight * inversesqrt(distance2);
-        // Unused light slots are zero (intensity 0): no test of the light count needed.
         float attenuation = pointAttenuation(distance2, light.coneScale.y);
         color += base.rgb * light.colorIntensity.rgb * (light.colorIntensity.w * attenuation * max(dot(n, l), 0.0));
     }
 #endif
 #if TIER >= 30
-    // A float count beside the loop counter: ps3.0 allows integers only as loop counters.
-    float index = 0.0;
-    for (int i = 0; i < SW_MAX_POINT_LIGHTS; ++i, index += 1.0) {
-        if (index >= lights.lightCount.x) break;
+    // The lights that reach the draw come first in its light block (light_sets.hpp).
+    for (int i = 0; i < POINT_LIGHTS; ++i) {
         PointLight light = lights.pointLights[i];
         vec3 toLight = light.positionRange.xyz - inWorldPosition;
         float distance2 = max(dot(toLight, toLight), 1e-4);
         vec3 l = toLight * inversesqrt(distance2);
-        float attenuation = pointAttenuation(distance2, light.coneScale.y);
-        if (light.directionCone.w > -1.5) {
-            float cosAngle = dot(-l, light.directionCone.xyz);
-            attenuation *= clamp((cosAngle - light.directionCone.w) * light.coneScale.x, 0.0, 1.0);
-        }
+        // The cone without a branch: a point light's cone (cos -2, scale 1) passes everything.
+        float attenuation = pointAttenuation(distance2, light.coneScale.y) *
+                            clamp((dot(-l, light.directionCone.xyz) - light.directionCone.w) * light.coneScale.x, 0.0, 1.0);
         color += blinnPhong(n, v, l, light.colorIntensity.rgb * light.colorIntensity.w * attenuation, base.rgb);
     }
 #endif

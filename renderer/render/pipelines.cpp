@@ -3,6 +3,7 @@
 #include "graphics_pipeline.hpp"
 #include "scene.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -57,20 +58,34 @@ vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const Pipe
 
 } // namespace
 
-ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
-                               const TargetFormats& formats, tiers::Tier tier, const std::set<LitVariant>& used) {
-    for (const LitVariant& variant : used) {
-        const VariantKey key{tier, variant.features};
-        const VkShaderModule vertex =
-            shaders.get({"lit.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier}).module.get();
-        const VkShaderModule fragment =
-            shaders.get({"lit.frag", shader::Stage::Fragment, key.defines(shader::Stage::Fragment), tier}).module.get();
-        const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
-                                 (variant.doubleSided ? " double-sided" : "");
-        lit_.emplace(variant, build(context, layouts,
+VkPipeline ScenePipelines::lit(LitVariant variant) {
+    variant.pointLights = std::min(variant.pointLights, pointLightSlots(tier_));
+    if (const auto it = lit_.find(variant); it != lit_.end()) return it->second.get();
+    const VariantKey key{tier_, variant.features, variant.pointLights};
+    const VkShaderModule vertex =
+        shaders_.get({"lit.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier_}).module.get();
+    const VkShaderModule fragment =
+        shaders_.get({"lit.frag", shader::Stage::Fragment, key.defines(shader::Stage::Fragment), tier_}).module.get();
+    const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
+                             (variant.doubleSided ? " double-sided" : "") + ", " + std::to_string(variant.pointLights) +
+                             " point lights";
+    const auto [it, inserted] =
+        lit_.emplace(variant, build(context_, layouts_,
                                     {vertex, fragment, key.litVertexAttributes(),
                                      VkCullModeFlags(variant.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT),
-                                     false, false, formats.color, formats.depth, name.c_str()}));
+                                     false, false, formats_.color, formats_.depth, name.c_str()}));
+    return it->second.get();
+}
+
+ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
+                               const TargetFormats& formats, tiers::Tier tier, const std::set<LitVariant>& used)
+    : context_(context), shaders_(shaders), layouts_(layouts), formats_(formats), tier_(tier) {
+    for (const LitVariant& variant : used) {
+        // Ready before the first frame: the variant for as many lights as the tier has slots.
+        lit({variant.features, variant.doubleSided, pointLightSlots(tier)});
+        const VariantKey key{tier, variant.features};
+        const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
+                                 (variant.doubleSided ? " double-sided" : "");
         if (tier == tiers::Tier::PS11) {
             const VkShaderModule lightVertex =
                 shaders.get({"light_pass.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier}).module.get();

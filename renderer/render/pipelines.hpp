@@ -19,20 +19,24 @@ struct TargetFormats {
 struct LitVariant {
     uint32_t features = 0;
     bool doubleSided = false;
+    uint32_t pointLights = 0; // per-pixel point lights of the lit pass (pointLightSlots)
     bool operator<(const LitVariant& o) const {
-        return features != o.features ? features < o.features : doubleSided < o.doubleSided;
+        if (features != o.features) return features < o.features;
+        return doubleSided != o.doubleSided ? doubleSided < o.doubleSided : pointLights < o.pointLights;
     }
 };
 
-// The scene's pipelines: one lit pipeline per (features, sidedness) the scene's draws
-// use, and the shadow pipeline. Only these variants are compiled, each proven to fit
-// the tier before its pipeline exists.
+// The scene's pipelines: the lit pipelines of the (features, sidedness) the scene's
+// draws use, each built the first time a draw asks for its light count, the tier's
+// extra passes, and the shadow pipeline. Only these variants are compiled, each proven
+// to fit the tier before its pipeline exists.
 class ScenePipelines {
 public:
     ScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
                    const TargetFormats& formats, tiers::Tier tier, const std::set<LitVariant>& used);
 
-    VkPipeline lit(const LitVariant& variant) const { return lit_.at(variant).get(); }
+    // The light count is clamped to what the tier's shader has slots for.
+    VkPipeline lit(LitVariant variant);
     VkPipeline shadow() const { return shadow_.get(); }
     // ps1.1's additive highlight pass for normal-mapped draws; VK_NULL_HANDLE at other tiers.
     VkPipeline specularPass(bool doubleSided) const {
@@ -47,6 +51,11 @@ public:
     }
 
 private:
+    vk::Context& context_;
+    ShaderLibrary& shaders_;
+    const SceneLayouts& layouts_;
+    TargetFormats formats_;
+    tiers::Tier tier_;
     std::map<LitVariant, vk::Pipeline> lit_;
     vk::Pipeline shadow_; // depth only, slope-scaled bias
     std::map<bool, vk::Pipeline> specular_; // by double-sidedness

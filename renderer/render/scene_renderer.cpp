@@ -2,9 +2,12 @@
 
 #include "barrier.hpp"
 #include "check.hpp"
+#include "light_sets.hpp"
 #include "light_volume.hpp"
 #include "normalization_cube.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cstring>
 #include <stdexcept>
 
@@ -92,11 +95,12 @@ void SceneRenderer::resize(uint32_t width, uint32_t height) {
 void SceneRenderer::createFrameResources() {
     const auto& device = context_.device();
     const uint32_t count = options_.framesInFlight;
-    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count * 2},
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
+                                          {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, count},
                                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 3}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = count;
-    poolInfo.poolSizeCount = 2;
+    poolInfo.poolSizeCount = 3;
     poolInfo.pPoolSizes = sizes;
     VkDescriptorPool pool = VK_NULL_HANDLE;
     vk::check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
@@ -109,10 +113,13 @@ void SceneRenderer::createFrameResources() {
     alloc.pSetLayouts = setLayouts.data();
     vk::check(vkAllocateDescriptorSets(device.get(), &alloc, frameSets_.data()), "vkAllocateDescriptorSets");
     for (uint32_t i = 0; i < count; ++i) {
-        // Frame and light uniforms share one buffer per slot, the lights at an aligned offset.
+        // Frame and light uniforms share one buffer per slot: the frame's block, then one
+        // light block per subset of the frame's lights, each at an aligned offset.
         const VkDeviceSize alignment = device.properties().limits.minUniformBufferOffsetAlignment;
-        lightsOffset_ = (sizeof(gpu::FrameUniforms) + alignment - 1) / alignment * alignment;
-        frameUniforms_.emplace_back(device, context_.allocator(), lightsOffset_ + sizeof(gpu::LightUniforms),
+        const auto aligned = [&](VkDeviceSize size) { return (size + alignment - 1) / alignment * alignment; };
+        lightsOffset_ = aligned(sizeof(gpu::FrameUniforms));
+        lightStride_ = aligned(sizeof(gpu::LightUniforms));
+        frameUniforms_.emplace_back(device, context_.allocator(), lightsOffset_ + lightStride_ * kLightSubsetCount,
                                     VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::HostUpload,
                                     "frame uniforms " + std::to_string(i));
         const VkDescriptorBufferInfo buffer{frameUniforms_.back().get(), 0, sizeof(gpu::FrameUniforms)};
@@ -126,7 +133,7 @@ void SceneRenderer::createFrameResources() {
         writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 1, 0, 1,
                      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &image, nullptr, nullptr};
         writes[2] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 2, 0, 1,
-                     VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &lights, nullptr};
+                     VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, nullptr, &lights, nullptr};
         writes[3] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 3, 0, 1,
                      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &cube, nullptr, nullptr};
         writes[4] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 4, 0, 1,
@@ -151,7 +158,10 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
     uniforms.shadowParams = glm::vec4(0.0015f, 1.0f / static_cast<float>(options_.shadowMapSize), 0.0f, 0.0f);
     const vk::GpuBuffer& buffer = frameUniforms_[slotIndex];
     std::memcpy(buffer.mapped(), &uniforms, sizeof uniforms);
-    std::memcpy(static_cast<char*>(buffer.mapped()) + lightsOffset_, &lighting.lights, sizeof lighting.lights);
+    const auto subsets = lightSubsets(lighting.lights);
+    for (uint32_t mask = 0; mask < kLightSubsetCount; ++mask)
+        std::memcpy(static_cast<char*>(buffer.mapped()) + lightsOffset_ + lightStride_ * mask, &subsets[mask],
+                    sizeof subsets[mask]);
     buffer.flush(context_.device());
 
     stats_ = {};
@@ -231,6 +241,23 @@ void SceneRenderer::drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMat
     vkCmdDrawIndexed(cmd, draw.indexCount, 1, draw.firstIndex, gpuScene_.vertexOffsetFor(draw), 0);
 }
 
+std::vector<const Draw*> SceneRenderer::visibleFrontToBack(const glm::mat4& viewProjection, const glm::vec3& eye) {
+    std::vector<const Draw*> visible;
+    for (const Draw& draw : gpuScene_.draws()) {
+        if (boxInFrustum(viewProjection, draw.worldBounds)) visible.push_back(&draw);
+        else stats_.drawsCulled++;
+    }
+    // Nearest first, so the depth test rejects hidden fragments before they are shaded
+    // (lavapipe tests depth early for shaders that neither discard nor write depth).
+    const auto distance2 = [&](const Draw* draw) {
+        const glm::vec3 nearest = glm::clamp(eye, draw->worldBounds.min, draw->worldBounds.max);
+        return glm::dot(nearest - eye, nearest - eye);
+    };
+    std::stable_sort(visible.begin(), visible.end(),
+                     [&](const Draw* a, const Draw* b) { return distance2(a) < distance2(b); });
+    return visible;
+}
+
 void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, const View& view,
                                   VkDescriptorSet frameSet) {
     const gpu::FrameUniforms& uniforms = lighting.frame;
@@ -272,57 +299,71 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     const VkRect2D scissor{{0, 0}, {options_.width, options_.height}};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 0, nullptr);
     boundVertices_ = VK_NULL_HANDLE;
     vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
     VkPipeline bound = VK_NULL_HANDLE;
-    for (const Draw& draw : gpuScene_.draws()) {
-        if (!boxInFrustum(uniforms.viewProjection, draw.worldBounds)) {
-            stats_.drawsCulled++;
-            continue;
-        }
-        const VkPipeline pipeline = pipelines_.lit({draw.features, draw.doubleSided});
+    uint32_t boundLights = ~0u;
+    const auto bindLights = [&](uint32_t mask) {
+        if (mask == boundLights) return;
+        const auto offset = static_cast<uint32_t>(lightStride_ * mask);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 1, &offset);
+        boundLights = mask;
+    };
+    const std::vector<const Draw*> visible = visibleFrontToBack(uniforms.viewProjection, view.position);
+    for (const Draw* draw : visible) {
+        const uint32_t lights = lightMaskFor(lighting.lights, draw->worldBounds);
+        const auto lightCount = static_cast<uint32_t>(std::popcount(lights));
+        const VkPipeline pipeline = pipelines_.lit({draw->features, draw->doubleSided, lightCount});
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;
         }
-        drawMesh(cmd, draw, true);
+        bindLights(lights);
+        stats_.drawLights += lightCount;
+        drawMesh(cmd, *draw, true);
         stats_.drawsSubmitted++;
     }
     // The additive passes of tiers that light in more than one pass (ps1.1's highlight).
-    for (const Draw& draw : gpuScene_.draws()) {
-        const VkPipeline pipeline = (draw.features & kNormalMap) ? pipelines_.specularPass(draw.doubleSided) : VK_NULL_HANDLE;
-        if (!pipeline || !boxInFrustum(uniforms.viewProjection, draw.worldBounds)) continue;
+    for (const Draw* draw : visible) {
+        const VkPipeline pipeline = (draw->features & kNormalMap) ? pipelines_.specularPass(draw->doubleSided) : VK_NULL_HANDLE;
+        if (!pipeline) continue;
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;
         }
-        drawMesh(cmd, draw, true);
+        drawMesh(cmd, *draw, true);
         stats_.drawsSubmitted++;
     }
     // Tiers that add each point light in a pass of its own (ps1.1): only the draws the
     // light reaches.
+    // Their vertex shader indexes the frame's own list.
     const uint32_t lightCount = static_cast<uint32_t>(lighting.lights.lightCount.y);
+    if (lightCount > 0) bindLights(allLightsMask(lighting.lights));
     for (uint32_t light = 0; light < lightCount; ++light) {
         const gpu::PointLight& point = lighting.lights.pointLights[light];
         const glm::vec3 center(point.positionRange);
-        const float radius = 0.5f / point.passParams.w;
+        const float radius = lightReach(point);
         // A light whose reach is off screen costs no pass at all.
         if (!boxInFrustum(uniforms.viewProjection, {center - glm::vec3(radius), center + glm::vec3(radius)})) continue;
         stats_.lightPasses++;
-        for (const Draw& draw : gpuScene_.draws()) {
-            const VkPipeline pipeline = pipelines_.lightPass({draw.features, draw.doubleSided});
-            if (!pipeline || !boxInFrustum(uniforms.viewProjection, draw.worldBounds)) continue;
-            const glm::vec3 nearest = glm::clamp(center, draw.worldBounds.min, draw.worldBounds.max);
-            if (glm::dot(nearest - center, nearest - center) > radius * radius) continue;
+        // The light adds nothing outside the projection of its reach (a light scissor).
+        const PixelRect rect = screenRect(uniforms.viewProjection, {center - glm::vec3(radius), center + glm::vec3(radius)},
+                                          options_.width, options_.height);
+        const VkRect2D lightScissor{{rect.x, rect.y}, {rect.width, rect.height}};
+        vkCmdSetScissor(cmd, 0, 1, &lightScissor);
+        stats_.lightPassPixels += rect.width * rect.height;
+        for (const Draw* draw : visible) {
+            const VkPipeline pipeline = pipelines_.lightPass({draw->features, draw->doubleSided});
+            if (!pipeline || !(lightMaskFor(lighting.lights, draw->worldBounds) & (1u << light))) continue;
             if (pipeline != bound) {
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
                 bound = pipeline;
             }
-            drawMesh(cmd, draw, true, light);
+            drawMesh(cmd, *draw, true, light);
             stats_.drawsSubmitted++;
         }
     }
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
     if (hooks_.afterOpaque) hooks_.afterOpaque(cmd, view);
     device.fn().cmdEndRendering(cmd);
 }

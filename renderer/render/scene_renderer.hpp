@@ -38,6 +38,8 @@ struct FrameStatistics {
     bool staticShadowsReused = false; // the pass copied the cached map of what never moves
     uint32_t shadowTilesCopied = 0;   // of the cache's 64x64 tiles, how many this frame restored
     uint32_t lightPasses = 0;   // per-light passes recorded (ps1.1), lights off screen skipped
+    uint32_t lightPassPixels = 0; // the light passes' scissor areas, summed
+    uint32_t drawLights = 0;    // point lights bound to the lit draws, summed (light_sets.hpp)
 };
 
 class SceneRenderer {
@@ -80,6 +82,7 @@ private:
     enum class Casters { All, Static, Dynamic };
     void recordCasters(VkCommandBuffer cmd, const vk::GpuImage& target, bool clear, Casters casters,
                        const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet);
+    std::vector<const Draw*> visibleFrontToBack(const glm::mat4& viewProjection, const glm::vec3& eye);
     void recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, const View& view, VkDescriptorSet frameSet);
     void recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex);
     void drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex = 0);
@@ -105,6 +108,7 @@ private:
     vk::Sampler cubeSampler_; // linear, clamped: the normalization cube and the light volume
     std::vector<vk::GpuBuffer> frameUniforms_; // one per frame in flight
     VkDeviceSize lightsOffset_ = 0;
+    VkDeviceSize lightStride_ = 0;
     vk::DescriptorPool framePool_;
     std::vector<VkDescriptorSet> frameSets_;
     FrameStatistics stats_;

@@ -70,7 +70,8 @@ void SceneRenderer::recordCasters(VkCommandBuffer cmd, const vk::GpuImage& targe
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 0, nullptr);
+    const uint32_t noLights = 0; // the shadow pass reads no light block
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 1, &noLights);
     boundVertices_ = VK_NULL_HANDLE;
     vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
     for (const Draw& draw : gpuScene_.draws()) {

@@ -1,6 +1,19 @@
 #include "variant_key.hpp"
 
+#include "shared_types.h"
+
+#include <algorithm>
+
 namespace sw::render {
+
+uint32_t pointLightSlots(tiers::Tier tier) {
+    switch (tier) {
+    case tiers::Tier::PS11: return 0;
+    case tiers::Tier::PS20: return 1;
+    case tiers::Tier::PS30: return SW_MAX_POINT_LIGHTS;
+    }
+    return 0;
+}
 
 uint32_t VariantKey::featuresFor(shader::Stage stage) const {
     uint32_t mask = 0;
@@ -17,6 +30,8 @@ std::vector<shader::Define> VariantKey::defines(shader::Stage stage) const {
     const uint32_t seen = featuresFor(stage);
     for (const FeatureInfo& feature : kFeatures)
         if (seen & feature.bit) result.push_back({feature.define, "1"});
+    if (stage == shader::Stage::Fragment && pointLightSlots(tier) > 0)
+        result.push_back({"POINT_LIGHTS", std::to_string(std::min(pointLights, pointLightSlots(tier)))});
     return result;
 }
 

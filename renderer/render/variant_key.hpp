@@ -36,9 +36,18 @@ inline constexpr FeatureInfo kFeatures[] = {
     {kAlphaMask, "ALPHA_MASK", false, true},
 };
 
+// How many point lights the lit fragment shader of a tier adds per pixel: ps3.0 loops
+// over a fixed count, ps2.0 has slots for one, ps1.1 none (it adds them in passes of
+// their own and per vertex). A draw's variant takes the count of lights that reach it
+// (light_sets.hpp), clamped to this: the count is compiled in, not read from a uniform,
+// because a branch on a uniform value makes lavapipe recompile the shader whenever the
+// value changes (its uniform inlining).
+uint32_t pointLightSlots(tiers::Tier tier);
+
 struct VariantKey {
     tiers::Tier tier = tiers::Tier::PS30;
     uint32_t features = 0;
+    uint32_t pointLights = 0; // the fragment stage's POINT_LIGHTS; clamped to pointLightSlots(tier)
 
     // The features `stage` sees at this tier; the rest are dropped from its key.
     uint32_t featuresFor(shader::Stage stage) const;
@@ -46,7 +55,8 @@ struct VariantKey {
     // Bit i: the lit vertex shader reads attribute location i (shaders/include/features.glsl).
     uint32_t litVertexAttributes() const;
     bool operator<(const VariantKey& other) const {
-        return tier != other.tier ? tier < other.tier : features < other.features;
+        if (tier != other.tier) return tier < other.tier;
+        return features != other.features ? features < other.features : pointLights < other.pointLights;
     }
 };
 

@@ -116,7 +116,7 @@ FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& boun
             p.coneScale = glm::vec4(1.0f / std::max(cosInner - cosOuter, 1e-3f), inverseRange2, 0, 0);
         } else {
             p.directionCone = glm::vec4(0, 0, 0, -2.0f);
-            p.coneScale = glm::vec4(0, inverseRange2, 0, 0);
+            p.coneScale = glm::vec4(1, inverseRange2, 0, 0); // the cone test passes everything
         }
     }
     // ps1.1 lights the nearest kPerPixelLightsPs11 per pixel, in passes, and the rest per vertex.
@@ -126,6 +126,26 @@ FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& boun
     u.ambientColor = glm::vec4(0.16f, 0.17f, 0.19f, 1.0f);
     u.lightViewProjection = sunViewProjection(towardsSun, bounds);
     return result;
+}
+
+PixelRect screenRect(const glm::mat4& viewProjection, const scene::Bounds& box, uint32_t width, uint32_t height) {
+    glm::vec2 lo(1.0f), hi(-1.0f);
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p((corner & 1) ? box.max.x : box.min.x, (corner & 2) ? box.max.y : box.min.y,
+                          (corner & 4) ? box.max.z : box.min.z);
+        const glm::vec4 clip = viewProjection * glm::vec4(p, 1.0f);
+        if (clip.w <= 1e-6f) return {0, 0, width, height};
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        lo = corner == 0 ? ndc : glm::min(lo, ndc);
+        hi = corner == 0 ? ndc : glm::max(hi, ndc);
+    }
+    lo = glm::clamp(lo, glm::vec2(-1.0f), glm::vec2(1.0f));
+    hi = glm::clamp(hi, glm::vec2(-1.0f), glm::vec2(1.0f));
+    const glm::vec2 size(static_cast<float>(width), static_cast<float>(height));
+    const glm::ivec2 first = glm::ivec2(glm::floor((lo * 0.5f + 0.5f) * size));
+    const glm::ivec2 last = glm::ivec2(glm::ceil((hi * 0.5f + 0.5f) * size));
+    if (last.x <= first.x || last.y <= first.y) return {};
+    return {first.x, first.y, static_cast<uint32_t>(last.x - first.x), static_cast<uint32_t>(last.y - first.y)};
 }
 
 bool boxInFrustum(const glm::mat4& m, const scene::Bounds& box) {

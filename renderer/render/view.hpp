@@ -33,4 +33,13 @@ glm::mat4 sunViewProjection(const glm::vec3& towardsSun, const scene::Bounds& bo
 // Conservative test of a world-space box against a view-projection's frustum.
 bool boxInFrustum(const glm::mat4& viewProjection, const scene::Bounds& box);
 
+struct PixelRect {
+    int32_t x = 0, y = 0;
+    uint32_t width = 0, height = 0;
+};
+// The pixels a box can cover on a width x height target: the bounds of its projected
+// corners, or the whole target when a corner lies behind the eye. Empty when the box is
+// off screen. A per-light pass draws inside it (a light's scissor rectangle).
+PixelRect screenRect(const glm::mat4& viewProjection, const scene::Bounds& box, uint32_t width, uint32_t height);
+
 } // namespace sw::render
