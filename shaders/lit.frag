@@ -23,6 +23,8 @@ layout(location = 3) in vec2 inUv;
 layout(location = 4) in vec4 inShadowCoord;   // shadow map uv and biased depth
 #if TIER == 11
 layout(location = 5) in vec3 inSpecularEmissive;
+#elif TIER == 20
+layout(location = 5) in vec3 inVertexLights; // the draw's other point lights, diffuse
 #endif
 
 vec4 baseColor() {
@@ -148,6 +150,9 @@ void main() {
         float attenuation = pointAttenuation(distance2, light.coneScale.y);
         color += base.rgb * light.colorIntensity.rgb * (light.colorIntensity.w * attenuation * max(dot(n, l), 0.0));
     }
+#endif
+#if TIER == 20
+    color += base.rgb * inVertexLights;
 #endif
 #if TIER >= 30
     // The lights that reach the draw come first in its light block (light_sets.hpp).

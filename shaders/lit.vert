@@ -26,6 +26,29 @@ layout(location = 4) out vec4 outShadowCoord;
 // The sun's Blinn-Phong highlight per vertex, plus the emissive factor: ps1.1 adds it in
 // the slot the emissive term used.
 layout(location = 5) out vec3 outSpecularEmissive;
+#elif TIER == 20
+// The point lights past the one ps2.0 lights per pixel, diffuse, lit here.
+layout(location = 5) out vec3 outVertexLights;
+#endif
+
+#if TIER <= 20
+// The diffuse light of the draw's point lights from `first` on, per vertex, as
+// fixed-function hardware lit. Unrolled (vs1.x/vs2.0 have no loops): a light outside
+// [first, count) weighs 0, a step rather than a branch.
+vec3 vertexPointLights(vec3 n, vec3 world, float first) {
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < SW_MAX_POINT_LIGHTS; ++i) {
+        PointLight light = lights.pointLights[i];
+        float weight = step(first, float(i)) * step(float(i) + 0.5, lights.lightCount.x);
+        vec3 toLight = light.positionRange.xyz - world;
+        float distance2 = max(dot(toLight, toLight), 1e-4);
+        // A quadratic window, one slot cheaper than the quartic per pixel: vs1.1's 128 are tight.
+        float attenuation = clamp(1.0 - distance2 * light.coneScale.y, 0.0, 1.0) / distance2;
+        float diffuse = max(dot(n, toLight * inversesqrt(distance2)), 0.0);
+        sum += light.colorIntensity.rgb * (weight * light.colorIntensity.w * attenuation * diffuse);
+    }
+    return sum;
+}
 #endif
 
 void main() {
@@ -54,30 +77,27 @@ void main() {
     outWorldPosition = frame.sunColor.rgb * diffuse;
 #endif
     // The nearest point lights come in passes of their own (light_pass.vert); the rest are
-    // lit here per vertex, as fixed-function hardware did. Unrolled (vs1.1 has no loops);
-    // a light outside [per-pixel count, count) weighs 0.
-    vec3 pointLight = vec3(0.0);
-    for (int i = 0; i < SW_MAX_POINT_LIGHTS; ++i) {
-        PointLight light = lights.pointLights[i];
-        float weight = step(lights.lightCount.y, float(i)) * step(float(i) + 0.5, lights.lightCount.x);
-        vec3 toLight = light.positionRange.xyz - world.xyz;
-        float distance2 = max(dot(toLight, toLight), 1e-4);
-        // A quadratic window, one slot cheaper than the quartic per pixel: vs1.1's 128 are tight.
-        float attenuation = clamp(1.0 - distance2 * light.coneScale.y, 0.0, 1.0) / distance2;
-        float diffuse = max(dot(n, toLight * inversesqrt(distance2)), 0.0);
-        pointLight += light.colorIntensity.rgb * (weight * light.colorIntensity.w * attenuation * diffuse);
-    }
-    outNormal = frame.ambientColor.rgb + pointLight;
+    // lit here per vertex.
+    outNormal = frame.ambientColor.rgb + vertexPointLights(n, world.xyz, lights.lightCount.y);
+#ifdef HAS_NORMAL_MAP
+    // The normal map's highlight comes per pixel, shadowed, in a pass of its own
+    // (specular_pass.frag): here only the emissive factor.
+    outSpecularEmissive = material.emissiveNormalScale.rgb;
+#else
     vec3 v = normalize(frame.cameraPosition.xyz - world.xyz);
     vec3 h = normalize(frame.sunDirection.xyz + v);
     float highlight = pow(max(dot(n, h), 0.0), material.params.y) * material.params.x *
                       step(0.0, dot(n, frame.sunDirection.xyz));
     outSpecularEmissive = frame.sunColor.rgb * (frame.sunDirection.w * highlight) + material.emissiveNormalScale.rgb;
+#endif
 #else
     outWorldPosition = world.xyz;
     outNormal = normalMatrix() * inNormal;
 #ifdef USES_TANGENT
     outTangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w);
+#endif
+#if TIER == 20
+    outVertexLights = vertexPointLights(normalize(outNormal), world.xyz, 1.0);
 #endif
 #endif
     gl_Position = frame.viewProjection * world;

@@ -6,6 +6,7 @@ Deterministic: no dict ordering surprises (json.dumps sort_keys), floats rounded
 """
 import base64
 import json
+import math
 import struct
 
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -44,24 +45,37 @@ class MeshData:
     def __init__(self):
         self.positions, self.normals, self.tangents, self.uvs, self.indices = [], [], [], [], []
 
-    def add_box(self, lo, hi, texels_per_metre=0.5, skip_back=True):
+    def add_box(self, lo, hi, texels_per_metre=0.5, skip_back=True, cell=2.0):
         """A box from corner lo to corner hi. UVs come from world position so neighbouring
         boxes tile seamlessly. The back face (-z) is never seen by the side camera and is
-        left out to save triangles."""
+        left out to save triangles. Each face is a grid of quads at most `cell` metres on
+        a side: the tiers that light per vertex (ps1.1, ps2.0's extra lights) need vertices
+        where the light changes, as levels built for vertex lighting had."""
         centre = tuple((a + b) / 2 for a, b in zip(lo, hi))
         half = tuple((b - a) / 2 for a, b in zip(lo, hi))
         for n, t in BOX_FACES:
             if skip_back and n == (0, 0, -1):
                 continue
             b = cross(n, t)
+            extent_t = 2 * sum(abs(t[i]) * half[i] for i in range(3))
+            extent_b = 2 * sum(abs(b[i]) * half[i] for i in range(3))
+            steps_t = max(1, math.ceil(extent_t / cell - 1e-9))
+            steps_b = max(1, math.ceil(extent_b / cell - 1e-9))
             base = len(self.positions)
-            for du, dv in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
-                p = tuple(centre[i] + (n[i] + t[i] * du + b[i] * dv) * half[i] for i in range(3))
-                self.positions.append(p)
-                self.normals.append(tuple(float(c) for c in n))
-                self.tangents.append(tuple(float(c) for c in t) + (1.0,))
-                self.uvs.append((dot(p, t) * texels_per_metre, -dot(p, b) * texels_per_metre))
-            self.indices += [base, base + 1, base + 2, base, base + 2, base + 3]
+            for j in range(steps_b + 1):
+                dv = -1 + 2 * j / steps_b
+                for i in range(steps_t + 1):
+                    du = -1 + 2 * i / steps_t
+                    p = tuple(centre[k] + (n[k] + t[k] * du + b[k] * dv) * half[k] for k in range(3))
+                    self.positions.append(p)
+                    self.normals.append(tuple(float(c) for c in n))
+                    self.tangents.append(tuple(float(c) for c in t) + (1.0,))
+                    self.uvs.append((dot(p, t) * texels_per_metre, -dot(p, b) * texels_per_metre))
+            row = steps_t + 1
+            for j in range(steps_b):
+                for i in range(steps_t):
+                    a = base + j * row + i
+                    self.indices += [a, a + 1, a + row + 1, a, a + row + 1, a + row]
 
 
 class GltfWriter:
