@@ -12,7 +12,9 @@
 #include "include/bindings.glsl"
 #include "include/features.glsl"
 
+#ifdef PASSES_LOCATION_0
 layout(location = 0) in vec3 inWorldPosition; // TIER 11: the sun's light at the vertex (before N.L with a normal map)
+#endif
 layout(location = 1) in vec3 inNormal;        // TIER 11: ambient light
 #ifdef USES_TANGENT
 layout(location = 2) in vec4 inTangent;       // TIER 11: the direction to the sun in tangent space
@@ -25,6 +27,12 @@ layout(location = 4) in vec4 inShadowCoord;   // shadow map uv and biased depth
 layout(location = 5) in vec3 inSpecularEmissive;
 #elif TIER == 20
 layout(location = 5) in vec3 inVertexLights; // the draw's other point lights, diffuse
+// Half vectors from the vertex, the ps2.0 way of affording highlights: for the sun and
+// for the point light lit per pixel. Interpolated, not renormalized.
+layout(location = 6) in vec3 inSunHalf;
+#if POINT_LIGHTS >= 1
+layout(location = 7) in vec3 inLightHalf;
+#endif
 #endif
 
 vec4 baseColor() {
@@ -45,7 +53,7 @@ vec3 emission() {
 
 layout(location = 0) out vec4 outColor;
 
-#if TIER >= 20 && !defined(POINT_LIGHTS)
+#if TIER == 30 && !defined(POINT_LIGHTS)
 #error "POINT_LIGHTS must be defined: the number of point lights the draw adds per pixel"
 #endif
 
@@ -100,12 +108,15 @@ float pointAttenuation(float distance2, float inverseRange2) {
     return clamp(1.0 - ratio2 * ratio2, 0.0, 1.0) / distance2;
 }
 
-vec3 blinnPhong(vec3 n, vec3 v, vec3 l, vec3 radiance, vec3 albedo) {
+vec3 blinnPhongHalf(vec3 n, vec3 l, vec3 h, vec3 radiance, vec3 albedo) {
     float diffuse = max(dot(n, l), 0.0);
-    vec3 h = normalize(l + v);
     // step() keeps the highlight off surfaces facing away, without a branch.
     float specular = pow(max(dot(n, h), 0.0), material.params.y) * material.params.x * step(0.0, dot(n, l));
     return radiance * (albedo * diffuse + vec3(specular));
+}
+
+vec3 blinnPhong(vec3 n, vec3 v, vec3 l, vec3 radiance, vec3 albedo) {
+    return blinnPhongHalf(n, l, normalize(l + v), radiance, albedo);
 }
 
 void main() {
@@ -135,20 +146,30 @@ void main() {
 #endif
     n *= gl_FrontFacing ? 1.0 : -1.0; // a scalar select, not a branch
 
-    vec3 v = normalize(frame.cameraPosition.xyz - inWorldPosition);
     vec3 color = frame.ambientColor.rgb * base.rgb;
-    color += blinnPhong(n, v, frame.sunDirection.xyz, frame.sunColor.rgb * frame.sunDirection.w * sunShadow(), base.rgb);
+    vec3 sunRadiance = frame.sunColor.rgb * frame.sunDirection.w * sunShadow();
+#if TIER >= 30
+    vec3 v = normalize(frame.cameraPosition.xyz - inWorldPosition);
+    color += blinnPhong(n, v, frame.sunDirection.xyz, sunRadiance, base.rgb);
+#else
+    // Renormalized: across a large triangle the interpolated sun half vector shortens and
+    // the floor would lose its highlight.
+    color += blinnPhongHalf(n, frame.sunDirection.xyz, normalize(inSunHalf), sunRadiance, base.rgb);
+#endif
 
 #if TIER == 20 && POINT_LIGHTS >= 1
-    // ps2.0 has no loops and 64 slots: the nearest point light that reaches the draw,
-    // diffuse only.
+    // ps2.0 has no loops and 64 slots: the nearest point light that reaches the draw.
     {
         PointLight light = lights.pointLights[0];
         vec3 toLight = light.positionRange.xyz - inWorldPosition;
         float distance2 = max(dot(toLight, toLight), 1e-4);
         vec3 l = toLight * inversesqrt(distance2);
         float attenuation = pointAttenuation(distance2, light.coneScale.y);
-        color += base.rgb * light.colorIntensity.rgb * (light.colorIntensity.w * attenuation * max(dot(n, l), 0.0));
+        // No facing test on this highlight (2 slots ps2.0 does not have): a point light
+        // behind a surface lights it with neither term once N.L and N.H fall below 0.
+        vec3 radiance = light.colorIntensity.rgb * (light.colorIntensity.w * attenuation);
+        float specular = pow(max(dot(n, inLightHalf), 0.0), material.params.y) * material.params.x;
+        color += radiance * (base.rgb * max(dot(n, l), 0.0) + vec3(specular));
     }
 #endif
 #if TIER == 20

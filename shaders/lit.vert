@@ -13,7 +13,9 @@ layout(location = 2) in vec4 inTangent;
 layout(location = 3) in vec2 inUv;
 #endif
 
+#ifdef PASSES_LOCATION_0
 layout(location = 0) out vec3 outWorldPosition; // TIER 11: the sun's light at the vertex
+#endif
 layout(location = 1) out vec3 outNormal;        // TIER 11: ambient light
 #ifdef USES_TANGENT
 layout(location = 2) out vec4 outTangent; // TIER 11: the direction to the sun in tangent space
@@ -29,6 +31,11 @@ layout(location = 5) out vec3 outSpecularEmissive;
 #elif TIER == 20
 // The point lights past the one ps2.0 lights per pixel, diffuse, lit here.
 layout(location = 5) out vec3 outVertexLights;
+// Half vectors of the sun and of the point light ps2.0 lights per pixel (its slot 0).
+layout(location = 6) out vec3 outSunHalf;
+#if POINT_LIGHTS >= 1
+layout(location = 7) out vec3 outLightHalf;
+#endif
 #endif
 
 #if TIER <= 20
@@ -91,13 +98,20 @@ void main() {
     outSpecularEmissive = frame.sunColor.rgb * (frame.sunDirection.w * highlight) + material.emissiveNormalScale.rgb;
 #endif
 #else
+#ifdef PASSES_LOCATION_0
     outWorldPosition = world.xyz;
+#endif
     outNormal = normalMatrix() * inNormal;
 #ifdef USES_TANGENT
     outTangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w);
 #endif
 #if TIER == 20
     outVertexLights = vertexPointLights(normalize(outNormal), world.xyz, 1.0);
+    vec3 v = normalize(frame.cameraPosition.xyz - world.xyz);
+    outSunHalf = normalize(frame.sunDirection.xyz + v);
+#if POINT_LIGHTS >= 1
+    outLightHalf = normalize(normalize(lights.pointLights[0].positionRange.xyz - world.xyz) + v);
+#endif
 #endif
 #endif
     gl_Position = frame.viewProjection * world;

@@ -30,7 +30,10 @@ std::vector<shader::Define> VariantKey::defines(shader::Stage stage) const {
     const uint32_t seen = featuresFor(stage);
     for (const FeatureInfo& feature : kFeatures)
         if (seen & feature.bit) result.push_back({feature.define, "1"});
-    if (stage == shader::Stage::Fragment && pointLightSlots(tier) > 0)
+    // ps2.0's vertex stage passes the per-pixel light's half vector; ps3.0's passes the same
+    // for any count.
+    const bool stageSeesLights = stage == shader::Stage::Fragment || tier == tiers::Tier::PS20;
+    if (stageSeesLights && pointLightSlots(tier) > 0)
         result.push_back({"POINT_LIGHTS", std::to_string(std::min(pointLights, pointLightSlots(tier)))});
     return result;
 }

@@ -47,7 +47,7 @@ uint32_t pointLightSlots(tiers::Tier tier);
 struct VariantKey {
     tiers::Tier tier = tiers::Tier::PS30;
     uint32_t features = 0;
-    uint32_t pointLights = 0; // the fragment stage's POINT_LIGHTS; clamped to pointLightSlots(tier)
+    uint32_t pointLights = 0; // POINT_LIGHTS, clamped to pointLightSlots(tier); ps3.0's vertex stage ignores it
 
     // The features `stage` sees at this tier; the rest are dropped from its key.
     uint32_t featuresFor(shader::Stage stage) const;

@@ -9,4 +9,12 @@
 // TIER 30/20: the tangent frame per pixel. TIER 11: the sun in tangent space (dot3 bump).
 #define USES_TANGENT 1
 #endif
+#if TIER == 20 && !defined(POINT_LIGHTS)
+#error "POINT_LIGHTS must be defined at ps2.0: both stages change with the per-pixel light"
+#endif
+// Location 0: the world position, except at ps2.0 without a per-pixel point light (its
+// half vectors come from the vertex); at ps1.1 it carries the sun's light instead.
+#if TIER != 20 || POINT_LIGHTS >= 1
+#define PASSES_LOCATION_0 1
+#endif
 #endif

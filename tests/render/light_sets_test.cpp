@@ -68,7 +68,11 @@ TEST(LightSets, TheLitVariantCompilesTheLightCountInClampedToTheTier) {
     EXPECT_EQ(pointLightsDefine(Tier::PS20, 0), "0");
     EXPECT_EQ(pointLightsDefine(Tier::PS11, 3), "absent") << "ps1.1 adds its lights in passes and per vertex";
     for (const auto& define : VariantKey{Tier::PS30, 0, 3}.defines(sw::shader::Stage::Vertex))
-        EXPECT_NE(define.name, "POINT_LIGHTS") << "the vertex stage ignores the count";
+        EXPECT_NE(define.name, "POINT_LIGHTS") << "ps3.0's vertex stage ignores the count";
+    bool ps20VertexSeesIt = false;
+    for (const auto& define : VariantKey{Tier::PS20, 0, 3}.defines(sw::shader::Stage::Vertex))
+        ps20VertexSeesIt |= define.name == "POINT_LIGHTS" && define.value == "1";
+    EXPECT_TRUE(ps20VertexSeesIt) << "ps2.0's vertex stage passes the per-pixel light's half vector";
 }
 
 TEST(ScreenRect, CoversTheProjectedBoxAndClampsToTheTarget) {
