@@ -40,3 +40,12 @@ if(Python3_FOUND)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated_file.cmake)
   endforeach()
 endif()
+
+# Blender's round trip of the shipped level (tools/level/blender_roundtrip.py): the
+# re-export loads into the same level (sw_level_summary) and validates with 0 errors.
+add_executable(sw_level_summary level_summary_main.cpp)
+target_link_libraries(sw_level_summary PRIVATE sw_game_level sw_warnings)
+add_test(NAME level.blender_roundtrip
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_blender_roundtrip.sh ${SW_SOURCE_ROOT}
+                 $<TARGET_FILE:sw_level_summary> ${CMAKE_CURRENT_BINARY_DIR}/blender_roundtrip)
+set_tests_properties(level.blender_roundtrip PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

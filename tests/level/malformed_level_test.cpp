@@ -109,6 +109,45 @@ TEST(MalformedLevel, UnknownCollisionKindAndFlatBox) {
     EXPECT_NE(loadError("flat_box.gltf", withNode(flat)).find("node 'sheet' (nodes[3]): its box is empty"), std::string::npos);
 }
 
+// A light node as Blender re-exports it: the light without its range, the range in extras.
+nlohmann::json withLight(const nlohmann::json& lightExtras, double lightRange) {
+    nlohmann::json nodes = minimalLevelNodes();
+    nodes.push_back({{"name", "lamp"}, {"translation", {2.0, 3.0, 1.0}}, {"extras", lightExtras},
+                     {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+    nlohmann::json light = {{"type", "point"}, {"intensity", 40.0}};
+    if (lightRange > 0.0) light["range"] = lightRange;
+    nlohmann::json gltf = gltfWithNodes(nodes);
+    gltf["extensionsUsed"] = {"KHR_lights_punctual"};
+    gltf["extensions"] = {{"KHR_lights_punctual", {{"lights", {light}}}}};
+    return gltf;
+}
+
+std::string lightError(const std::string& fileName, const nlohmann::json& gltf, float* range = nullptr) {
+    const std::string path = writeText(fileName, gltf.dump(1));
+    try {
+        const LoadedLevel loaded = loadLevel(path);
+        if (range) *range = loaded.scene.lights.at(0).range;
+    } catch (const LevelFileError& error) {
+        return error.what();
+    }
+    return "";
+}
+
+TEST(MalformedLevel, ALightWithoutRangeTakesItsNodesLightRange) {
+    float range = 0.0f;
+    EXPECT_EQ(lightError("range_restored.gltf", withLight({{"light_range", 14.0}}, 0.0), &range), "");
+    EXPECT_FLOAT_EQ(range, 14.0f);
+    EXPECT_EQ(lightError("range_agrees.gltf", withLight({{"light_range", 14.0}}, 14.0), &range), "");
+    const std::string disagree = lightError("range_disagrees.gltf", withLight({{"light_range", 9.0}}, 14.0));
+    EXPECT_NE(disagree.find("node 'lamp'"), std::string::npos) << disagree;
+    EXPECT_NE(disagree.find("disagrees with its light's range"), std::string::npos) << disagree;
+    EXPECT_NE(lightError("range_negative.gltf", withLight({{"light_range", -1.0}}, 0.0)).find("light_range must be positive"),
+              std::string::npos);
+    EXPECT_NE(lightError("range_typo.gltf", withLight({{"light_rnage", 14.0}, {"light_range", 14.0}}, 0.0)).find("light_rnage"),
+              std::string::npos)
+        << "an unknown key beside light_range is an error";
+}
+
 TEST(MalformedLevel, ExtrasThatAreNotAnObject) {
     nlohmann::json node = levelNode("odd", {0, 0}, "entity=enemy");
     const std::string message = loadError("extras_string.gltf", withNode(node));

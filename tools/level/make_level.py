@@ -108,7 +108,8 @@ def add_room(writer, materials, lights, room):
         writer.node(point_node(n, x, y, {"entity": "emitter", "effect": effect, "rate": rate}), root)
     for n, _r, x, y, z, colour, intensity, reach in in_room(layout.POINT_LIGHTS, name):
         lights.append({"name": n, "type": "point", "color": list(colour), "intensity": intensity, "range": reach})
-        writer.node({"name": n, "translation": [x, y, z],
+        # The range again in extras: Blender drops the light's own (docs/level-format.md).
+        writer.node({"name": n, "translation": [x, y, z], "extras": {"light_range": reach},
                      "extensions": {"KHR_lights_punctual": {"light": len(lights) - 1}}}, root)
 
 
