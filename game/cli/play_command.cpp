@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 namespace sw::game {
 
@@ -32,6 +33,9 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
         ->check(CLI::Range(1u, 16u));
     app.add_option("--window-screenshot", options.windowScreenshot,
                    "in a window: write the last frame, as the window shows it, to this PNG");
+    app.add_option("--switch-tier", options.switchTier,
+                   "in a window, test aid: at step N switch to TIER as the pause menu would")
+        ->type_name("N:TIER");
     app.add_flag("!--no-sound", options.sound, "in a window: no sound (it is also silent without an audio device)");
     app.add_option("--settings", options.settingsFile,
                    "settings file (default: $XDG_CONFIG_HOME/sweetwater/settings.json)");
@@ -56,6 +60,20 @@ PlayOptions playOptions(const PlayCommandOptions& options) {
     return play;
 }
 
+// "N:TIER" of --switch-tier, checked on every run (a wrong flag is an error even headless).
+std::pair<uint64_t, std::string> parseSwitchTier(const std::string& text) {
+    if (text.empty()) return {0, ""};
+    const auto colon = text.find(':');
+    const std::string step = text.substr(0, colon);
+    const std::string tier = colon == std::string::npos ? "" : text.substr(colon + 1);
+    const bool known = tier == "auto" || tier == "ps1.1" || tier == "ps2.0" || tier == "ps3.0";
+    if (colon == std::string::npos || step.empty() || step.size() > 12 ||
+        step.find_first_not_of("0123456789") != std::string::npos || !known || std::stoull(step) == 0)
+        throw std::runtime_error("--switch-tier: '" + text +
+                                 "' is not N:TIER with a step N >= 1 and TIER one of auto, ps1.1, ps2.0, ps3.0");
+    return {std::stoull(step), tier};
+}
+
 int reportValidation(const vk::Context& context) {
     if (context.validationMessages() == 0) return 0;
     std::fprintf(stderr, "error: %d validation message(s)\n", context.validationMessages());
@@ -72,6 +90,7 @@ int runPlay(const PlayCommandOptions& options) {
     contextOptions.deviceName = options.device;
     contextOptions.cacheDirectory = shader::SpirvCache::defaultDirectory();
 
+    const auto switchTier = parseSwitchTier(options.switchTier);
     // Read (and so checked) on every run: a broken file is reported, never replaced.
     const std::filesystem::path settingsFile =
         options.settingsFile.empty() ? defaultSettingsPath() : std::filesystem::path(options.settingsFile);
@@ -96,6 +115,8 @@ int runPlay(const PlayCommandOptions& options) {
         windowed.maxSteps = options.maxSteps;
         windowed.stepsPerFrame = options.stepsPerFrame;
         windowed.screenshot = options.windowScreenshot;
+        windowed.switchTierAtStep = switchTier.first;
+        windowed.switchTierTo = switchTier.second;
         windowed.settings = settings;
         windowed.sound = options.sound;
         windowed.settingsFile = settingsFile;

@@ -12,6 +12,7 @@
 #include <GLFW/glfw3.h>
 
 #include <cstdio>
+#include <memory>
 
 namespace sw::game {
 namespace {
@@ -61,11 +62,27 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     render::RendererOptions rendererOptions;
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
-    rendererOptions.tier = chooseTier(options.tiers, context, shaders, level.scene, rendererOptions);
-    render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
-    HudLayer hud(context, shaders, renderer);
     CharacterPresenter characters(rigs, level.player, level.enemies);
-    GameEffects effects(context, shaders, renderer, world);
+
+    // What draws the level at one tier; the pause menu's tier item rebuilds it while the
+    // game goes on (the world, the animation and the sound are not touched).
+    struct Presentation {
+        std::unique_ptr<render::SceneRenderer> renderer;
+        std::unique_ptr<HudLayer> hud;
+        std::unique_ptr<GameEffects> effects;
+    } shown;
+    const auto present = [&](const TierOptions& choice) {
+        // The layers that hook into the old renderer go before it.
+        shown.effects.reset();
+        shown.hud.reset();
+        shown.renderer.reset();
+        rendererOptions.tier = chooseTier(choice, context, shaders, level.scene, rendererOptions);
+        shown.renderer = std::make_unique<render::SceneRenderer>(context, shaders, level.scene, rendererOptions);
+        shown.hud = std::make_unique<HudLayer>(context, shaders, *shown.renderer);
+        shown.effects = std::make_unique<GameEffects>(context, shaders, *shown.renderer, world);
+        std::printf("sweetwater: rendering at %s\n", std::string(tiers::tierName(rendererOptions.tier)).c_str());
+    };
+    present(options.tiers);
 
     AudioEngine audio(options.sound, volumesOf(options.settings));
     std::printf("sweetwater: %s\n", audio.status().c_str());
@@ -77,7 +94,9 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     recording.levelId = world.level().id;
     FixedStepClock clock;
     PauseMenu menu(options.settings);
-    bool paused = false, pauseWasHeld = true, quit = false, captured = false;
+    std::string menuTier = menu.settings().video.tier; // a change of it switches the tier
+    VkExtent2D menuSize{menu.settings().video.width, menu.settings().video.height}; // a change resizes the window
+    bool paused = false, pauseWasHeld = true, quit = false, captured = false, switchTier = false;
     MenuKeys menuKeys;
     const KeyDown keyDown = [&](int key) { return window.keyDown(key); };
 
@@ -97,13 +116,23 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
             if (outcome == MenuOutcome::Resume) paused = false;
             if (outcome == MenuOutcome::Quit) quit = true;
             if (menu.takeChanged()) {
-                audio.setVolumes(volumesOf(menu.settings())); // heard at once; the rest applies at the next start
+                const VideoSettings& video = menu.settings().video;
+                audio.setVolumes(volumesOf(menu.settings()));
+                if (video.width != menuSize.width || video.height != menuSize.height)
+                    window.requestSize(video.width, video.height); // the loop follows the window
+                menuSize = {video.width, video.height};
+                switchTier = video.tier != menuTier;
+                menuTier = video.tier;
                 if (!options.settingsFile.empty()) saveSettings(options.settingsFile, menu.settings());
             }
         } else {
             menuKeys.sample(window, pad); // keep the edges current while playing
         }
-        if (quit) return render::FrameRequest::Stop;
+        if (options.switchTierAtStep && world.stepCount() == options.switchTierAtStep && menuTier != options.switchTierTo) {
+            switchTier = true;
+            menuTier = options.switchTierTo;
+        }
+        if (quit || switchTier) return render::FrameRequest::Stop;
         // Paused: the clock does not run, so resuming does not replay the paused time.
         const StepPlan plan = paused ? StepPlan{0, clock.alpha()}
                               : options.stepsPerFrame ? StepPlan{static_cast<int>(options.stepsPerFrame), 1.0f}
@@ -115,24 +144,39 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
             const InputFrame input = gameInput(menu.settings(), keyDown, window.mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT), pad,
                                                world.player().facing);
             world.step(input);
-            hud.observeStep(world);
+            shown.hud->observeStep(world);
             characters.observeStep(world);
-            effects.observeStep(world);
+            shown.effects->observeStep(world);
             for (const SoundCue& cue : sounds.cues(world)) audio.play(cue.sound, cue.pan, cue.gain);
             recording.frames.push_back(input);
         }
-        updateLevelScene(renderer, level, world, plan.alpha);
+        updateLevelScene(*shown.renderer, level, world, plan.alpha);
         // Animation runs on simulation time: paused, it stops; a replay looks the same at any frame rate.
-        characters.present(renderer, world, plan.alpha, static_cast<float>(steps) * kStepSeconds);
-        effects.beginFrame(static_cast<float>(steps) * kStepSeconds);
-        hud.compose(world, paused ? &menu : nullptr);
+        characters.present(*shown.renderer, world, plan.alpha, static_cast<float>(steps) * kStepSeconds);
+        shown.effects->beginFrame(static_cast<float>(steps) * kStepSeconds);
+        shown.hud->compose(world, paused ? &menu : nullptr);
         const bool running = stepsLeft() && world.status() != WorldStatus::Complete;
         if (running) return render::FrameRequest::Render;
         // The last frame: shown (and captured when asked) once, then the loop ends.
         if (!options.screenshot.empty() && !captured) return render::FrameRequest::RenderAndCapture;
         return wasRunning ? render::FrameRequest::Render : render::FrameRequest::Stop;
     };
-    render::runWindowLoop(windows, window, context, renderer, loop);
+    for (;;) {
+        render::runWindowLoop(windows, window, context, *shown.renderer, loop);
+        if (!switchTier || window.shouldClose()) break;
+        switchTier = false;
+        TierOptions tiers = options.tiers;
+        tiers.tier = menuTier;
+        try {
+            present(tiers);
+        } catch (const std::runtime_error& refused) { // above the hardware profile: stay
+            std::printf("sweetwater: %s; staying at %s\n", refused.what(),
+                        std::string(tiers::tierName(rendererOptions.tier)).c_str());
+            TierOptions current = options.tiers;
+            current.tier = std::string(tiers::tierName(rendererOptions.tier));
+            present(current);
+        }
+    }
     if (!options.record.empty()) writeReplay(options.record, recording);
     if (!options.screenshot.empty() && !captured && !quit)
         throw std::runtime_error(options.screenshot.string() + ": the window closed before the screenshot was taken");

@@ -19,6 +19,10 @@ struct WindowedPlayOptions {
     // time), and a screenshot of the window's last frame.
     uint32_t stepsPerFrame = 0;
     std::filesystem::path screenshot;
+    // Test aid: at this step, choose `switchTierTo` as the pause menu's tier item would
+    // (0: never), so the live tier switch runs without key presses.
+    uint64_t switchTierAtStep = 0;
+    std::string switchTierTo;
     bool sound = true; // false: no OpenAL at all (--no-sound)
     Settings settings;
     std::filesystem::path settingsFile; // where the pause menu saves

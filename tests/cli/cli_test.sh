@@ -141,6 +141,29 @@ window-screenshot)
     "${SW_TEST_OUTPUT_DIR:-$work}/window" || fail "the window does not match its golden"
   [ ! -e "$work/config/sweetwater/settings.json" ] || fail "playing without changing a setting wrote the settings file"
   echo "ok: $(head -n1 "$work/out")" ;;
+window-tier-switch)
+  command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
+  # The pause menu's tier switch, live: start at ps1.1, switch to ps3.0 at step 120 (the
+  # test aid takes the menu's path). The game goes on untouched (the same state as a run
+  # without the switch) and the last frame is ps3.0's (the window golden).
+  run_window() {
+    xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" --max-steps 240 --steps-per-frame 2 --no-vsync \
+      --width 640 --height 360 --validation "$@" >"$work/out" 2>"$work/err" ||
+      fail "windowed play exited $?: $(tail -n 20 "$work/err")"
+  }
+  run_window --tier ps3.0
+  plain=$(sed -n 's/.*quit after 240 steps (state \([0-9a-f]*\)).*/\1/p' "$work/out")
+  [ -n "$plain" ] || fail "no final state reported: $(cat "$work/out")"
+  run_window --tier ps1.1 --switch-tier 120:ps3.0 --window-screenshot "$work/switched.png"
+  grep -q "rendering at ps1.1" "$work/out" || fail "did not start at ps1.1: $(cat "$work/out")"
+  grep -q "rendering at ps3.0" "$work/out" || fail "did not switch to ps3.0: $(cat "$work/out")"
+  grep -q "quit after 240 steps (state $plain)" "$work/out" ||
+    fail "the switch changed the game: $(grep 'quit after' "$work/out") against state $plain"
+  "$IMAGE_COMPARE" "$work/switched.png" "$source_root/tests/goldens/window/prison_ship.png" \
+    "${SW_TEST_OUTPUT_DIR:-$work}/window-tier-switch" || fail "the switched window does not show ps3.0's frame"
+  "$sweetwater" --switch-tier 5:ps9.9 >"$work/out" 2>"$work/err" && fail "a bad --switch-tier was accepted"
+  grep -q "is not N:TIER" "$work/err" || fail "unclear --switch-tier error: $(cat "$work/err")"
+  echo "ok: switched ps1.1 -> ps3.0 live, state $plain" ;;
 settings)
   # A broken settings file: one clear line naming the file and the field, exit 1, and
   # the file left exactly as it was.
