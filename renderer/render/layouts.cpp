@@ -33,7 +33,8 @@ SceneLayouts::SceneLayouts(const vk::Device& device) {
                         // The lights that reach the draw (light_sets.hpp), at a dynamic offset; per vertex at ps1.1.
                         binding(2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, graphics),
                         binding(3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT),
-                        binding(4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)}, // light volume
+                        binding(4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT), // light volume
+                        binding(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)}, // falloff ramp
                        "frame set layout");
     material = makeLayout(device,
                           {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, graphics), // ps1.1 lights specular per vertex

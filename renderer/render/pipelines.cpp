@@ -59,13 +59,17 @@ vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const Pipe
 } // namespace
 
 VkPipeline ScenePipelines::lit(LitVariant variant) {
-    variant.pointLights = std::min(variant.pointLights, pointLightSlots(tier_));
+    // The ramp shader lights with the sun alone.
+    variant.pointLights = (variant.features & kRampShading) ? 0 : std::min(variant.pointLights, pointLightSlots(tier_));
     if (const auto it = lit_.find(variant); it != lit_.end()) return it->second.get();
     const VariantKey key{tier_, variant.features, variant.pointLights};
-    const VkShaderModule vertex =
-        shaders_.get({"lit.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier_}).module.get();
-    const VkShaderModule fragment =
-        shaders_.get({"lit.frag", shader::Stage::Fragment, key.defines(shader::Stage::Fragment), tier_}).module.get();
+    const bool ramp = (variant.features & kRampShading) != 0;
+    const VkShaderModule vertex = shaders_.get({ramp ? "ramp.vert" : "lit.vert", shader::Stage::Vertex,
+                                                key.defines(shader::Stage::Vertex), tier_})
+                                      .module.get();
+    const VkShaderModule fragment = shaders_.get({ramp ? "ramp.frag" : "lit.frag", shader::Stage::Fragment,
+                                                  key.defines(shader::Stage::Fragment), tier_})
+                                        .module.get();
     const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
                              (variant.doubleSided ? " double-sided" : "") + ", " + std::to_string(variant.pointLights) +
                              " point lights";
@@ -86,7 +90,8 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
         const VariantKey key{tier, variant.features};
         const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
                                  (variant.doubleSided ? " double-sided" : "");
-        if (tier == tiers::Tier::PS11) {
+        // ps1.1 adds point lights in passes of their own, except to ramp-shaded surfaces.
+        if (tier == tiers::Tier::PS11 && !(variant.features & kRampShading)) {
             const VkShaderModule lightVertex =
                 shaders.get({"light_pass.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier}).module.get();
             const VkShaderModule lightFragment =

@@ -2,6 +2,7 @@
 
 #include "barrier.hpp"
 #include "check.hpp"
+#include "falloff_ramp.hpp"
 #include "light_sets.hpp"
 #include "light_volume.hpp"
 #include "normalization_cube.hpp"
@@ -58,6 +59,7 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
     device.setName(sampler, "shadow compare sampler");
     normalizationCube_ = createNormalizationCube(context, 32);
     lightVolume_ = createLightVolume(context);
+    falloffRamp_ = createFalloffRamp(context);
     cubeSampler_ = createSampler(device, scene::Sampler{scene::Filter::Linear, scene::Filter::Linear, scene::Filter::Nearest,
                                                         false, scene::Wrap::ClampToEdge, scene::Wrap::ClampToEdge},
                                  0.0f, "cube map and light volume sampler");
@@ -97,7 +99,7 @@ void SceneRenderer::createFrameResources() {
     const uint32_t count = options_.framesInFlight;
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
                                           {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, count},
-                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 3}};
+                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 4}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = count;
     poolInfo.poolSizeCount = 3;
@@ -127,7 +129,8 @@ void SceneRenderer::createFrameResources() {
         const VkDescriptorBufferInfo lights{frameUniforms_.back().get(), lightsOffset_, sizeof(gpu::LightUniforms)};
         const VkDescriptorImageInfo cube{cubeSampler_.get(), normalizationCube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         const VkDescriptorImageInfo volume{cubeSampler_.get(), lightVolume_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkWriteDescriptorSet writes[5]{};
+        const VkDescriptorImageInfo ramp{cubeSampler_.get(), falloffRamp_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkWriteDescriptorSet writes[6]{};
         writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 0, 0, 1,
                      VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &buffer, nullptr};
         writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 1, 0, 1,
@@ -138,7 +141,9 @@ void SceneRenderer::createFrameResources() {
                      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &cube, nullptr, nullptr};
         writes[4] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 4, 0, 1,
                      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &volume, nullptr, nullptr};
-        vkUpdateDescriptorSets(device.get(), 5, writes, 0, nullptr);
+        writes[5] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, frameSets_[i], 5, 0, 1,
+                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &ramp, nullptr, nullptr};
+        vkUpdateDescriptorSets(device.get(), 6, writes, 0, nullptr);
         device.setName(frameSets_[i], "frame set " + std::to_string(i));
     }
 }

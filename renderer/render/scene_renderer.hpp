@@ -105,6 +105,7 @@ private:
     vk::Sampler shadowSampler_;
     vk::GpuImage normalizationCube_;
     vk::GpuImage lightVolume_;
+    vk::GpuImage falloffRamp_; // the ramp shader's falloff (falloff_ramp.hpp)
     vk::Sampler cubeSampler_; // linear, clamped: the normalization cube and the light volume
     std::vector<vk::GpuBuffer> frameUniforms_; // one per frame in flight
     VkDeviceSize lightsOffset_ = 0;

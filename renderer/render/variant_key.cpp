@@ -33,7 +33,7 @@ std::vector<shader::Define> VariantKey::defines(shader::Stage stage) const {
     // ps2.0's vertex stage passes the per-pixel light's half vector; ps3.0's passes the same
     // for any count.
     const bool stageSeesLights = stage == shader::Stage::Fragment || tier == tiers::Tier::PS20;
-    if (stageSeesLights && pointLightSlots(tier) > 0)
+    if (stageSeesLights && pointLightSlots(tier) > 0 && !(features & kRampShading))
         result.push_back({"POINT_LIGHTS", std::to_string(std::min(pointLights, pointLightSlots(tier)))});
     return result;
 }
@@ -56,6 +56,8 @@ uint32_t materialFeatures(const scene::Scene& scene, int material) {
     if (has(m.normalTexture)) features |= kNormalMap;
     if (has(m.emissiveTexture)) features |= kEmissiveMap;
     if (m.alphaMode == scene::AlphaMode::Mask) features |= kAlphaMask;
+    // The ramp shader lights the base colour alone: no normal or emissive map, no mask.
+    if (m.shading == scene::Shading::Ramp) features = (features & kBaseColorMap) | kRampShading;
     return features;
 }
 

@@ -18,6 +18,7 @@ enum Feature : uint32_t {
     kNormalMap = 1u << 1,
     kEmissiveMap = 1u << 2,
     kAlphaMask = 1u << 3,
+    kRampShading = 1u << 4, // shaders/ramp.*: the falloff ramp instead of Blinn-Phong
 };
 
 struct FeatureInfo {
@@ -34,6 +35,7 @@ inline constexpr FeatureInfo kFeatures[] = {
     // ps1.1: the emissive map would need a third live temporary (tierc); the factor stays.
     {kEmissiveMap, "HAS_EMISSIVE_MAP", true, false},
     {kAlphaMask, "ALPHA_MASK", false, true},
+    {kRampShading, "RAMP_SHADING", true, true},
 };
 
 // How many point lights the lit fragment shader of a tier adds per pixel: ps3.0 loops

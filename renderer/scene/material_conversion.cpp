@@ -199,6 +199,14 @@ std::vector<Material> convertMaterials(const LoadContext& context) {
         deriveBlinnPhong(source, material);
         if (auto strength = extrasNumber(source.extras, "specularStrength")) material.specularStrength = *strength;
         if (auto shininess = extrasNumber(source.extras, "shininess")) material.shininess = *shininess;
+        if (source.extras.IsObject() && source.extras.Has("shading")) {
+            const tinygltf::Value& shading = source.extras.Get("shading");
+            const std::string name = shading.IsString() ? shading.Get<std::string>() : "";
+            if (name == "ramp") material.shading = Shading::Ramp;
+            else if (name != "standard")
+                context.fail(element, "extras.shading must be \"standard\" or \"ramp\"" +
+                                          (shading.IsString() ? ", not \"" + name + "\"" : std::string(", not a string")));
+        }
 
         if (source.alphaMode == "OPAQUE") material.alphaMode = AlphaMode::Opaque;
         else if (source.alphaMode == "MASK") material.alphaMode = AlphaMode::Mask;

@@ -77,6 +77,9 @@ struct Texture {
 };
 
 enum class AlphaMode { Opaque, Mask, Blend };
+// How a material is lit: Blinn-Phong, or the course article's falloff ramp with its
+// outline (extras.shading = "ramp", docs/tiers.md).
+enum class Shading { Standard, Ramp };
 
 struct Material {
     std::string name;
@@ -91,6 +94,7 @@ struct Material {
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
+    Shading shading = Shading::Standard;
 };
 
 struct Camera {

@@ -7,6 +7,7 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock { FrameUniforms frame; }
 layout(set = 0, binding = 1) uniform sampler2DShadow shadowMap;
 layout(set = 0, binding = 2, std140) uniform LightBlock { LightUniforms lights; };
 layout(set = 0, binding = 3) uniform samplerCube normalizationCube; // ps1.1 (normalization_cube.hpp)
+layout(set = 0, binding = 5) uniform sampler2D falloffRamp;        // ramp.frag (falloff_ramp.hpp)
 
 layout(set = 1, binding = 0, std140) uniform MaterialBlock { MaterialUniforms material; };
 layout(set = 1, binding = 1) uniform sampler2D baseColorTexture;

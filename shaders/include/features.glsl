@@ -9,7 +9,7 @@
 // TIER 30/20: the tangent frame per pixel. TIER 11: the sun in tangent space (dot3 bump).
 #define USES_TANGENT 1
 #endif
-#if TIER == 20 && !defined(POINT_LIGHTS)
+#if TIER == 20 && !defined(POINT_LIGHTS) && !defined(RAMP_SHADING)
 #error "POINT_LIGHTS must be defined at ps2.0: both stages change with the per-pixel light"
 #endif
 // Location 0: the world position, except at ps2.0 without a per-pixel point light (its

@@ -16,6 +16,14 @@ using uint = uint32_t;
 
 #define SW_MAX_POINT_LIGHTS 4
 
+// The ramp shader (shaders/ramp.frag, renderer/render/falloff_ramp.hpp): the ramp is read
+// at min(half-Lambert, N.V * sharpness), so the outline (the ramp below its second band,
+// 0.16) is where N.V < 0.16 / sharpness; a highlight above the cut is drawn, one below
+// is not; a shadowed pixel's coordinate is held below the limit (the shadow band).
+#define SW_RAMP_OUTLINE_SHARPNESS 2.0
+#define SW_RAMP_HIGHLIGHT_CUT 0.35
+#define SW_RAMP_SHADOW_LIMIT 0.45
+
 SW_STRUCT(PointLight) {
     vec4 positionRange;   // xyz world position, w range (0: unlimited)
     vec4 colorIntensity;  // rgb linear colour, w intensity

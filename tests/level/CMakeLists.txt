@@ -29,7 +29,9 @@ if(Python3_FOUND)
   foreach(check IN ITEMS "generator_reproducible;level/make_level.py;assets/levels/prison_ship.gltf"
                          "demo_script_reproducible;level/make_demo.py;assets/demos/prison_ship.replay"
                          "prisoner_reproducible;characters/make_characters.py;assets/characters/prisoner.gltf"
-                         "guard_reproducible;characters/make_characters.py;assets/characters/guard.gltf")
+                         "guard_reproducible;characters/make_characters.py;assets/characters/guard.gltf"
+                         "courtyard_reproducible;scenes/make_courtyard.py;assets/scenes/courtyard.gltf"
+                         "ramp_figures_reproducible;scenes/make_ramp_figures.py;assets/scenes/ramp_figures.gltf")
     list(GET check 0 name)
     list(GET check 1 script)
     list(GET check 2 committed)

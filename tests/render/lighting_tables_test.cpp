@@ -1,4 +1,5 @@
 // The lookup tables ps1.1 lights with: the normalization cube map and the falloff volume.
+#include "falloff_ramp.hpp"
 #include "light_volume.hpp"
 #include "normalization_cube.hpp"
 
@@ -68,4 +69,19 @@ TEST(LightVolume, RadiusIsTheRangeOrWhereAnUnlimitedLightFades) {
     EXPECT_FLOAT_EQ(lightPassRadius(0.0f, 4.0f), 32.0f); // 4 cd at 1/256: sqrt(4 * 256)
 }
 
+TEST(FalloffRamp, DarkOutlineThenBandsRisingToFullLight) {
+    const std::vector<float> ramp = falloffRampIntensities();
+    ASSERT_EQ(ramp.size(), kFalloffRampWidth);
+    EXPECT_LT(ramp.front(), 0.03f) << "the left end draws the outline";
+    EXPECT_FLOAT_EQ(ramp.back(), 1.0f);
+    for (size_t x = 1; x < ramp.size(); ++x) EXPECT_GE(ramp[x], ramp[x - 1]) << "texel " << x;
+    // Flat inside each band: the shading shows as bands, not as a gradient.
+    for (size_t band = 0; band + 1 < kRampBands.size(); ++band) {
+        const float middle = (kRampBands[band].start + kRampBands[band + 1].start) * 0.5f;
+        const auto texel = static_cast<size_t>(middle * kFalloffRampWidth);
+        EXPECT_NEAR(ramp[texel], kRampBands[band].intensity, 1e-6f) << "band " << band;
+    }
+}
+
 } // namespace
+

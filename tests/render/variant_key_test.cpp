@@ -51,6 +51,19 @@ TEST(VariantKey, MaterialFeaturesFollowTheMaterial) {
     EXPECT_GE(seen.size(), 3u) << "the test scene should exercise several variants";
 }
 
+TEST(VariantKey, RampShadingDropsTheMapsItDoesNotRead) {
+    const auto scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/ramp_figures.gltf").string());
+    size_t ramps = 0;
+    for (size_t m = 0; m < scene.materials.size(); ++m) {
+        if (scene.materials[m].shading != sw::scene::Shading::Ramp) continue;
+        ++ramps;
+        EXPECT_EQ(materialFeatures(scene, static_cast<int>(m)), uint32_t(kRampShading)) << scene.materials[m].name;
+    }
+    EXPECT_EQ(ramps, 3u);
+    EXPECT_FALSE(hasDefine(VariantKey{Tier::PS30, kRampShading, 4}.defines(Stage::Fragment), "POINT_LIGHTS"))
+        << "the ramp lights with the sun alone";
+}
+
 struct VariantCount {
     const char* file;
     size_t litVariants;
@@ -77,6 +90,7 @@ TEST_P(CompiledVariants, OnlyTheVariantsTheSceneUses) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, CompiledVariants,
                          ::testing::Values(VariantCount{"assets/scenes/courtyard.gltf", 3},
+                                           VariantCount{"assets/scenes/ramp_figures.gltf", 2},
                                            VariantCount{SW_SHARED_DIR "/assets/gltf-samples/Box.gltf", 1},
                                            VariantCount{SW_SHARED_DIR "/assets/gltf-samples/Triangle.gltf", 1}));
 

@@ -217,6 +217,12 @@ std::vector<CorruptCase> corpus() {
     cases.push_back({"UnknownAlphaMode",
                      mutate("Box.gltf", [](Json& d) { d["materials"][0]["alphaMode"] = "SOMETIMES"; }),
                      {"materials[0]", "SOMETIMES"}});
+    cases.push_back({"UnknownShading",
+                     mutate("Box.gltf", [](Json& d) { d["materials"][0]["extras"] = Json{{"shading", "toon"}}; }),
+                     {"materials[0]", "extras.shading", "toon"}});
+    cases.push_back({"ShadingNotAString",
+                     mutate("Box.gltf", [](Json& d) { d["materials"][0]["extras"] = Json{{"shading", 3}}; }),
+                     {"materials[0]", "extras.shading", "not a string"}});
 
     // --- images
     cases.push_back({"MissingExternalImage",

@@ -180,7 +180,8 @@ TEST(SceneFeatures, MaterialExtrasAndDerivedBlinnPhong) {
         {Json{{"extras", {{"specularStrength", 0.25}, {"shininess", 64}}}, {"alphaMode", "MASK"}, {"alphaCutoff", 0.3},
               {"doubleSided", true}, {"emissiveFactor", {1, 0.5, 0.25}},
               {"pbrMetallicRoughness", {{"baseColorFactor", {0.1, 0.2, 0.3, 0.4}}}}},
-         Json{{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.5}}}, {"alphaMode", "BLEND"}}});
+         Json{{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.5}}}, {"alphaMode", "BLEND"},
+              {"extras", {{"shading", "ramp"}}}}});
     t.builder.addNode(Json{{"mesh", t.builder.addMesh(Json{{"POSITION", t.positions}}, -1, 4, 1)}});
     const Scene scene = loadDocument(t.builder.finish());
     ASSERT_EQ(scene.materials.size(), 2u);
@@ -188,12 +189,14 @@ TEST(SceneFeatures, MaterialExtrasAndDerivedBlinnPhong) {
     EXPECT_FLOAT_EQ(fromExtras.specularStrength, 0.25f);
     EXPECT_FLOAT_EQ(fromExtras.shininess, 64.0f);
     EXPECT_EQ(fromExtras.alphaMode, AlphaMode::Mask);
+    EXPECT_EQ(fromExtras.shading, Shading::Standard);
     EXPECT_FLOAT_EQ(fromExtras.alphaCutoff, 0.3f);
     EXPECT_TRUE(fromExtras.doubleSided);
     EXPECT_FLOAT_EQ(fromExtras.emissiveFactor.z, 0.25f);
     EXPECT_FLOAT_EQ(fromExtras.baseColorFactor.w, 0.4f);
     const Material& derived = scene.materials[1];
     EXPECT_EQ(derived.alphaMode, AlphaMode::Blend);
+    EXPECT_EQ(derived.shading, Shading::Ramp) << "extras.shading = \"ramp\"";
     // roughness 0.5: alpha 0.25, shininess 2 / 0.0625 - 2 = 30; dielectric: 0.04 * (1 - 0.375).
     EXPECT_NEAR(derived.shininess, 30.0f, 1e-3f);
     EXPECT_NEAR(derived.specularStrength, 0.025f, 1e-5f);

@@ -121,6 +121,10 @@ class Builder:
                 normals.append(tuple(float(c) for c in n))
                 uvs.append(((du * 0.5 + 0.5) * extent_u * uv_scale, (0.5 - dv * 0.5) * extent_v * uv_scale))
             indices += [base, base + 1, base + 2, base, base + 2, base + 3]
+        return self.mesh(name, positions, normals, uvs, indices, material)
+
+    def mesh(self, name, positions, normals, uvs, indices, material):
+        """One mesh of one primitive; returns its index."""
         primitive = {"attributes": {"POSITION": self.accessor(positions, "VEC3", 3, 34962, True),
                                     "NORMAL": self.accessor(normals, "VEC3", 3, 34962),
                                     "TEXCOORD_0": self.accessor(uvs, "VEC2", 2, 34962)},
