@@ -45,7 +45,7 @@ class MeshData:
     def __init__(self):
         self.positions, self.normals, self.tangents, self.uvs, self.indices = [], [], [], [], []
 
-    def add_box(self, lo, hi, texels_per_metre=0.5, skip_back=True, cell=2.0):
+    def add_box(self, lo, hi, texels_per_metre=0.5, skip_back=True, cell=3.0):
         """A box from corner lo to corner hi. UVs come from world position so neighbouring
         boxes tile seamlessly. The back face (-z) is never seen by the side camera and is
         left out to save triangles. Each face is a grid of quads at most `cell` metres on
