@@ -61,6 +61,10 @@ void writeSummary(const ViewOptions& options, const std::string& tier, const vk:
     std::fprintf(file, "  \"frames\": %u,\n  \"ms_per_frame\": %.3f,\n  \"draws\": %u,\n  \"draws_culled\": %u,\n",
                  options.frames ? options.frames : 1, result.cpuMsPerFrame, result.statistics.drawsSubmitted,
                  result.statistics.drawsCulled);
+    // What the frame skipped or spent on lights (FrameStatistics): the point lights bound
+    // to the lit draws, and ps1.1's per-light passes with their scissored pixels.
+    std::fprintf(file, "  \"draw_lights\": %u,\n  \"light_passes\": %u,\n  \"light_pass_pixels\": %u,\n",
+                 result.statistics.drawLights, result.statistics.lightPasses, result.statistics.lightPassPixels);
     std::fprintf(file, "  \"gpu_ms\": {");
     for (size_t i = 0; i < result.passTimes.size(); ++i)
         std::fprintf(file, "%s\"%s\": %.3f", i ? ", " : "", result.passTimes[i].name.c_str(), result.passTimes[i].milliseconds);
@@ -136,6 +140,8 @@ int runView(const ViewOptions& options) {
                 options.frames ? options.frames : 1, result.cpuMsPerFrame, result.statistics.drawsSubmitted,
                 result.statistics.drawsCulled, result.statistics.shadowDraws,
                 result.statistics.shadowPassRun ? "" : " (shadow map reused: nothing moved)");
+    std::printf("  point lights bound to draws %u; per-light passes %u over %u pixels\n", result.statistics.drawLights,
+                result.statistics.lightPasses, result.statistics.lightPassPixels);
     for (const auto& pass : result.passTimes) std::printf("  gpu %-8s %.3f ms\n", pass.name.c_str(), pass.milliseconds);
     if (!options.screenshot.empty()) std::printf("  wrote %s\n", options.screenshot.c_str());
     if (!options.summary.empty()) {

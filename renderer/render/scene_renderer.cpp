@@ -342,7 +342,8 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     // Tiers that add each point light in a pass of its own (ps1.1): only the draws the
     // light reaches.
     // Their vertex shader indexes the frame's own list.
-    const uint32_t lightCount = static_cast<uint32_t>(lighting.lights.lightCount.y);
+    const uint32_t lightCount =
+        options_.tier == tiers::Tier::PS11 ? static_cast<uint32_t>(lighting.lights.lightCount.y) : 0u;
     if (lightCount > 0) bindLights(allLightsMask(lighting.lights));
     for (uint32_t light = 0; light < lightCount; ++light) {
         const gpu::PointLight& point = lighting.lights.pointLights[light];

@@ -73,6 +73,16 @@ tiers)
     [ "$tier" = auto ] || grep -q "\"tier\": \"$tier\"" "$work/$tier.json" || fail "--tier $tier rendered $(cat "$work/$tier.json")"
     echo "ok: --tier $tier"
   done
+  # Light work per tier, from the summaries: ps1.1 adds the courtyard's lamp in a pass of
+  # its own inside its scissor; the other tiers add it in the lit pass, bound to the draws it reaches.
+  python3 - "$work" <<'PY' || fail "light statistics: $(cat "$work/ps1.1.json" "$work/ps3.0.json")"
+import json, sys
+ps11 = json.load(open(f"{sys.argv[1]}/ps1.1.json"))
+ps30 = json.load(open(f"{sys.argv[1]}/ps3.0.json"))
+assert ps11["light_passes"] == 1 and 0 < ps11["light_pass_pixels"] <= 160 * 120, ps11
+assert ps30["light_passes"] == 0 and ps30["light_pass_pixels"] == 0, ps30
+assert 0 < ps30["draw_lights"] <= ps30["draws"], ps30
+PY
   expect_error 1 "above what --profile geforce4.*at most ps1.1" view "$samples/Box.gltf" --profile geforce4 --tier ps3.0 --headless
   expect_error 1 "above what --profile geforcefx.*at most ps2.0" view "$samples/Box.gltf" --profile geforcefx --tier ps3.0 --headless
   "$sweetwater" view "$samples/Box.gltf" --profile geforce4 --tier auto --headless --width 64 --height 64 >"$work/out" 2>&1 \
