@@ -96,7 +96,8 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     PauseMenu menu(options.settings);
     std::string menuTier = menu.settings().video.tier; // a change of it switches the tier
     VkExtent2D menuSize{menu.settings().video.width, menu.settings().video.height}; // a change resizes the window
-    bool paused = false, pauseWasHeld = true, quit = false, captured = false, switchTier = false;
+    bool menuVsync = menu.settings().video.vsync; // a change of it recreates the swapchain
+    bool paused = false, pauseWasHeld = true, quit = false, captured = false, switchTier = false, newSwapchain = false;
     MenuKeys menuKeys;
     const KeyDown keyDown = [&](int key) { return window.keyDown(key); };
 
@@ -123,6 +124,8 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
                 menuSize = {video.width, video.height};
                 switchTier = video.tier != menuTier;
                 menuTier = video.tier;
+                newSwapchain = video.vsync != menuVsync;
+                menuVsync = video.vsync;
                 if (!options.settingsFile.empty()) saveSettings(options.settingsFile, menu.settings());
             }
         } else {
@@ -132,7 +135,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
             switchTier = true;
             menuTier = options.switchTierTo;
         }
-        if (quit || switchTier) return render::FrameRequest::Stop;
+        if (quit || switchTier || newSwapchain) return render::FrameRequest::Stop;
         // Paused: the clock does not run, so resuming does not replay the paused time.
         const StepPlan plan = paused ? StepPlan{0, clock.alpha()}
                               : options.stepsPerFrame ? StepPlan{static_cast<int>(options.stepsPerFrame), 1.0f}
@@ -163,12 +166,15 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     };
     for (;;) {
         render::runWindowLoop(windows, window, context, *shown.renderer, loop);
-        if (!switchTier || window.shouldClose()) break;
+        if (!(switchTier || newSwapchain) || window.shouldClose()) break;
+        if (newSwapchain) loop.vsync = menuVsync; // the next loop's swapchain presents with it
+        newSwapchain = false;
+        if (!switchTier) continue;
         switchTier = false;
-        TierOptions tiers = options.tiers;
-        tiers.tier = menuTier;
+        TierOptions choice = options.tiers;
+        choice.tier = menuTier;
         try {
-            present(tiers);
+            present(choice);
         } catch (const std::runtime_error& refused) { // above the hardware profile: stay
             std::printf("sweetwater: %s; staying at %s\n", refused.what(),
                         std::string(tiers::tierName(rendererOptions.tier)).c_str());
