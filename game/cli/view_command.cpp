@@ -28,6 +28,7 @@ void addViewCommand(CLI::App& app, ViewOptions& options) {
     view->add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
     view->add_option("--resize-cycles", options.resizeCycles, "test aid: resize the window N times while rendering");
     addTierOptions(*view, options.tiers);
+    view->add_flag("--edges", options.edges, "darken the edges: a post effect through render-to-texture, per tier");
     view->add_option("--effect", options.effect, "run this particle effect (assets/effects/*.json) above the model; reloaded on change");
     view->add_option("--summary", options.summary, "write a JSON summary of a headless run to this file");
     view->add_option("--cache-dir", options.cacheDir, "SPIR-V and pipeline cache folder (default: XDG cache)");
@@ -83,6 +84,7 @@ render::RendererOptions chooseRendererOptions(const ViewOptions& options, vk::Co
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
     rendererOptions.tier = chooseTier(options.tiers, context, shaders, scene, rendererOptions);
+    rendererOptions.edges = options.edges;
     return rendererOptions;
 }
 

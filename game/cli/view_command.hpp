@@ -23,6 +23,7 @@ struct ViewOptions {
     std::string summary; // JSON summary of a headless run
     TierOptions tiers;
     std::string effect; // a particle effect file to run at the model's centre
+    bool edges = false; // the edge post effect
 };
 
 void addViewCommand(CLI::App& app, ViewOptions& options);

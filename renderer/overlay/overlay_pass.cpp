@@ -56,42 +56,14 @@ OverlayPass::OverlayPass(vk::Context& context, ShaderLibrary& shaders, tiers::Ti
 
     const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
                                                nullptr};
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = 1;
-    setInfo.pBindings = &binding;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    vk::check(vkCreateDescriptorSetLayout(device.get(), &setInfo, nullptr, &setLayout), "vkCreateDescriptorSetLayout");
-    setLayout_ = vk::DescriptorSetLayout(device.get(), setLayout);
-    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    vk::check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
-    pool_ = vk::DescriptorPool(device.get(), pool);
-    VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocate.descriptorPool = pool;
-    allocate.descriptorSetCount = 1;
-    allocate.pSetLayouts = &setLayout;
-    vk::check(vkAllocateDescriptorSets(device.get(), &allocate, &set_), "vkAllocateDescriptorSets");
+    set_ = vk::SingleSet(device, {&binding, 1}, {VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(OverlayPush)}, "overlay set");
     const VkDescriptorImageInfo image{sampler, atlas_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = set_;
+    write.dstSet = set_.set;
     write.descriptorCount = 1;
     write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     write.pImageInfo = &image;
     vkUpdateDescriptorSets(device.get(), 1, &write, 0, nullptr);
-
-    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(OverlayPush)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &range;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    vk::check(vkCreatePipelineLayout(device.get(), &layoutInfo, nullptr, &layout), "vkCreatePipelineLayout");
-    layout_ = vk::PipelineLayout(device.get(), layout);
 
     const VkVertexInputBindingDescription bindings[] = {{0, 2 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX},
                                                         {1, sizeof(OverlayQuad), VK_VERTEX_INPUT_RATE_INSTANCE}};
@@ -101,7 +73,7 @@ OverlayPass::OverlayPass(vk::Context& context, ShaderLibrary& shaders, tiers::Ti
         {2, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(OverlayQuad, u0)},
         {3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(OverlayQuad, r)}};
     vk::GraphicsPipelineDesc desc;
-    desc.layout = layout;
+    desc.layout = set_.pipelineLayout.get();
     desc.vertex = shaders.get({"overlay.vert", shader::Stage::Vertex, {}, tier}).module.get();
     desc.fragment = shaders.get({"overlay.frag", shader::Stage::Fragment, {}, tier}).module.get();
     desc.bindings = bindings;
@@ -125,8 +97,8 @@ void OverlayPass::record(VkCommandBuffer cmd, uint32_t slotIndex, VkExtent2D tar
     buffer.flush(context_.device());
     const OverlayPush push{{2.0f / static_cast<float>(target.width), 2.0f / static_cast<float>(target.height), -1.0f, -1.0f}};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);
-    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, set_.pipelineLayout.get(), 0, 1, &set_.set, 0, nullptr);
+    vkCmdPushConstants(cmd, set_.pipelineLayout.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
     const VkBuffer buffers[] = {corners_.get(), buffer.get()};
     const VkDeviceSize offsets[] = {0, 0};
     vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);

@@ -6,6 +6,7 @@
 #include "shader_library.hpp"
 
 #include "resources.hpp"
+#include "single_set.hpp"
 
 #include <vector>
 
@@ -27,10 +28,7 @@ private:
     vk::Context& context_;
     vk::GpuImage atlas_;
     vk::Sampler sampler_;
-    vk::DescriptorSetLayout setLayout_;
-    vk::DescriptorPool pool_;
-    VkDescriptorSet set_ = VK_NULL_HANDLE;
-    vk::PipelineLayout layout_;
+    vk::SingleSet set_;
     vk::Pipeline pipeline_;
     vk::GpuBuffer corners_;
     std::vector<vk::GpuBuffer> instances_; // one per frame in flight, host-written

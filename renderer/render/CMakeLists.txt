@@ -1,5 +1,5 @@
 add_library(sw_renderer STATIC
-  shader_library.cpp mipmaps.cpp layouts.cpp gpu_scene.cpp pipelines.cpp view.cpp light_sets.cpp falloff_ramp.cpp scene_renderer.cpp
+  shader_library.cpp mipmaps.cpp layouts.cpp gpu_scene.cpp pipelines.cpp view.cpp light_sets.cpp falloff_ramp.cpp edge_pass.cpp scene_renderer.cpp
   variant_key.cpp normalization_cube.cpp light_volume.cpp image_file.cpp image_compare.cpp headless.cpp window.cpp windowed.cpp
   particle_pass.cpp effect_runner.cpp shadow_pass.cpp)
 target_include_directories(sw_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SW_SOURCE_ROOT}/shaders/include)

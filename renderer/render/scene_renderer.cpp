@@ -36,7 +36,8 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
                              const RendererOptions& options)
     : context_(context), scene_(scene), options_(options),
       formats_{VK_FORMAT_R8G8B8A8_SRGB,
-               pickDepthFormat(context.device(), VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT),
+               // Sampled too: the edge post effect reads the scene's depth.
+               pickDepthFormat(context.device(), VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT),
                pickDepthFormat(context.device(),
                                VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)},
       layouts_(context.device()), gpuScene_(context, layouts_, scene, options.framesInFlight),
@@ -44,6 +45,7 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
     const auto& device = context.device();
     if (!device.supportsFormat(formats_.color, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
         throw std::runtime_error(std::string(device.properties().deviceName) + ": R8G8B8A8_SRGB cannot be rendered");
+    if (options.edges) edgePass_ = std::make_unique<EdgePass>(context, shaders, options.tier, formats_.color);
     createTargets();
     const bool linearCompare = device.supportsFormat(formats_.shadow, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -72,11 +74,11 @@ void SceneRenderer::createTargets() {
     color.format = formats_.color;
     color.width = options_.width;
     color.height = options_.height;
-    color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     color_ = vk::GpuImage(device, context_.allocator(), color, "scene colour");
     vk::ImageDesc depth = color;
     depth.format = formats_.depth;
-    depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     depth_ = vk::GpuImage(device, context_.allocator(), depth, "scene depth");
     if (!shadowMap_.get()) {
@@ -86,6 +88,7 @@ void SceneRenderer::createTargets() {
         shadow.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
         shadowMap_ = vk::GpuImage(device, context_.allocator(), shadow, "sun shadow map");
     }
+    if (edgePass_) edgePass_->setSources(color_, depth_, options_.width, options_.height);
 }
 
 void SceneRenderer::resize(uint32_t width, uint32_t height) {
@@ -186,12 +189,18 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
     slot.timer->begin(slot.cmd, "lit");
     recordLitPass(slot.cmd, lighting, view, frameSet);
     slot.timer->end(slot.cmd);
+    if (edgePass_) {
+        slot.timer->begin(slot.cmd, "post");
+        edgePass_->record(slot.cmd, color_, depth_);
+        slot.timer->end(slot.cmd);
+        stats_.postPasses++;
+    }
     if (hooks_.overlay) {
         slot.timer->begin(slot.cmd, "overlay");
         recordOverlayPass(slot.cmd, slotIndex);
         slot.timer->end(slot.cmd);
     }
-    vk::imageBarrier(context_.device(), slot.cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+    vk::imageBarrier(context_.device(), slot.cmd, colorTarget().get(), VK_IMAGE_ASPECT_COLOR_BIT,
                      {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
                      {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
@@ -204,9 +213,9 @@ void SceneRenderer::recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex) {
     // The lit pass's colour writes before the overlay blends over them.
     const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                                     VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-    vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, attachment, attachment);
+    vk::imageBarrier(device, cmd, colorTarget().get(), VK_IMAGE_ASPECT_COLOR_BIT, attachment, attachment);
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = color_.view();
+    color.imageView = colorTarget().view();
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
@@ -268,9 +277,11 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     const gpu::FrameUniforms& uniforms = lighting.frame;
     const auto& device = context_.device();
     vk::DebugLabel label(device, cmd, "lit pass");
-    // Colour was last read by the previous frame's copy or blit; depth was last written by its lit pass.
+    // Colour was last read by the previous frame's copy or blit (or its post effect); depth
+    // was last written by its lit pass (and read by its post effect).
     vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_NONE},
+                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                      VK_ACCESS_2_NONE},
                      {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
     const vk::ImageState depthAttachment{VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
@@ -278,7 +289,8 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
                                          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
                                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
     vk::imageBarrier(device, cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
-                     {VK_IMAGE_LAYOUT_UNDEFINED, depthAttachment.stage, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+                     {VK_IMAGE_LAYOUT_UNDEFINED, depthAttachment.stage | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
                      depthAttachment);
 
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -291,7 +303,7 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     depth.imageView = depth_.view();
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.storeOp = edgePass_ ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
     depth.clearValue.depthStencil = {1.0f, 0};
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = {{0, 0}, {options_.width, options_.height}};

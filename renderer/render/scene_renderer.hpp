@@ -1,6 +1,7 @@
 #pragma once
 // Records one frame of a scene: the sun's shadow pass, then the lit pass into an
 // offscreen colour target that headless readback and the swapchain blit both read.
+#include "edge_pass.hpp"
 #include "gpu_scene.hpp"
 #include "pipelines.hpp"
 #include "view.hpp"
@@ -8,6 +9,7 @@
 #include "frame_ring.hpp"
 
 #include <functional>
+#include <memory>
 #include <optional>
 
 namespace sw::render {
@@ -18,6 +20,7 @@ struct RendererOptions {
     uint32_t shadowMapSize = 2048;
     uint32_t framesInFlight = 2;
     tiers::Tier tier = tiers::Tier::PS30;
+    bool edges = false; // the edge post effect (edge_pass.hpp); off, it costs nothing
 };
 
 // Work an application adds to a frame: compute (simulations) before the passes, and
@@ -39,7 +42,8 @@ struct FrameStatistics {
     uint32_t shadowTilesCopied = 0;   // of the cache's 64x64 tiles, how many this frame restored
     uint32_t lightPasses = 0;   // per-light passes recorded (ps1.1), lights off screen skipped
     uint32_t lightPassPixels = 0; // the light passes' scissor areas, summed
-    uint32_t drawLights = 0;    // point lights bound to the lit draws, summed (light_sets.hpp)
+    uint32_t drawLights = 0;
+    uint32_t postPasses = 0;    // post effects run (0 when all are off)    // point lights bound to the lit draws, summed (light_sets.hpp)
 };
 
 class SceneRenderer {
@@ -68,7 +72,8 @@ public:
     void setHooks(FrameHooks hooks) { hooks_ = std::move(hooks); }
     FrameHooks& hooks() { return hooks_; } // to add one hook and keep the others
 
-    const vk::GpuImage& colorTarget() const { return color_; }
+    // The frame as it ends: the lit pass's target, or the post effect's when one is on.
+    const vk::GpuImage& colorTarget() const { return edgePass_ ? edgePass_->output() : color_; }
     const FrameStatistics& statistics() const { return stats_; }
     const TargetFormats& formats() const { return formats_; }
     size_t litVariantCount() const { return pipelines_.litCount(); }
@@ -95,6 +100,7 @@ private:
     GpuScene gpuScene_;
     ScenePipelines pipelines_;
     vk::GpuImage color_, depth_, shadowMap_;
+    std::unique_ptr<EdgePass> edgePass_; // only when options.edges
     // What never moves casts into a map of its own, rendered once; a frame where only
     // characters moved copies it and adds their shadows (shadow_pass.cpp).
     vk::GpuImage staticShadowMap_;

@@ -5,9 +5,11 @@
 #include "image_compare.hpp"
 #include "animation_sampling.hpp"
 #include "shader_library.hpp"
+#include "test_gpu.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -38,11 +40,9 @@ class GoldenRender : public ::testing::TestWithParam<Case> {};
 TEST_P(GoldenRender, MatchesGoldenWithNoValidationMessages) {
     const Case& c = GetParam();
     const sw::scene::Scene scene = sw::scene::loadGltf(c.file.string());
-    sw::vk::ContextOptions options;
-    options.validation = true;
-    sw::vk::Context context(options);
-    sw::render::ShaderLibrary shaders(context.device(), fs::path(SW_SOURCE_DIR) / "shaders",
-                                      sw::shader::SpirvCache::defaultDirectory());
+    sw::render::test::TestGpu gpu;
+    auto& context = gpu.context;
+    auto& shaders = gpu.shaders;
     sw::render::RendererOptions rendererOptions;
     rendererOptions.width = 320;
     rendererOptions.height = 240;
@@ -62,16 +62,66 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenRender, ::testing::ValuesIn(cases()),
 
 } // namespace
 
+// The edge post effect at every tier on the courtyard: each tier's own edge finder, its
+// golden, no validation message, and a "post" pass in the timings only when it is on.
+class EdgeRender : public ::testing::TestWithParam<sw::tiers::Tier> {};
+
+TEST_P(EdgeRender, EachTierDarkensItsEdgesAndMatchesItsGolden) {
+    const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
+    sw::render::test::TestGpu gpu;
+    auto& context = gpu.context;
+    auto& shaders = gpu.shaders;
+    sw::render::RendererOptions rendererOptions;
+    rendererOptions.width = 320;
+    rendererOptions.height = 240;
+    rendererOptions.tier = GetParam();
+    const auto hasPostPass = [](const sw::render::HeadlessResult& result) {
+        for (const auto& pass : result.passTimes)
+            if (pass.name == "post") return true;
+        return false;
+    };
+    sw::render::SceneRenderer plain(context, shaders, scene, rendererOptions);
+    const auto without = sw::render::renderHeadless(context, plain, 2);
+    EXPECT_FALSE(hasPostPass(without)) << "off, the effect costs nothing";
+    rendererOptions.edges = true;
+    sw::render::SceneRenderer edged(context, shaders, scene, rendererOptions);
+    const auto with = sw::render::renderHeadless(context, edged, 3);
+    EXPECT_TRUE(hasPostPass(with));
+    EXPECT_EQ(with.statistics.postPasses, 1u);
+    EXPECT_EQ(context.validationMessages(), 0);
+    // Darkened, never brightened, and only in part of the frame.
+    size_t darker = 0, brighter = 0;
+    for (size_t i = 0; i < with.image.pixels.size(); i += 4) {
+        const int a = with.image.pixels[i] + with.image.pixels[i + 1] + with.image.pixels[i + 2];
+        const int b = without.image.pixels[i] + without.image.pixels[i + 1] + without.image.pixels[i + 2];
+        darker += a + 12 < b;
+        brighter += a > b + 12;
+    }
+    const size_t pixels = with.image.pixels.size() / 4;
+    EXPECT_GT(darker, pixels / 200) << "edges were found";
+    EXPECT_LT(darker, pixels / 3) << "only edges are darkened";
+    EXPECT_LT(brighter, pixels / 1000);
+    const std::string name = "courtyard_edges_" + std::string(sw::tiers::tierName(GetParam())) + ".png";
+    const auto compare = sw::render::compareWithGolden(with.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" / name,
+                                                     fs::path(SW_TEST_OUTPUT_DIR) / "golden");
+    EXPECT_TRUE(compare.matches) << compare.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Tiers, EdgeRender, ::testing::ValuesIn(sw::tiers::kAllTiers),
+                         [](const ::testing::TestParamInfo<sw::tiers::Tier>& param) {
+                             std::string name(sw::tiers::tierName(param.param));
+                             name.erase(std::remove(name.begin(), name.end(), '.'), name.end());
+                             return name;
+                         });
+
 // A skinned character posed by one of its clips: the CPU-skinned vertices reach every
 // pass (the shadow included), and the image differs from the bind pose where it should.
 TEST(SkinnedRender, PosedByAClipMatchesGolden) {
     const sw::scene::Scene scene =
         sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets" / "characters" / "prisoner.gltf").string());
-    sw::vk::ContextOptions options;
-    options.validation = true;
-    sw::vk::Context context(options);
-    sw::render::ShaderLibrary shaders(context.device(), fs::path(SW_SOURCE_DIR) / "shaders",
-                                      sw::shader::SpirvCache::defaultDirectory());
+    sw::render::test::TestGpu gpu;
+    auto& context = gpu.context;
+    auto& shaders = gpu.shaders;
     sw::render::RendererOptions rendererOptions;
     rendererOptions.width = 320;
     rendererOptions.height = 240;

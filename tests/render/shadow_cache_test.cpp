@@ -4,6 +4,7 @@
 #include "context.hpp"
 #include "headless.hpp"
 #include "shader_library.hpp"
+#include "test_gpu.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -22,11 +23,9 @@ TEST(ShadowCache, MovingCasterLeavesNoTrail) {
     const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets" / "scenes" / "courtyard.gltf").string());
     const int crate = scene.findNode("crate A");
     ASSERT_GE(crate, 0);
-    sw::vk::ContextOptions options;
-    options.validation = true;
-    sw::vk::Context context(options);
-    sw::render::ShaderLibrary shaders(context.device(), fs::path(SW_SOURCE_DIR) / "shaders",
-                                      sw::shader::SpirvCache::defaultDirectory());
+    sw::render::test::TestGpu gpu;
+    auto& context = gpu.context;
+    auto& shaders = gpu.shaders;
     sw::render::RendererOptions rendererOptions;
     rendererOptions.width = 320;
     rendererOptions.height = 240;

@@ -1,0 +1,26 @@
+#version 460
+// The edge post effect's full-screen triangle (renderer/render/edge_pass.hpp). At ps1.1
+// the four Roberts-cross taps come from here: its pixel shader reads interpolants only.
+layout(location = 0) in vec2 inPosition; // clip space
+
+layout(push_constant, std430) uniform EdgeBlock {
+    vec4 texel;  // 1/width, 1/height
+    vec4 params; // colour strength, depth strength, unused, colour threshold * colour strength
+} post;
+
+layout(location = 0) out vec2 outUv;
+#if TIER == 11
+layout(location = 1) out vec2 outUvRight;
+layout(location = 2) out vec2 outUvDown;
+layout(location = 3) out vec2 outUvDiagonal;
+#endif
+
+void main() {
+    outUv = inPosition * 0.5 + 0.5;
+#if TIER == 11
+    outUvRight = outUv + vec2(post.texel.x, 0.0);
+    outUvDown = outUv + vec2(0.0, post.texel.y);
+    outUvDiagonal = outUv + post.texel.xy;
+#endif
+    gl_Position = vec4(inPosition, 0.0, 1.0);
+}
