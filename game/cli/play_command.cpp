@@ -36,6 +36,7 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
     app.add_option("--switch-tier", options.switchTier,
                    "in a window, test aid: at step N switch to TIER as the pause menu would")
         ->type_name("N:TIER");
+    app.add_flag("--edges", options.edges, "darken the edges: a post effect through render-to-texture, per tier");
     app.add_flag("!--no-sound", options.sound, "in a window: no sound (it is also silent without an audio device)");
     app.add_option("--settings", options.settingsFile,
                    "settings file (default: $XDG_CONFIG_HOME/sweetwater/settings.json)");
@@ -45,6 +46,7 @@ namespace {
 
 PlayOptions playOptions(const PlayCommandOptions& options) {
     PlayOptions play;
+    play.edges = options.edges;
     play.width = options.width;
     play.height = options.height;
     if (!options.screenshotEvery.empty()) {
@@ -119,6 +121,7 @@ int runPlay(const PlayCommandOptions& options) {
         windowed.switchTierTo = switchTier.second;
         windowed.settings = settings;
         windowed.sound = options.sound;
+        windowed.edges = options.edges;
         windowed.settingsFile = settingsFile;
         const PlayResult result = playWindowed(windows, context, shaders, windowed);
         std::printf("sweetwater: %s after %llu steps (state %016llx)\n", result.result.c_str(),

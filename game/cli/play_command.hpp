@@ -25,6 +25,7 @@ struct PlayCommandOptions {
     uint32_t stepsPerFrame = 0;  // in a window: fixed steps per frame instead of the clock (a test aid)
     std::string windowScreenshot; // in a window: write the last frame as the window shows it
     std::string switchTier;       // in a window, test aid: "N:TIER"
+    bool edges = false;           // the edge post effect
     std::string settingsFile;     // default: the XDG config location
     bool sound = true;
     // Set by addPlayOptions: whether a flag was given, so the settings file fills in the rest.

@@ -56,6 +56,7 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
     rendererOptions.tier = options.tier;
+    rendererOptions.edges = options.edges;
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
     HudLayer hud(context, shaders, renderer);
     CharacterPresenter characters(rigs, level.player, level.enemies);

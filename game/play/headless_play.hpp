@@ -19,6 +19,7 @@ struct PlayOptions {
     uint32_t screenshotEvery = 0;     // 0: none
     std::filesystem::path screenshotDir;
     uint64_t timeoutSteps = 60 * 60 * 10; // ten minutes of game time
+    bool edges = false;               // the edge post effect (--edges)
 };
 
 struct PlayResult {

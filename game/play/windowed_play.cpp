@@ -62,6 +62,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     render::RendererOptions rendererOptions;
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
+    rendererOptions.edges = options.edges;
     CharacterPresenter characters(rigs, level.player, level.enemies);
 
     // What draws the level at one tier; the pause menu's tier item rebuilds it while the

@@ -24,6 +24,7 @@ struct WindowedPlayOptions {
     uint64_t switchTierAtStep = 0;
     std::string switchTierTo;
     bool sound = true; // false: no OpenAL at all (--no-sound)
+    bool edges = false; // the edge post effect (--edges)
     Settings settings;
     std::filesystem::path settingsFile; // where the pause menu saves
 };

@@ -117,6 +117,15 @@ PY
   done
   [ "$(echo $hashes | tr ' ' '\n' | sort -u | wc -l)" -eq 1 ] || fail "state hashes differ across tiers and runs:$hashes"
   ls "$work/shots-ps1.1"/*.png >/dev/null || fail "no screenshots written"
+  # The edge post effect runs as a pass of its own and leaves the game alone.
+  "$sweetwater" --headless --tier ps2.0 --edges --width 160 --height 90 --summary "$work/play-edges.json" \
+    >"$work/out" 2>"$work/err" || fail "--edges exited $?: $(cat "$work/err")"
+  python3 - "$work/play-edges.json" $hashes <<'PY' || fail "summary with --edges: $(cat "$work/play-edges.json")"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert "post" in s["gpu_ms_per_pass"] and s["validation_messages"] == 0, s
+assert s["state_hash"] == sys.argv[2], (s["state_hash"], sys.argv[2])
+PY
   echo "ok: demo complete at every tier, state hash$hashes"
   printf 'sweetwater-replay 1\nseed 7\nlevel test-level\n30 right+jump 1 0\nbogus line\n' >"$work/bad.replay"
   expect_error 1 "bad.replay:5: " --headless --replay "$work/bad.replay"
