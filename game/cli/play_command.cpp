@@ -36,6 +36,9 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
     app.add_option("--switch-tier", options.switchTier,
                    "in a window, test aid: at step N switch to TIER as the pause menu would")
         ->type_name("N:TIER");
+    app.add_option("--toggle-vsync", options.toggleVsync,
+                   "in a window, test aid: at step N flip vsync as the pause menu would")
+        ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
     app.add_flag("--edges", options.edges, "darken the edges: a post effect through render-to-texture, per tier");
     app.add_flag("!--no-sound", options.sound, "in a window: no sound (it is also silent without an audio device)");
     app.add_option("--settings", options.settingsFile,
@@ -122,6 +125,7 @@ int runPlay(const PlayCommandOptions& options) {
         windowed.settings = settings;
         windowed.sound = options.sound;
         windowed.edges = options.edges;
+        windowed.toggleVsyncAtStep = options.toggleVsync;
         windowed.settingsFile = settingsFile;
         const PlayResult result = playWindowed(windows, context, shaders, windowed);
         std::printf("sweetwater: %s after %llu steps (state %016llx)\n", result.result.c_str(),

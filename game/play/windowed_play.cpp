@@ -97,7 +97,8 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     PauseMenu menu(options.settings);
     std::string menuTier = menu.settings().video.tier; // a change of it switches the tier
     VkExtent2D menuSize{menu.settings().video.width, menu.settings().video.height}; // a change resizes the window
-    bool menuVsync = menu.settings().video.vsync; // a change of it recreates the swapchain
+    bool menuVsync = options.vsync; // in effect (a flag may override the file); a change recreates the swapchain
+    bool vsyncToggled = false;                    // the test aid's flip happened
     bool paused = false, pauseWasHeld = true, quit = false, captured = false, switchTier = false, newSwapchain = false;
     MenuKeys menuKeys;
     const KeyDown keyDown = [&](int key) { return window.keyDown(key); };
@@ -136,6 +137,11 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
             switchTier = true;
             menuTier = options.switchTierTo;
         }
+        if (options.toggleVsyncAtStep && world.stepCount() == options.toggleVsyncAtStep && !vsyncToggled) {
+            vsyncToggled = true; // once: the step count stays the same when the loop comes back
+            newSwapchain = true;
+            menuVsync = !menuVsync;
+        }
         if (quit || switchTier || newSwapchain) return render::FrameRequest::Stop;
         // Paused: the clock does not run, so resuming does not replay the paused time.
         const StepPlan plan = paused ? StepPlan{0, clock.alpha()}
@@ -168,7 +174,10 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     for (;;) {
         render::runWindowLoop(windows, window, context, *shown.renderer, loop);
         if (!(switchTier || newSwapchain) || window.shouldClose()) break;
-        if (newSwapchain) loop.vsync = menuVsync; // the next loop's swapchain presents with it
+        if (newSwapchain) { // the next loop's swapchain presents with it
+            loop.vsync = menuVsync;
+            std::printf("sweetwater: vsync %s\n", menuVsync ? "on" : "off");
+        }
         newSwapchain = false;
         if (!switchTier) continue;
         switchTier = false;

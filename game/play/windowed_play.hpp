@@ -23,6 +23,7 @@ struct WindowedPlayOptions {
     // (0: never), so the live tier switch runs without key presses.
     uint64_t switchTierAtStep = 0;
     std::string switchTierTo;
+    uint64_t toggleVsyncAtStep = 0; // the same for the menu's vsync item (0: never)
     bool sound = true; // false: no OpenAL at all (--no-sound)
     bool edges = false; // the edge post effect (--edges)
     Settings settings;

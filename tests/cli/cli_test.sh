@@ -180,6 +180,11 @@ window-tier-switch)
     fail "the switch changed the game: $(grep 'quit after' "$work/out") against state $plain"
   "$IMAGE_COMPARE" "$work/switched.png" "$source_root/tests/goldens/window/prison_ship.png" \
     "${SW_TEST_OUTPUT_DIR:-$work}/window-tier-switch" || fail "the switched window does not show ps3.0's frame"
+  # The menu's vsync item: a new swapchain mid-game, the game untouched.
+  run_window --tier ps3.0 --toggle-vsync 120
+  grep -q "vsync on" "$work/out" || fail "vsync did not switch on: $(cat "$work/out")"
+  grep -q "quit after 240 steps (state $plain)" "$work/out" ||
+    fail "the vsync switch changed the game: $(grep 'quit after' "$work/out") against state $plain"
   "$sweetwater" --switch-tier 5:ps9.9 >"$work/out" 2>"$work/err" && fail "a bad --switch-tier was accepted"
   grep -q "is not N:TIER" "$work/err" || fail "unclear --switch-tier error: $(cat "$work/err")"
   echo "ok: switched ps1.1 -> ps3.0 live, state $plain" ;;
