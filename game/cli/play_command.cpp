@@ -71,7 +71,7 @@ std::pair<uint64_t, std::string> parseSwitchTier(const std::string& text) {
     const auto colon = text.find(':');
     const std::string step = text.substr(0, colon);
     const std::string tier = colon == std::string::npos ? "" : text.substr(colon + 1);
-    const bool known = tier == "auto" || tier == "ps1.1" || tier == "ps2.0" || tier == "ps3.0";
+    const bool known = tier == "auto" || tiers::parseTier(tier).has_value();
     if (colon == std::string::npos || step.empty() || step.size() > 12 ||
         step.find_first_not_of("0123456789") != std::string::npos || !known || std::stoull(step) == 0)
         throw std::runtime_error("--switch-tier: '" + text +

@@ -327,8 +327,12 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
         boundLights = mask;
     };
     const std::vector<const Draw*> visible = visibleFrontToBack(uniforms.viewProjection, view.position);
-    for (const Draw* draw : visible) {
-        const uint32_t lights = lightMaskFor(lighting.lights, draw->worldBounds);
+    // The lights that reach each visible draw, for the lit pass and ps1.1's light passes.
+    std::vector<uint32_t> drawLightMasks(visible.size());
+    for (size_t i = 0; i < visible.size(); ++i) drawLightMasks[i] = lightMaskFor(lighting.lights, visible[i]->worldBounds);
+    for (size_t i = 0; i < visible.size(); ++i) {
+        const Draw* draw = visible[i];
+        const uint32_t lights = drawLightMasks[i];
         const auto lightCount = static_cast<uint32_t>(std::popcount(lights));
         const VkPipeline pipeline = pipelines_.lit({draw->features, draw->doubleSided, lightCount});
         if (pipeline != bound) {
@@ -370,9 +374,10 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
         const VkRect2D lightScissor{{rect.x, rect.y}, {rect.width, rect.height}};
         vkCmdSetScissor(cmd, 0, 1, &lightScissor);
         stats_.lightPassPixels += rect.width * rect.height;
-        for (const Draw* draw : visible) {
+        for (size_t i = 0; i < visible.size(); ++i) {
+            const Draw* draw = visible[i];
             const VkPipeline pipeline = pipelines_.lightPass({draw->features, draw->doubleSided});
-            if (!pipeline || !(lightMaskFor(lighting.lights, draw->worldBounds) & (1u << light))) continue;
+            if (!pipeline || !(drawLightMasks[i] & (1u << light))) continue;
             if (pipeline != bound) {
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
                 bound = pipeline;
