@@ -27,8 +27,8 @@ layout(location = 4) in vec4 inShadowCoord;   // shadow map uv and biased depth
 layout(location = 5) in vec3 inSpecularEmissive;
 #elif TIER == 20
 layout(location = 5) in vec3 inVertexLights; // the draw's other point lights, diffuse
-// Half vectors from the vertex, the ps2.0 way of affording highlights: for the sun and
-// for the point light lit per pixel. Interpolated, not renormalized.
+// Half vectors from the vertex, the ps2.0 way of affording highlights: for the sun
+// (renormalized here) and for the point light lit per pixel (used as interpolated).
 layout(location = 6) in vec3 inSunHalf;
 #if POINT_LIGHTS >= 1
 layout(location = 7) in vec3 inLightHalf;
