@@ -2,6 +2,7 @@
 
 #include "fixed_point.hpp"
 #include "sims_shaders.hpp"
+#include "sims/particle_shared.h"
 
 #include "barrier.hpp"
 #include "check.hpp"
@@ -26,7 +27,8 @@ std::vector<shader::Define> storageDefines(BloodStorage storage) {
     return {};
 }
 
-gpu::BloodPushConstants pushConstants(const BloodSurface& surface, const BloodParams& params, double speedTimesDt) {
+gpu::BloodPushConstants pushConstants(const BloodSurface& surface, const BloodParams& params, double speedTimesDt,
+                                      uint32_t dryFraction) {
     gpu::BloodPushConstants push{};
     push.width = surface.width;
     push.height = surface.height;
@@ -37,6 +39,7 @@ gpu::BloodPushConstants pushConstants(const BloodSurface& surface, const BloodPa
     push.speedTimesDt = static_cast<float>(speedTimesDt);
     push.thresholdFloat = static_cast<float>(params.threshold);
     push.thresholdFixed = thresholdSteps(params.threshold);
+    push.dryFraction32 = dryFraction;
     return push;
 }
 
@@ -59,12 +62,28 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
     tileList_ = GpuBuffer(device, allocator, 4 * tiles, kStorage, MemoryUse::DeviceLocal, "blood tile list");
     dispatch_ = GpuBuffer(device, allocator, sizeof(VkDispatchIndirectCommand), kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
                           MemoryUse::DeviceLocal, "blood dispatch");
+    stains_ = GpuBuffer(device, allocator, 4 * texels, kStorage, MemoryUse::DeviceLocal, "blood stains");
+    wet_ = GpuBuffer(device, allocator, 4 * tiles, kStorage, MemoryUse::DeviceLocal, "blood wet tiles");
+    frameList_ = GpuBuffer(device, allocator, 4 * tiles, kStorage, MemoryUse::DeviceLocal, "blood frame list");
+    frameDispatch_ = GpuBuffer(device, allocator, sizeof(VkDispatchIndirectCommand), kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
+                               MemoryUse::DeviceLocal, "blood frame dispatch");
+    dirty_ = GpuBuffer(device, allocator, 4 * tiles, kStorage, MemoryUse::DeviceLocal, "blood dirty tiles");
+    display_ = GpuBuffer(device, allocator, 4 * texels, kStorage, MemoryUse::DeviceLocal, "blood display");
+    deposits_ = GpuBuffer(device, allocator, sizeof(gpu::BloodDepositHeader) + VkDeviceSize{SW_BLOOD_MAX_DEPOSITS} * sizeof(gpu::BloodDeposit),
+                          kStorage, MemoryUse::DeviceLocal, "blood deposits");
+    vk::ImageDesc displayDesc;
+    displayDesc.format = VK_FORMAT_R8G8B8A8_UNORM;
+    displayDesc.width = surface.width;
+    displayDesc.height = surface.height;
+    displayDesc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    displayImage_ = vk::GpuImage(device, allocator, displayDesc, "blood display image");
 
     // Order matches the SW_BLOOD_BINDING_* numbers.
     set_ = std::make_unique<vk::StorageBufferSet>(
         device,
         std::vector<VkBuffer>{amounts_.get(), normals_.get(), fluxes_.get(), moving_.get(), active_.get(),
-                              tileList_.get(), dispatch_.get()},
+                              tileList_.get(), dispatch_.get(), stains_.get(), wet_.get(), frameList_.get(),
+                              frameDispatch_.get(), display_.get(), deposits_.get(), dirty_.get()},
         static_cast<uint32_t>(sizeof(gpu::BloodPushConstants)), "blood");
     const auto defines = storageDefines(storage);
     const VkPipelineCache cache = context.pipelineCache().get();
@@ -73,13 +92,38 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
     fluxPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_flux.comp", defines), "blood flux" + suffix);
     gatherPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_gather.comp", defines), "blood gather" + suffix);
     markPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_mark.comp", defines), "blood mark" + suffix);
+    wetTilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_frame_tiles.comp", defines), "blood wet tiles" + suffix);
+    auto dirtyDefines = defines;
+    dirtyDefines.push_back({"LIST_DIRTY", ""});
+    dirtyTilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_frame_tiles.comp", dirtyDefines), "blood dirty tiles" + suffix);
+    dryPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_dry.comp", defines), "blood dry" + suffix);
+    displayPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_display.comp", defines), "blood display" + suffix);
+    if (storage == BloodStorage::Fixed32) {
+        depositPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_deposit.comp", {}), "blood deposit");
+        depositFlagsPipeline_ = vk::createComputePipeline(device, cache, set_->layout(),
+                                                            compileSimsShader("blood_deposit.comp", {{"DEPOSIT_FLAGS", ""}}),
+                                                            "blood deposit flags");
+    }
 
     vk::OneShotCommands commands(device);
     commands.run([&](VkCommandBuffer cmd) {
-        for (const GpuBuffer* buffer : {&amounts_, &fluxes_, &moving_, &active_, &tileList_})
+        for (const GpuBuffer* buffer : {&amounts_, &fluxes_, &moving_, &active_, &tileList_, &stains_, &wet_, &frameList_,
+                                        &display_, &deposits_, &dirty_})
             vkCmdFillBuffer(cmd, buffer->get(), 0, VK_WHOLE_SIZE, 0);
-        vkCmdFillBuffer(cmd, dispatch_.get(), 0, VK_WHOLE_SIZE, 1); // y = z = 1 from now on; x is rewritten per substep
+        // y = z = 1 from now on; x is rewritten per substep (per frame pass for the frame list).
+        vkCmdFillBuffer(cmd, dispatch_.get(), 0, VK_WHOLE_SIZE, 1);
+        vkCmdFillBuffer(cmd, frameDispatch_.get(), 0, VK_WHOLE_SIZE, 1);
         vk::computeChainBarrier(device, cmd);
+        // The display starts empty and readable, so a renderer may sample it before the first copy.
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vk::imageBarrier(device, cmd, displayImage_.get(), VK_IMAGE_ASPECT_COLOR_BIT, {},
+                         {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT});
+        const VkClearColorValue clear{};
+        vkCmdClearColorImage(cmd, displayImage_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clear, 1, &range);
+        vk::imageBarrier(device, cmd, displayImage_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                         {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT},
+                         {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     });
     setNormals(surface.normals);
 }
@@ -172,6 +216,34 @@ std::vector<double> GpuBlood::amountsInUnits() {
     return {amounts.begin(), amounts.end()};
 }
 
+std::vector<uint32_t> GpuBlood::fixedStains() {
+    if (storage_ != BloodStorage::Fixed32) throw std::logic_error("fixedStains of a float field");
+    std::vector<uint32_t> steps(surface_.texels());
+    download(steps.data(), steps.size() * 4, stains_);
+    return steps;
+}
+
+std::vector<double> GpuBlood::stainsInUnits() {
+    std::vector<double> units(surface_.texels());
+    if (storage_ == BloodStorage::Fixed32) {
+        const auto steps = fixedStains();
+        std::transform(steps.begin(), steps.end(), units.begin(), fromFixed);
+    } else {
+        std::vector<float> amounts(surface_.texels());
+        download(amounts.data(), amounts.size() * 4, stains_);
+        std::copy(amounts.begin(), amounts.end(), units.begin());
+    }
+    return units;
+}
+
+std::vector<uint32_t> GpuBlood::displayTexels() {
+    vk::OneShotCommands commands(context_.device());
+    commands.run([&](VkCommandBuffer cmd) { recordDisplayUpdate(cmd); });
+    std::vector<uint32_t> texels(surface_.texels());
+    download(texels.data(), texels.size() * 4, display_);
+    return texels;
+}
+
 uint32_t GpuBlood::activeTileCount() {
     VkDispatchIndirectCommand command{};
     download(&command, sizeof command, dispatch_);
@@ -194,36 +266,138 @@ void GpuBlood::recordSubstep(VkCommandBuffer cmd) {
     vk::computeChainBarrier(device, cmd);
 }
 
+void GpuBlood::recordMark(VkCommandBuffer cmd) {
+    // The flags and the display follow the host's amounts and this threshold.
+    const auto& device = context_.device();
+    vk::computeChainBarrier(device, cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, markPipeline_.get());
+    vkCmdDispatch(cmd, surface_.tilesX(), surface_.tilesY(), 1);
+    vk::computeChainBarrier(device, cmd);
+}
+
+// A once-a-frame pass: `lister` fills the frame list, `pass` runs over it indirectly.
+void GpuBlood::recordFrameListPass(VkCommandBuffer cmd, VkPipeline lister, VkPipeline pass) {
+    const auto& device = context_.device();
+    const uint32_t tiles = surface_.tilesX() * surface_.tilesY();
+    vkCmdFillBuffer(cmd, frameDispatch_.get(), 0, sizeof(uint32_t), 0);
+    vk::computeChainBarrier(device, cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, lister);
+    vkCmdDispatch(cmd, (tiles + 63) / 64, 1, 1);
+    vk::computeChainBarrier(device, cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass);
+    vkCmdDispatchIndirect(cmd, frameDispatch_.get(), 0);
+    vk::computeChainBarrier(device, cmd);
+}
+
+void GpuBlood::recordDrying(VkCommandBuffer cmd) { recordFrameListPass(cmd, wetTilesPipeline_.get(), dryPipeline_.get()); }
+
+void GpuBlood::recordDisplayUpdate(VkCommandBuffer cmd) {
+    const gpu::BloodPushConstants push = pushConstants(surface_, BloodParams{}, 0.0, 0);
+    const VkDescriptorSet descriptorSet = set_->set();
+    vk::computeChainBarrier(context_.device(), cmd);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set_->layout(), 0, 1, &descriptorSet, 0, nullptr);
+    vkCmdPushConstants(cmd, set_->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    // Host amounts not yet marked: the mark pass writes the whole display (the next step
+    // marks again, with its own threshold).
+    if (flagsStale_) recordMark(cmd);
+    recordFrameListPass(cmd, dirtyTilesPipeline_.get(), displayPipeline_.get());
+}
+
+// One frame: its substeps, then drying once (when on). push_ is bound already.
+void GpuBlood::recordFrameWork(VkCommandBuffer cmd, uint32_t substeps, bool dry) {
+    for (uint32_t i = 0; i < substeps; ++i) recordSubstep(cmd);
+    if (dry) recordDrying(cmd);
+}
+
+void GpuBlood::recordFrame(VkCommandBuffer cmd, double dt, const BloodParams& params) {
+    validate(params);
+    const SubstepPlan plan = planSubsteps(dt, params.speed);
+    const uint32_t dryFraction = dryFraction32(params.dryRate, dt);
+    push_ = pushConstants(surface_, params, plan.speedTimesDt, dryFraction);
+    const bool mark = flagsStale_ || params.threshold != markedThreshold_;
+    const VkDescriptorSet descriptorSet = set_->set();
+    vk::computeChainBarrier(context_.device(), cmd); // after the last frame's passes and copies
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set_->layout(), 0, 1, &descriptorSet, 0, nullptr);
+    vkCmdPushConstants(cmd, set_->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push_, &push_);
+    if (mark) recordMark(cmd);
+    recordFrameWork(cmd, plan.count, dryFraction != 0);
+    flagsStale_ = false;
+    markedThreshold_ = params.threshold;
+}
+
+void GpuBlood::recordDeposits(VkCommandBuffer cmd, const BloodDepositSource& source, const BloodParams& params) {
+    if (storage_ != BloodStorage::Fixed32)
+        throw std::runtime_error("GpuBlood::recordDeposits: only the fixed-point storage conserves deposits exactly");
+    validate(params);
+    const auto& device = context_.device();
+    const uint32_t capacity = std::min(source.capacity, SW_BLOOD_MAX_DEPOSITS);
+    if (capacity == 0) return;
+    gpu::BloodPushConstants push = pushConstants(surface_, params, 0.0, 0);
+    push.surface = source.surface;
+    push.depositCapacity = capacity;
+    vk::computeChainBarrier(device, cmd); // the particle step's writes before the copies read them
+    const VkBufferCopy count{source.countOffset, offsetof(gpu::BloodDepositHeader, count), sizeof(uint32_t)};
+    vkCmdCopyBuffer(cmd, source.counts, deposits_.get(), 1, &count);
+    const VkBufferCopy list{0, sizeof(gpu::BloodDepositHeader), VkDeviceSize{capacity} * sizeof(gpu::BloodDeposit)};
+    vkCmdCopyBuffer(cmd, source.deposits, deposits_.get(), 1, &list);
+    vk::computeChainBarrier(device, cmd);
+    const VkDescriptorSet descriptorSet = set_->set();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set_->layout(), 0, 1, &descriptorSet, 0, nullptr);
+    vkCmdPushConstants(cmd, set_->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    if (flagsStale_ || params.threshold != markedThreshold_) recordMark(cmd);
+    flagsStale_ = false;
+    markedThreshold_ = params.threshold;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, depositPipeline_.get());
+    vkCmdDispatch(cmd, (capacity + 63) / 64, 1, 1);
+    vk::computeChainBarrier(device, cmd); // every deposit landed before the flags read the texels
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, depositFlagsPipeline_.get());
+    vkCmdDispatch(cmd, (capacity + 63) / 64, 1, 1);
+    vk::computeChainBarrier(device, cmd);
+}
+
+void GpuBlood::recordDisplayCopy(VkCommandBuffer cmd) {
+    const auto& device = context_.device();
+    recordDisplayUpdate(cmd);
+    const vk::ImageState sampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+    const vk::ImageState copying{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                 VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    vk::imageBarrier(device, cmd, displayImage_.get(), VK_IMAGE_ASPECT_COLOR_BIT, sampled, copying);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {surface_.width, surface_.height, 1};
+    vkCmdCopyBufferToImage(cmd, display_.get(), displayImage_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    vk::imageBarrier(device, cmd, displayImage_.get(), VK_IMAGE_ASPECT_COLOR_BIT, copying, sampled);
+}
+
 BloodRun GpuBlood::advance(double dt, const BloodParams& params, uint32_t frames) {
     validate(params);
     const SubstepPlan plan = planSubsteps(dt, params.speed);
+    const uint32_t dryFraction = dryFraction32(params.dryRate, dt);
+    const bool dry = dryFraction != 0;
     BloodRun run;
-    const uint64_t total = uint64_t{plan.count} * frames;
+    const uint32_t totalFrames = (plan.count > 0 || dry) ? frames : 0;
     const auto& device = context_.device();
-    const gpu::BloodPushConstants push = pushConstants(surface_, params, plan.speedTimesDt);
+    const gpu::BloodPushConstants push = pushConstants(surface_, params, plan.speedTimesDt, dryFraction);
     const bool mark = flagsStale_ || params.threshold != markedThreshold_;
-    if (total == 0 && !mark) return run;
+    if (totalFrames == 0 && !mark) return run;
 
+    // Whole frames per submission, about kSubstepsPerSubmission substeps each.
+    const uint32_t framesPerSubmission = std::max(1u, kSubstepsPerSubmission / std::max(plan.count, 1u));
     const VkDescriptorSet descriptorSet = set_->set();
     vk::OneShotCommands commands(device);
     vk::GpuTimer timer(device, 1, "blood timer");
-    uint64_t done = 0;
+    uint32_t done = 0;
     bool first = true;
-    while (first || done < total) {
-        const auto count = static_cast<uint32_t>(std::min<uint64_t>(kSubstepsPerSubmission, total - done));
+    while (first || done < totalFrames) {
+        const uint32_t count = std::min(framesPerSubmission, totalFrames - done);
         commands.run([&](VkCommandBuffer cmd) {
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set_->layout(), 0, 1, &descriptorSet, 0, nullptr);
             vkCmdPushConstants(cmd, set_->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-            if (first && mark) {
-                // The moving flags follow the host's amounts and this threshold.
-                vk::computeChainBarrier(device, cmd);
-                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, markPipeline_.get());
-                vkCmdDispatch(cmd, surface_.tilesX(), surface_.tilesY(), 1);
-                vk::computeChainBarrier(device, cmd);
-            }
+            if (first && mark) recordMark(cmd);
             timer.reset(cmd);
             timer.begin(cmd, "blood substeps");
-            for (uint32_t i = 0; i < count; ++i) recordSubstep(cmd);
+            for (uint32_t i = 0; i < count; ++i) recordFrameWork(cmd, plan.count, dry);
             timer.end(cmd);
         });
         for (const auto& time : timer.read()) run.gpuMilliseconds += time.milliseconds;
@@ -232,7 +406,7 @@ BloodRun GpuBlood::advance(double dt, const BloodParams& params, uint32_t frames
     }
     flagsStale_ = false;
     markedThreshold_ = params.threshold;
-    run.substeps = static_cast<uint32_t>(total);
+    run.substeps = plan.count * totalFrames;
     return run;
 }
 

@@ -24,6 +24,17 @@ struct BloodDepositAt {
     double amount = 0.0; // blood units
 };
 
+// A deposit list on the GPU (the particle pool's): `capacity` sims::gpu::BloodDeposit
+// entries at `deposits`, and their count (which may exceed the capacity) as a uint at
+// `countOffset` in `counts`. Entries for other surfaces are skipped.
+struct BloodDepositSource {
+    VkBuffer deposits = VK_NULL_HANDLE;
+    VkBuffer counts = VK_NULL_HANDLE;
+    VkDeviceSize countOffset = 0;
+    uint32_t capacity = 0;
+    int surface = 0;
+};
+
 class GpuBlood {
 public:
     GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStorage storage);
@@ -42,6 +53,9 @@ public:
     std::vector<uint32_t> fixedAmounts();  // fixed storage only
     std::vector<float> fp32Amounts();      // fp32 storage only
     std::vector<double> amountsInUnits();
+    std::vector<uint32_t> fixedStains();   // fixed storage only: the dried blood
+    std::vector<double> stainsInUnits();
+    std::vector<uint32_t> displayTexels(); // RGBA8 per texel, as the renderer samples it (brought up to date)
 
     // `frames` frames of `dt` seconds, each planSubsteps(dt) substeps, submitted in chunks.
     BloodRun advance(double dt, const BloodParams& params, uint32_t frames = 1);
@@ -53,19 +67,45 @@ public:
     // Tiles dispatched by the last substep.
     uint32_t activeTileCount();
 
+    // In a frame's command buffer (outside a render pass), for a renderer that draws the
+    // field: the same work as advance() for one frame, with no timer and no wait.
+    void recordFrame(VkCommandBuffer cmd, double dt, const BloodParams& params);
+    // Adds the landed spray of `source` on the GPU (fixed storage): each deposit is
+    // quantised as addDeposits does and added with a saturating atomic, so the field is
+    // the same as addDeposits would make it, with no host round trip. The caller clears
+    // the source's count afterwards (GpuParticles::recordClearDeposits).
+    void recordDeposits(VkCommandBuffer cmd, const BloodDepositSource& source, const BloodParams& params);
+    // Brings the display up to date (the tiles that changed since the last copy), copies it
+    // into displayImage() and leaves that readable by fragment shaders.
+    void recordDisplayCopy(VkCommandBuffer cmd);
+    // RGBA8 UNORM, the field's size: r the wet film's coverage, g the stain's
+    // (SW_BLOOD_DISPLAY_*); in SHADER_READ_ONLY_OPTIMAL outside recordDisplayCopy.
+    const vk::GpuImage& displayImage() const { return displayImage_; }
+
 private:
     void upload(const void* data, VkDeviceSize bytes, const vk::GpuBuffer& target);
     void download(void* data, VkDeviceSize bytes, const vk::GpuBuffer& source);
     void recordSubstep(VkCommandBuffer cmd);
+    void recordMark(VkCommandBuffer cmd);
+    void recordDrying(VkCommandBuffer cmd);
+    void recordFrameListPass(VkCommandBuffer cmd, VkPipeline lister, VkPipeline pass);
+    // The display of the tiles whose amounts changed since it was last written.
+    void recordDisplayUpdate(VkCommandBuffer cmd);
+    void recordFrameWork(VkCommandBuffer cmd, uint32_t substeps, bool dry);
 
     vk::Context& context_;
     BloodSurface surface_;
     BloodStorage storage_;
     vk::GpuBuffer amounts_, normals_, fluxes_, moving_, active_, tileList_, dispatch_;
+    vk::GpuBuffer stains_, wet_, frameList_, frameDispatch_, display_, deposits_, dirty_;
+    vk::GpuImage displayImage_;
     std::unique_ptr<vk::StorageBufferSet> set_;
     vk::Pipeline tilesPipeline_, fluxPipeline_, gatherPipeline_, markPipeline_;
+    vk::Pipeline wetTilesPipeline_, dirtyTilesPipeline_, dryPipeline_, displayPipeline_;
+    vk::Pipeline depositPipeline_, depositFlagsPipeline_; // fixed storage only
     bool flagsStale_ = true;   // amounts written by the host: every tile's moving flag must be recomputed
     double markedThreshold_ = -1.0;
+    gpu::BloodPushConstants push_{}; // the last recorded frame's, for passes between frames
 };
 
 } // namespace sw::sims

@@ -29,11 +29,19 @@ SubstepPlan planSubsteps(double dt, double speed) {
     return plan;
 }
 
+uint32_t dryFraction32(double dryRate, double dt) {
+    if (!(dryRate > 0.0) || !(dt > 0.0) || !std::isfinite(dryRate * dt)) return 0;
+    const double fraction = -std::expm1(-dryRate * dt);
+    return static_cast<uint32_t>(std::min(fraction * 4294967296.0, 4294967040.0));
+}
+
 void validate(const BloodParams& params) {
     if (!std::isfinite(params.speed) || params.speed <= 0.0)
         throw std::invalid_argument("blood speed must be positive and finite");
     if (!std::isfinite(params.threshold) || params.threshold < 0.0)
         throw std::invalid_argument("blood threshold must be zero or more and finite");
+    if (!std::isfinite(params.dryRate) || params.dryRate < 0.0)
+        throw std::invalid_argument("blood drying rate must be zero or more and finite");
 }
 
 } // namespace sw::sims

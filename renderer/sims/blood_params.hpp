@@ -14,7 +14,13 @@ struct BloodParams {
     double threshold = 0.0; // units: a texel holding less stays put (the trail)
     float gravityX = 0.0f;  // tangent-space gravity, added to the normal map's x,y
     float gravityY = -1.0f;
+    double dryRate = 0.0;   // 1/s: wet blood dries into the stain as exp(-rate t); 0: never
 };
+
+// The part of a texel's wet blood that dries in a frame of `dt` seconds, 1 - exp(-rate dt),
+// in 0.32 fixed point (what the drying pass receives); 0 when drying is off or dt is not
+// positive and finite.
+uint32_t dryFraction32(double dryRate, double dt);
 
 // A substep moves at most half a texel per axis (|dx|, |dy| <= 1 after the clamp), so a
 // texel sends at most its whole amount: speed * substep <= 0.5 is the CFL bound.
@@ -35,7 +41,8 @@ SubstepPlan planSubsteps(double dt, double speed);
 // The largest stable substep for `speed`.
 double cflStep(double speed);
 
-// Throws std::invalid_argument for a speed or threshold that is negative or not finite.
+// Throws std::invalid_argument for a speed, threshold or drying rate that is negative or
+// not finite.
 void validate(const BloodParams& params);
 
 } // namespace sw::sims

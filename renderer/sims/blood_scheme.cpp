@@ -185,6 +185,28 @@ void stepFp32(std::vector<float>& amounts, const BloodSurface& surface, const Bl
     step(amounts, surface, params, speedTimesDt, Fp32Storage{static_cast<float>(params.threshold)});
 }
 
+void dryFixed(std::vector<uint32_t>& wet, std::vector<uint32_t>& stains, uint32_t fraction32) {
+    for (size_t i = 0; i < wet.size(); ++i) {
+        const uint32_t amount = wet[i];
+        const uint32_t dried =
+            std::min(amount < SW_BLOOD_DRY_ALL_BELOW ? amount : FixedStorage::scaledRounded(amount, fraction32), SW_BLOOD_STAIN_LIMIT);
+        if (stains[i] >= SW_BLOOD_STAIN_LIMIT || dried == 0) continue;
+        wet[i] -= dried;
+        stains[i] += dried;
+    }
+}
+
+void dryReference(std::vector<double>& wet, std::vector<double>& stains, double fraction) {
+    const double allBelow = SW_BLOOD_DRY_ALL_BELOW / kFixedOne;
+    const double limit = SW_BLOOD_STAIN_LIMIT / kFixedOne;
+    for (size_t i = 0; i < wet.size(); ++i) {
+        const double dried = wet[i] < allBelow ? wet[i] : wet[i] * fraction;
+        if (stains[i] >= limit || dried <= 0.0) continue;
+        wet[i] -= dried;
+        stains[i] += dried;
+    }
+}
+
 void advanceReference(std::vector<double>& amounts, const BloodSurface& surface, const BloodParams& params, double dt) {
     advance(params, dt, [&](double s) { stepReference(amounts, surface, params, s); });
 }

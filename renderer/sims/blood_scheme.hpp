@@ -19,6 +19,12 @@ void stepFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, cons
 void stepFp32(std::vector<float>& amounts, const BloodSurface& surface, const BloodParams& params,
               float speedTimesDt);
 
+// Drying, once per frame: part of each texel's wet blood moves into its stain
+// (shaders/sims/blood_dry.comp); `fraction32` from dryFraction32(). wet + stain is exact.
+void dryFixed(std::vector<uint32_t>& wet, std::vector<uint32_t>& stains, uint32_t fraction32);
+// The same in double precision, with fraction = 1 - exp(-rate dt) and the same dry-out rule.
+void dryReference(std::vector<double>& wet, std::vector<double>& stains, double fraction);
+
 // A whole frame: planSubsteps(dt) substeps of one of the above.
 void advanceReference(std::vector<double>& amounts, const BloodSurface& surface, const BloodParams& params, double dt);
 void advanceFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params, double dt);

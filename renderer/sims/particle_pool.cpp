@@ -228,13 +228,15 @@ std::vector<gpu::BloodDeposit> GpuParticles::deposits() {
 }
 
 void GpuParticles::clearDeposits() {
+    vk::OneShotCommands commands(context_.device());
+    commands.run([&](VkCommandBuffer cmd) { recordClearDeposits(cmd); });
+}
+
+void GpuParticles::recordClearDeposits(VkCommandBuffer cmd) {
     const auto& device = context_.device();
-    vk::OneShotCommands commands(device);
-    commands.run([&](VkCommandBuffer cmd) {
-        vk::computeChainBarrier(device, cmd);
-        vkCmdFillBuffer(cmd, counters_.get(), offsetof(gpu::ParticleCounters, deposits), sizeof(uint32_t), 0);
-        vk::computeChainBarrier(device, cmd);
-    });
+    vk::computeChainBarrier(device, cmd);
+    vkCmdFillBuffer(cmd, counters_.get(), depositCountOffset(), sizeof(uint32_t), 0);
+    vk::computeChainBarrier(device, cmd);
 }
 
 } // namespace sw::sims

@@ -10,6 +10,7 @@
 #include "context.hpp"
 #include "resources.hpp"
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -59,6 +60,9 @@ public:
     std::vector<gpu::Particle> aliveParticles(); // in alive-list order
     std::vector<gpu::BloodDeposit> deposits();   // written since the last clearDeposits
     void clearDeposits();
+    // The same in a frame's command buffer, after the blood field took the deposits
+    // (GpuBlood::recordDeposits with depositSource()).
+    void recordClearDeposits(VkCommandBuffer cmd);
 
     // For the rendering passes: the alive list the last step wrote is at
     // aliveListOffset() in aliveBuffer(); the counters hold the draw arguments at
@@ -70,6 +74,9 @@ public:
     VkBuffer countersBuffer() const { return counters_.get(); }
     VkBuffer emitterBuffer() const { return emitters_.get(); }
     VkBuffer depositBuffer() const { return deposits_.get(); }
+    // The deposit list and its count, as the blood field's deposit pass reads them.
+    VkBuffer depositCountBuffer() const { return counters_.get(); }
+    static constexpr VkDeviceSize depositCountOffset() { return offsetof(gpu::ParticleCounters, deposits); }
 
 private:
     gpu::ParticlePushConstants push(float dt, uint32_t requested, uint32_t emitterCount) const;

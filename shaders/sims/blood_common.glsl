@@ -23,6 +23,12 @@ layout(std430, binding = SW_BLOOD_BINDING_MOVING) buffer Moving { uint movingTil
 layout(std430, binding = SW_BLOOD_BINDING_ACTIVE) buffer Active { uint activeTiles[]; };
 layout(std430, binding = SW_BLOOD_BINDING_TILE_LIST) buffer TileList { uint tileList[]; };
 layout(std430, binding = SW_BLOOD_BINDING_DISPATCH) buffer Dispatch { uint groupsX; uint groupsY; uint groupsZ; };
+layout(std430, binding = SW_BLOOD_BINDING_STAINS) buffer Stains { Amount stains[]; };
+layout(std430, binding = SW_BLOOD_BINDING_WET) buffer Wet { uint wetTiles[]; };
+layout(std430, binding = SW_BLOOD_BINDING_FRAME_LIST) buffer FrameList { uint frameList[]; };
+layout(std430, binding = SW_BLOOD_BINDING_FRAME_DISPATCH) buffer FrameDispatch { uint frameGroupsX; uint frameGroupsY; uint frameGroupsZ; };
+layout(std430, binding = SW_BLOOD_BINDING_DISPLAY) writeonly buffer Display { uint display[]; };
+layout(std430, binding = SW_BLOOD_BINDING_DIRTY) buffer Dirty { uint dirtyTiles[]; };
 
 // Exponent all ones: NaN or +-Inf. A bit test, because a compiler may assume that
 // floats are finite and fold isnan()/isinf() away.
@@ -66,7 +72,32 @@ uvec2 listedTexel() {
     return origin + gl_LocalInvocationID.xy;
 }
 
+// The texel this invocation owns in a once-a-frame pass over the frame list.
+uvec2 frameListedTexel() {
+    const uint tile = frameList[gl_WorkGroupID.x];
+    return uvec2(tile % pc.tilesX, tile / pc.tilesX) * SW_BLOOD_TILE_SIZE + gl_LocalInvocationID.xy;
+}
+
 bool insideGrid(uvec2 texel) { return texel.x < pc.width && texel.y < pc.height; }
+
+float inUnits(Amount amount) {
+#ifdef BLOOD_STORAGE_FP32
+    return amount;
+#else
+    return float(amount) * (1.0 / SW_BLOOD_FIXED_ONE);
+#endif
+}
+
+// What the renderer samples (blood_stain.frag, blood_gloss.frag): coverage of the wet
+// film and of the stain. Written once a frame, for the tiles whose amounts changed.
+void writeDisplay(uint index, Amount wet, Amount stain) {
+    const float w = inUnits(wet), s = inUnits(stain);
+    const float wetCover = 1.0 - exp(-w * (1.0 / SW_BLOOD_DISPLAY_WET_SCALE));
+    const float stainCover = 1.0 - exp(-s * (1.0 / SW_BLOOD_DISPLAY_STAIN_SCALE));
+    display[index] = packUnorm4x8(vec4(wetCover, stainCover, 0.0, 1.0));
+}
+
+bool isWet(Amount amount) { return amount > Amount(0); }
 
 bool isMoving(Amount amount) {
 #ifdef BLOOD_STORAGE_FP32

@@ -2,12 +2,14 @@
 // Pass 2 of a substep: each texel of an active tile keeps what it did not send and adds
 // what its four neighbours sent towards it. It writes only its own amount, so the update
 // is in place, race-free and without atomics on amounts: reruns are bit-identical.
-// Then the tile records whether it still holds moving blood, for the next tile list.
+// Then the tile records whether it still holds moving blood, for the next tile list,
+// and wet blood, for drying, and that the display must follow its new amounts.
 #include "blood_common.glsl"
 
 layout(local_size_x = 16, local_size_y = 16) in;
 
 shared uint tileMoving;
+shared uint tileWet;
 
 // The flux a neighbour stored this substep. A neighbour in an inactive tile ran no flux
 // pass, so its stored value is stale; an inactive tile holds no moving blood, so its
@@ -19,7 +21,10 @@ Flux neighbourFlux(uvec2 texel, uint ownTile) {
 }
 
 void main() {
-    if (gl_LocalInvocationIndex == 0u) tileMoving = 0u;
+    if (gl_LocalInvocationIndex == 0u) {
+        tileMoving = 0u;
+        tileWet = 0u;
+    }
     barrier();
 
     const uvec2 texel = listedTexel();
@@ -35,9 +40,14 @@ void main() {
         const Amount kept = amounts[index] - Amount(abs(own.x)) - Amount(abs(own.y));
         const Amount updated = kept + inflow;
         amounts[index] = updated;
-        if (isMoving(updated)) atomicOr(tileMoving, 1u); // shared-memory integer atomic: order-free
+        if (isMoving(updated)) atomicOr(tileMoving, 1u); // shared-memory integer atomics: order-free
+        if (isWet(updated)) atomicOr(tileWet, 1u);
     }
 
     barrier();
-    if (gl_LocalInvocationIndex == 0u) movingTiles[tileList[gl_WorkGroupID.x]] = tileMoving;
+    if (gl_LocalInvocationIndex == 0u) {
+        movingTiles[tileList[gl_WorkGroupID.x]] = tileMoving;
+        wetTiles[tileList[gl_WorkGroupID.x]] = tileWet;
+        dirtyTiles[tileList[gl_WorkGroupID.x]] = 1u;
+    }
 }

@@ -1,17 +1,32 @@
 #version 460
-// Recomputes every tile's moving flag from the amounts, after the host wrote the field
-// (the gather pass keeps the flags current from then on). One workgroup per tile.
+// Recomputes every tile's moving and wet flags, and the whole display, from the amounts
+// after the host wrote the field (the passes keep them current from then on). One
+// workgroup per tile.
 #include "blood_common.glsl"
 
 layout(local_size_x = 16, local_size_y = 16) in;
 
 shared uint tileMoving;
+shared uint tileWet;
 
 void main() {
-    if (gl_LocalInvocationIndex == 0u) tileMoving = 0u;
+    if (gl_LocalInvocationIndex == 0u) {
+        tileMoving = 0u;
+        tileWet = 0u;
+    }
     barrier();
     const uvec2 texel = gl_WorkGroupID.xy * SW_BLOOD_TILE_SIZE + gl_LocalInvocationID.xy;
-    if (insideGrid(texel) && isMoving(amounts[texelIndex(texel)])) atomicOr(tileMoving, 1u);
+    if (insideGrid(texel)) {
+        const uint index = texelIndex(texel);
+        const Amount amount = amounts[index];
+        writeDisplay(index, amount, stains[index]);
+        if (isMoving(amount)) atomicOr(tileMoving, 1u);
+        if (isWet(amount)) atomicOr(tileWet, 1u);
+    }
     barrier();
-    if (gl_LocalInvocationIndex == 0u) movingTiles[gl_WorkGroupID.y * pc.tilesX + gl_WorkGroupID.x] = tileMoving;
+    if (gl_LocalInvocationIndex == 0u) {
+        const uint tile = gl_WorkGroupID.y * pc.tilesX + gl_WorkGroupID.x;
+        movingTiles[tile] = tileMoving;
+        wetTiles[tile] = tileWet;
+    }
 }

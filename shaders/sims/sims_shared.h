@@ -28,6 +28,26 @@ using uint = uint32_t;
 #define SW_BLOOD_BINDING_ACTIVE 4    // uint per tile: 1 when the tile or a 4-neighbour is moving
 #define SW_BLOOD_BINDING_TILE_LIST 5 // uint per tile: indices of the active tiles
 #define SW_BLOOD_BINDING_DISPATCH 6  // VkDispatchIndirectCommand: x counts the active tiles
+#define SW_BLOOD_BINDING_STAINS 7    // uint (fixed) or float (fp32) per texel: dried blood, never moves
+#define SW_BLOOD_BINDING_WET 8       // uint per tile: 1 when some texel holds wet blood (drying visits it)
+#define SW_BLOOD_BINDING_FRAME_LIST 9  // uint per tile: the once-a-frame passes' tiles (wet ones to dry, dirty ones to display)
+#define SW_BLOOD_BINDING_FRAME_DISPATCH 10 // VkDispatchIndirectCommand: x counts the frame list
+#define SW_BLOOD_BINDING_DISPLAY 11  // uint per texel: RGBA8 for the renderer (r wet film, g stain)
+#define SW_BLOOD_BINDING_DEPOSITS 12 // BloodDepositHeader + BloodDeposit list: landed spray, copied from the particle pool
+#define SW_BLOOD_BINDING_DIRTY 13    // uint per tile: 1 when its amounts changed since the display was last written
+
+// Drying: a texel holding less than this (1/1024 unit) dries out whole, so drying ends
+// and a dried-out tile stops being visited; above it a texel dries by the frame's fraction.
+#define SW_BLOOD_DRY_ALL_BELOW 16384u
+// A texel whose stain reaches 2^31 steps stops drying (its blood stays wet), so the stain
+// can never wrap either: wet + stain stays exact.
+#define SW_BLOOD_STAIN_LIMIT 2147483648u
+// The display: coverage = 1 - exp(-amount / scale), scale in units: a film a few scales
+// thick (the trail a run leaves at the stop threshold) hides the surface's colour.
+#define SW_BLOOD_DISPLAY_WET_SCALE 0.01
+#define SW_BLOOD_DISPLAY_STAIN_SCALE 0.006
+// Deposits one frame's spray may add (the particle pool's deposit capacity at most).
+#define SW_BLOOD_MAX_DEPOSITS 4096u
 
 // std430 push constants shared by every blood pass (scalars only: same layout in C++).
 struct BloodPushConstants {
@@ -40,9 +60,16 @@ struct BloodPushConstants {
     float speedTimesDt;   // texels moved per substep at |direction| = 1; at most 0.5 (CFL)
     float thresholdFloat; // the stop threshold in units (fp32 storage)
     uint thresholdFixed;  // the same in fixed-point steps (fixed storage)
-    uint pad0;
-    uint pad1;
-    uint pad2;
+    uint dryFraction32;   // drying pass: the part of a texel's wet blood that dries this frame, 0.32 fixed point
+    int surface;          // deposit pass: the surface index this field takes deposits for
+    uint depositCapacity; // deposit pass: entries in the deposit list
+};
+
+// The deposit pass's input: a count (as the particle pool counted it, possibly above the
+// capacity), then the deposits.
+struct BloodDepositHeader {
+    uint count;
+    uint pad0, pad1, pad2;
 };
 
 #ifdef __cplusplus

@@ -84,3 +84,37 @@ TEST(BloodFixedPoint, ConversionsRoundAndRejectNonsense) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(BloodDrying, TheFixedMirrorConservesAndFollowsTheDoubleReference) {
+    std::vector<double> reference{0.0, 1e-5, 0.3, 1.0, 7.5, 120.0};
+    std::vector<double> referenceStains(reference.size(), 0.0);
+    std::vector<uint32_t> wet(reference.size()), stains(reference.size(), 0);
+    for (size_t i = 0; i < wet.size(); ++i) wet[i] = sw::sims::toFixed(reference[i]);
+    uint64_t before = 0;
+    for (uint32_t w : wet) before += w;
+    const double rate = 0.8, dt = 1.0 / 60;
+    const uint32_t fraction = sw::sims::dryFraction32(rate, dt);
+    for (int frame = 0; frame < 300; ++frame) {
+        sw::sims::dryFixed(wet, stains, fraction);
+        sw::sims::dryReference(reference, referenceStains, -std::expm1(-rate * dt));
+    }
+    uint64_t after = 0;
+    for (size_t i = 0; i < wet.size(); ++i) {
+        after += uint64_t{wet[i]} + stains[i];
+        EXPECT_NEAR(sw::sims::fromFixed(wet[i]), reference[i], 2e-5) << "texel " << i;
+    }
+    EXPECT_EQ(after, before);
+    EXPECT_EQ(wet[1], 0u) << "a trace below the dry-out amount dries at once";
+    EXPECT_NEAR(sw::sims::fromFixed(wet[3]), std::exp(-rate * 5.0), 2e-5) << "five seconds of exp(-rate t)";
+}
+
+TEST(BloodDrying, TheFractionIsZeroWhenDryingIsOffAndSaturatesNearOne) {
+    EXPECT_EQ(sw::sims::dryFraction32(0.0, 1.0 / 60), 0u);
+    EXPECT_EQ(sw::sims::dryFraction32(1.0, 0.0), 0u);
+    EXPECT_EQ(sw::sims::dryFraction32(1.0, std::nan("")), 0u);
+    EXPECT_EQ(sw::sims::dryFraction32(1e9, 1.0), 4294967040u);
+}
+
+} // namespace

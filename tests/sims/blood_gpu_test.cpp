@@ -7,6 +7,7 @@
 #include "fixed_point.hpp"
 
 #include <algorithm>
+#include <limits>
 
 using namespace sw::sims;
 using sw::sims::testing::BloodGpuTest;
@@ -111,6 +112,77 @@ TEST_F(BloodGpuTest, OnlyTilesNearMovingBloodAreDispatched) {
     blood.advance(cflStep(params.speed), params, 1);
     EXPECT_EQ(blood.activeTileCount(), 0u);
     EXPECT_EQ(blood.fixedAmounts(), end) << "an idle field stays as it is: the trail";
+}
+
+} // namespace
+
+namespace {
+
+uint64_t sumOf(const std::vector<uint32_t>& steps) {
+    uint64_t sum = 0;
+    for (uint32_t s : steps) sum += s;
+    return sum;
+}
+
+TEST_F(BloodGpuTest, DryingMovesWetBloodIntoTheStainExactlyAndMatchesTheCpu) {
+    const BloodSurface surface = scenes::noisySurface(48, 40, 1.2f, 11);
+    const auto start = scenes::blob(surface, 0.2, 1.0);
+    BloodParams params;
+    params.threshold = 0.05;
+    params.dryRate = 1.5;
+    const double dt = 1.0 / 60;
+    GpuBlood blood(*context, surface, BloodStorage::Fixed32);
+    blood.setAmounts(start);
+    blood.advance(dt, params, 120);
+
+    std::vector<uint32_t> wet = quantised(start), stains(wet.size(), 0);
+    const uint32_t fraction = dryFraction32(params.dryRate, dt);
+    ASSERT_GT(fraction, 0u);
+    for (int i = 0; i < 120; ++i) {
+        advanceFixed(wet, surface, params, dt);
+        dryFixed(wet, stains, fraction);
+    }
+    EXPECT_EQ(blood.fixedAmounts(), wet);
+    EXPECT_EQ(blood.fixedStains(), stains);
+    EXPECT_EQ(sumOf(wet) + sumOf(stains), sumOf(quantised(start))) << "wet + stain is the blood that was there";
+    EXPECT_GT(sumOf(stains), sumOf(wet) / 4) << "two seconds at 1.5/s dry most of it";
+}
+
+TEST_F(BloodGpuTest, DryingEndsAndLeavesOnlyTheStain) {
+    const BloodSurface surface = scenes::noisySurface(64, 64, 1.0f, 13);
+    const auto start = scenes::blob(surface, 0.15, 0.6);
+    BloodParams params;
+    params.threshold = 0.05;
+    params.dryRate = 6.0;
+    GpuBlood blood(*context, surface, BloodStorage::Fixed32);
+    blood.setAmounts(start);
+    blood.advance(1.0 / 60, params, 600);
+    const auto wet = blood.fixedAmounts();
+    EXPECT_EQ(sumOf(wet), 0u) << "every texel dried out (the dry-out rule ends the exponential)";
+    EXPECT_EQ(sumOf(blood.fixedStains()), sumOf(quantised(start)));
+    EXPECT_EQ(blood.activeTileCount(), 0u) << "nothing is dispatched once the field is dry";
+    // The display shows stain, and no wet film, where the blood was.
+    const auto display = blood.displayTexels();
+    const auto stains = blood.fixedStains();
+    for (size_t i = 0; i < display.size(); ++i) {
+        EXPECT_EQ(display[i] & 0xffu, 0u);
+        const bool shown = ((display[i] >> 8) & 0xffu) > 0;
+        if (stains[i] > toFixed(1e-4)) {
+            EXPECT_TRUE(shown) << "texel " << i; // thinner ones round to 0 in 8 bits
+        }
+        if (shown) {
+            EXPECT_GT(stains[i], 0u) << "texel " << i;
+        }
+    }
+}
+
+TEST_F(BloodGpuTest, ANegativeOrNonFiniteDryingRateIsRefused) {
+    GpuBlood blood(*context, BloodSurface(16, 16), BloodStorage::Fixed32);
+    BloodParams params;
+    params.dryRate = -1.0;
+    EXPECT_THROW(blood.advance(1.0 / 60, params), std::invalid_argument);
+    params.dryRate = std::numeric_limits<double>::infinity();
+    EXPECT_THROW(blood.advance(1.0 / 60, params), std::invalid_argument);
 }
 
 } // namespace

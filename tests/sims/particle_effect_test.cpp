@@ -51,7 +51,7 @@ std::string with(const std::string& field, const std::string& value) {
 }
 
 TEST(ParticleEffects, EveryShippedEffectParses) {
-    const std::set<std::string> expected = {"fire", "sparks", "smoke", "blood_spray", "muzzle_flash"};
+    const std::set<std::string> expected = {"fire", "sparks", "smoke", "blood_spray", "blood_burst", "muzzle_flash"};
     std::set<std::string> found;
     for (const auto& entry : std::filesystem::directory_iterator(effectsDir())) {
         if (entry.path().extension() != ".json") continue;
@@ -61,6 +61,7 @@ TEST(ParticleEffects, EveryShippedEffectParses) {
     }
     EXPECT_EQ(found, expected);
     EXPECT_GT(loadParticleEffect(effectsDir() / "blood_spray.json").depositBlood, 0.0f);
+    EXPECT_GT(loadParticleEffect(effectsDir() / "blood_burst.json").depositBlood, 0.0f);
     EXPECT_EQ(loadParticleEffect(effectsDir() / "smoke.json").blend, ParticleBlend::Alpha);
 }
 

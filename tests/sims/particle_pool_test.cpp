@@ -1,6 +1,8 @@
 // The particle pool on the device: exact motion, frame-rate-free drag, emission capped
 // by the dead list, consistent counters, collisions and determinism.
 #include "particle_gpu_fixture.hpp"
+
+#include "commands.hpp"
 #include "particle_motion.hpp"
 #include "blood_gpu.hpp"
 #include "fixed_point.hpp"
@@ -234,6 +236,39 @@ TEST_F(ParticleGpuTest, LandedSprayEntersTheBloodFieldExactly) {
     blood.advance(1.0 / 60.0, params, 30);
     EXPECT_EQ(total(), added) << "the blood field conserves what the spray brought";
     EXPECT_THROW(GpuBlood(*context, surface, BloodStorage::Fp32).addDeposits(landed), std::runtime_error);
+}
+
+TEST_F(ParticleGpuTest, TheGpuDepositPassMakesTheFieldTheHostWouldMake) {
+    GpuParticles pool(*context, 256, 1024);
+    sprayOntoFloor(pool);
+    std::vector<BloodDepositAt> landed;
+    for (const auto& d : pool.deposits()) landed.push_back({d.u, d.v, d.amount});
+    ASSERT_EQ(landed.size(), 200u);
+
+    const BloodSurface surface(64, 64);
+    GpuBlood byHost(*context, surface, BloodStorage::Fixed32);
+    byHost.addDeposits(landed);
+    GpuBlood onGpu(*context, surface, BloodStorage::Fixed32);
+    const BloodDepositSource source{pool.depositBuffer(), pool.depositCountBuffer(), GpuParticles::depositCountOffset(),
+                                    pool.depositCapacity(), 0};
+    const BloodParams params;
+    sw::vk::OneShotCommands commands(context->device());
+    commands.run([&](VkCommandBuffer cmd) {
+        onGpu.recordDeposits(cmd, source, params);
+        pool.recordClearDeposits(cmd);
+    });
+    const auto field = onGpu.fixedAmounts();
+    EXPECT_EQ(field, byHost.fixedAmounts()) << "same quantisation, same texels; the atomics' order does not show";
+    EXPECT_EQ(pool.counters().deposits, 0u);
+    // Deposits for another surface index are skipped.
+    GpuBlood other(*context, surface, BloodStorage::Fixed32);
+    sprayOntoFloor(pool);
+    commands.run([&](VkCommandBuffer cmd) { other.recordDeposits(cmd, {source.deposits, source.counts, source.countOffset, source.capacity, 1}, params); });
+    const auto untouched = other.fixedAmounts();
+    EXPECT_TRUE(std::all_of(untouched.begin(), untouched.end(), [](uint32_t v) { return v == 0; }));
+    // The display shows the landed blood: wet coverage where the field holds blood.
+    const auto display = onGpu.displayTexels();
+    for (size_t i = 0; i < field.size(); ++i) EXPECT_EQ(field[i] > 0, (display[i] & 0xffu) > 0) << "texel " << i;
 }
 
 } // namespace
