@@ -3,6 +3,7 @@
 #include "context.hpp"
 #include "headless.hpp"
 #include "shader_library.hpp"
+#include "blood_runner.hpp"
 #include "effect_runner.hpp"
 #include "windowed.hpp"
 
@@ -30,6 +31,9 @@ void addViewCommand(CLI::App& app, ViewOptions& options) {
     addTierOptions(*view, options.tiers);
     view->add_flag("--edges", options.edges, "darken the edges: a post effect through render-to-texture, per tier");
     view->add_option("--effect", options.effect, "run this particle effect (assets/effects/*.json) above the model; reloaded on change");
+    view->add_flag("--blood", options.blood,
+                   "throw blood spray at the model's blood receivers (extras.blood): the blood field runs, dries and is drawn per tier; "
+                   "--effect FILE picks the spray (default assets/effects/blood_burst.json)");
     view->add_option("--summary", options.summary, "write a JSON summary of a headless run to this file");
     view->add_option("--cache-dir", options.cacheDir, "SPIR-V and pipeline cache folder (default: XDG cache)");
 }
@@ -66,6 +70,7 @@ void writeSummary(const ViewOptions& options, const std::string& tier, const vk:
     // to the lit draws, and ps1.1's per-light passes with their scissored pixels.
     std::fprintf(file, "  \"draw_lights\": %u,\n  \"light_passes\": %u,\n  \"light_pass_pixels\": %u,\n",
                  result.statistics.drawLights, result.statistics.lightPasses, result.statistics.lightPassPixels);
+    std::fprintf(file, "  \"blood_film_draws\": %u,\n", result.statistics.bloodFilmDraws);
     std::fprintf(file, "  \"gpu_ms\": {");
     for (size_t i = 0; i < result.passTimes.size(); ++i)
         std::fprintf(file, "%s\"%s\": %.3f", i ? ", " : "", result.passTimes[i].name.c_str(), result.passTimes[i].milliseconds);
@@ -94,11 +99,20 @@ render::RendererOptions chooseRendererOptions(const ViewOptions& options, vk::Co
 std::unique_ptr<render::EffectRunner> startEffect(const ViewOptions& options, vk::Context& context,
                                                   render::ShaderLibrary& shaders, render::SceneRenderer& renderer,
                                                   const scene::Scene& scene) {
-    if (options.effect.empty()) return nullptr;
+    if (options.effect.empty() || options.blood) return nullptr; // with --blood the effect is the spray
     const scene::Bounds bounds = scene.worldBounds();
     const glm::vec3 centre = (bounds.min + bounds.max) * 0.5f;
     const std::array<float, 3> origin{centre.x, centre.y, centre.z};
     return std::make_unique<render::EffectRunner>(context, shaders, renderer, options.effect, origin, 1.0 / 60.0);
+}
+
+std::unique_ptr<render::BloodRunner> startBlood(const ViewOptions& options, vk::Context& context,
+                                                render::ShaderLibrary& shaders, render::SceneRenderer& renderer,
+                                                const scene::Scene& scene) {
+    if (!options.blood) return nullptr;
+    const std::filesystem::path spray =
+        options.effect.empty() ? render::sourceRoot() / "assets" / "effects" / "blood_burst.json" : std::filesystem::path(options.effect);
+    return std::make_unique<render::BloodRunner>(context, shaders, renderer, scene, spray, 1.0 / 60.0);
 }
 
 int runView(const ViewOptions& options) {
@@ -121,6 +135,7 @@ int runView(const ViewOptions& options) {
         const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene);
         render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
         const auto effect = startEffect(options, context, shaders, renderer, scene);
+        const auto blood = startBlood(options, context, shaders, renderer, scene);
         const auto result = render::runWindowLoop(windows, window, context, renderer,
                                                   {options.frames, options.vsync, options.resizeCycles});
         std::printf("%s: presented %u frame(s), recreated the swapchain %u time(s)\n", options.file.c_str(),
@@ -133,6 +148,7 @@ int runView(const ViewOptions& options) {
     const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene);
     render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
     const auto effect = startEffect(options, context, shaders, renderer, scene);
+    const auto blood = startBlood(options, context, shaders, renderer, scene);
     const auto result = render::renderHeadless(context, renderer, options.frames ? options.frames : 1);
     if (!options.screenshot.empty()) render::writePng(options.screenshot, result.image);
 
@@ -144,6 +160,13 @@ int runView(const ViewOptions& options) {
                 result.statistics.shadowPassRun ? "" : " (shadow map reused: nothing moved)");
     std::printf("  point lights bound to draws %u; per-light passes %u over %u pixels\n", result.statistics.drawLights,
                 result.statistics.lightPasses, result.statistics.lightPassPixels);
+    if (blood) {
+        double wet = 0.0, stain = 0.0;
+        for (double units : blood->field().amountsInUnits()) wet += units;
+        for (double units : blood->field().stainsInUnits()) stain += units;
+        std::printf("  blood: %u drops thrown; on the receivers %.3f units wet, %.3f dried; film over %u draw(s)\n",
+                    blood->emittedTotal(), wet, stain, result.statistics.bloodFilmDraws);
+    }
     for (const auto& pass : result.passTimes) std::printf("  gpu %-8s %.3f ms\n", pass.name.c_str(), pass.milliseconds);
     if (!options.screenshot.empty()) std::printf("  wrote %s\n", options.screenshot.c_str());
     if (!options.summary.empty()) {

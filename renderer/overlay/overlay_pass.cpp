@@ -4,6 +4,7 @@
 
 #include "check.hpp"
 #include "graphics_pipeline.hpp"
+#include "sampler.hpp"
 #include "upload.hpp"
 
 #include <algorithm>
@@ -46,13 +47,8 @@ OverlayPass::OverlayPass(vk::Context& context, ShaderLibrary& shaders, tiers::Ti
                                 "overlay quads " + std::to_string(i));
 
     // Nearest: the font is pixel art drawn at whole multiples of its size.
-    VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    samplerInfo.magFilter = samplerInfo.minFilter = VK_FILTER_NEAREST;
-    samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    VkSampler sampler = VK_NULL_HANDLE;
-    vk::check(vkCreateSampler(device.get(), &samplerInfo, nullptr, &sampler), "vkCreateSampler");
-    device.setName(sampler, "overlay sampler");
-    sampler_ = vk::Sampler(device.get(), sampler);
+    sampler_ = vk::createClampedSampler(device, VK_FILTER_NEAREST, "overlay sampler");
+    const VkSampler sampler = sampler_.get();
 
     const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
                                                nullptr};

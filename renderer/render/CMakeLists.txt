@@ -1,4 +1,6 @@
+find_package(nlohmann_json CONFIG REQUIRED) # blood_runner.cpp reads node extras
 add_library(sw_renderer STATIC
+  blood_atlas.cpp blood_film_pass.cpp blood_runner.cpp
   shader_library.cpp mipmaps.cpp layouts.cpp gpu_scene.cpp pipelines.cpp view.cpp light_sets.cpp falloff_ramp.cpp edge_pass.cpp scene_renderer.cpp
   variant_key.cpp normalization_cube.cpp light_volume.cpp image_file.cpp image_compare.cpp headless.cpp window.cpp windowed.cpp
   particle_pass.cpp effect_runner.cpp shadow_pass.cpp)
@@ -6,7 +8,7 @@ target_include_directories(sw_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SW_S
 target_compile_definitions(sw_renderer PRIVATE SW_DEFAULT_SOURCE_ROOT="${SW_SOURCE_ROOT}")
 target_compile_definitions(sw_renderer PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_include_directories(sw_renderer PRIVATE /usr/include/stb)
-target_link_libraries(sw_renderer PUBLIC sw_sims sw_vk sw_scene sw_shader_compiler sw_tiers sw_tier_stage glm::glm PRIVATE stb glfw)
+target_link_libraries(sw_renderer PUBLIC sw_sims sw_vk sw_scene sw_shader_compiler sw_tiers sw_tier_stage glm::glm PRIVATE stb glfw nlohmann_json::nlohmann_json)
 
 # The 2D overlay: its font and quad list are plain C++, its pass a renderer pass.
 target_sources(sw_renderer PRIVATE ../overlay/overlay_font.cpp ../overlay/overlay_list.cpp ../overlay/overlay_pass.cpp)

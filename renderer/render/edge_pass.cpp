@@ -3,6 +3,7 @@
 #include "barrier.hpp"
 #include "check.hpp"
 #include "graphics_pipeline.hpp"
+#include "sampler.hpp"
 #include "upload.hpp"
 
 #include <span>
@@ -29,13 +30,7 @@ EdgePass::EdgePass(vk::Context& context, ShaderLibrary& shaders, tiers::Tier tie
     context.uploader().flush();
 
     // Nearest: the taps sit on texel centres.
-    VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    samplerInfo.magFilter = samplerInfo.minFilter = VK_FILTER_NEAREST;
-    samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    VkSampler sampler = VK_NULL_HANDLE;
-    vk::check(vkCreateSampler(device.get(), &samplerInfo, nullptr, &sampler), "vkCreateSampler");
-    device.setName(sampler, "edge pass sampler");
-    sampler_ = vk::Sampler(device.get(), sampler);
+    sampler_ = vk::createClampedSampler(device, VK_FILTER_NEAREST, "edge pass sampler");
 
     const VkDescriptorSetLayoutBinding bindings[] = {
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},  // scene colour

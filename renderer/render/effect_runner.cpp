@@ -5,6 +5,16 @@
 
 namespace sw::render {
 
+ParticleCamera particleCameraFor(const View& view) {
+    ParticleCamera camera;
+    const glm::mat4 viewProjection = view.projection * view.view;
+    std::memcpy(camera.viewProjection.data(), &viewProjection, sizeof viewProjection);
+    // The camera's right and up are the view matrix's first two rows.
+    camera.right = {view.view[0][0], view.view[1][0], view.view[2][0]};
+    camera.up = {view.view[0][1], view.view[1][1], view.view[2][1]};
+    return camera;
+}
+
 EffectRunner::EffectRunner(vk::Context& context, ShaderLibrary& shaders, SceneRenderer& renderer,
                            const std::filesystem::path& effect, std::array<float, 3> origin, double stepSeconds)
     : file_(effect), particles_(context, 1u << 16),
@@ -19,15 +29,7 @@ EffectRunner::EffectRunner(vk::Context& context, ShaderLibrary& shaders, SceneRe
                            pass_.recordPrepare(cmd);
                            ++step_;
                        },
-                       [this](VkCommandBuffer cmd, const View& view) {
-                           ParticleCamera camera;
-                           const glm::mat4 viewProjection = view.projection * view.view;
-                           std::memcpy(camera.viewProjection.data(), &viewProjection, sizeof viewProjection);
-                           // The camera's right and up are the view matrix's first two rows.
-                           camera.right = {view.view[0][0], view.view[1][0], view.view[2][0]};
-                           camera.up = {view.view[0][1], view.view[1][1], view.view[2][1]};
-                           pass_.recordDraw(cmd, camera);
-                       }});
+                       [this](VkCommandBuffer cmd, const View& view) { pass_.recordDraw(cmd, particleCameraFor(view)); }});
 }
 
 void EffectRunner::poll() {

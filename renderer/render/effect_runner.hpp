@@ -12,6 +12,9 @@
 
 namespace sw::render {
 
+// The billboards' camera: the view's matrices, its right and up.
+ParticleCamera particleCameraFor(const View& view);
+
 class EffectRunner {
 public:
     EffectRunner(vk::Context& context, ShaderLibrary& shaders, SceneRenderer& renderer, const std::filesystem::path& effect,

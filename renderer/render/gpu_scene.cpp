@@ -1,5 +1,7 @@
 #include "gpu_scene.hpp"
 
+#include "sampler.hpp"
+
 #include "animation_sampling.hpp"
 #include "check.hpp"
 #include "mipmaps.hpp"
@@ -37,10 +39,7 @@ vk::Sampler createSampler(const vk::Device& device, const scene::Sampler& desc, 
     info.addressModeV = toVk(desc.wrapV);
     info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
     info.maxLod = desc.useMipmaps ? maxLod : 0.0f;
-    VkSampler sampler = VK_NULL_HANDLE;
-    vk::check(vkCreateSampler(device.get(), &info, nullptr, &sampler), "vkCreateSampler");
-    device.setName(sampler, name);
-    return vk::Sampler(device.get(), sampler);
+    return vk::createSampler(device, info, name.c_str());
 }
 
 GpuScene::GpuScene(vk::Context& context, const SceneLayouts& layouts, const scene::Scene& scene, uint32_t framesInFlight)
@@ -89,6 +88,7 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
             draw.material = range.material >= 0 ? static_cast<uint32_t>(range.material) : defaultMaterial;
             draw.doubleSided = range.material >= 0 && scene.materials[static_cast<size_t>(range.material)].doubleSided;
             draw.features = materialFeatures(scene, range.material);
+            draw.bloodReceiver = range.material >= 0 && scene.materials[static_cast<size_t>(range.material)].bloodReceiver;
             draw.world = node.world;
             draw.localBounds = range.bounds;
             draw.worldBounds = scene::transformBounds(range.bounds, node.world);

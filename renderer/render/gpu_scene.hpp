@@ -22,6 +22,7 @@ struct Draw {
     scene::Bounds worldBounds;
     bool doubleSided = false;
     uint32_t features = 0; // the material's variant features (variant_key.hpp)
+    bool bloodReceiver = false; // the blood film pass draws it again (blood_film_pass.hpp)
     // Skinned draws read world-space vertices skinned on the CPU each time the pose
     // changes, from the frame's own dynamic buffer at this vertex offset; -1: static.
     int32_t skinnedVertexOffset = -1;

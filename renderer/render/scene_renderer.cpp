@@ -1,5 +1,7 @@
 #include "scene_renderer.hpp"
 
+#include "sampler.hpp"
+
 #include "barrier.hpp"
 #include "check.hpp"
 #include "falloff_ramp.hpp"
@@ -55,10 +57,7 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
     info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
     info.compareEnable = VK_TRUE;
     info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    VkSampler sampler = VK_NULL_HANDLE;
-    vk::check(vkCreateSampler(device.get(), &info, nullptr, &sampler), "vkCreateSampler");
-    shadowSampler_ = vk::Sampler(device.get(), sampler);
-    device.setName(sampler, "shadow compare sampler");
+    shadowSampler_ = vk::createSampler(device, info, "shadow compare sampler");
     normalizationCube_ = createNormalizationCube(context, 32);
     lightVolume_ = createLightVolume(context);
     falloffRamp_ = createFalloffRamp(context);
@@ -163,7 +162,8 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
                               : sceneView(scene_, gpuScene_.bounds(), aspect);
     FrameLighting lighting = frameUniforms(scene_, gpuScene_.bounds(), view);
     gpu::FrameUniforms& uniforms = lighting.frame;
-    uniforms.shadowParams = glm::vec4(0.0015f, 1.0f / static_cast<float>(options_.shadowMapSize), 0.0f, 0.0f);
+    // zw: one texel of the blood atlas, for the film's gradient (blood_gloss.frag).
+    uniforms.shadowParams = glm::vec4(0.0015f, 1.0f / static_cast<float>(options_.shadowMapSize), bloodTexel_.x, bloodTexel_.y);
     const vk::GpuBuffer& buffer = frameUniforms_[slotIndex];
     std::memcpy(buffer.mapped(), &uniforms, sizeof uniforms);
     const auto subsets = lightSubsets(lighting.lights);
@@ -231,6 +231,27 @@ void SceneRenderer::recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex) {
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     hooks_.overlay(cmd, slotIndex, {options_.width, options_.height});
     device.fn().cmdEndRendering(cmd);
+}
+
+void SceneRenderer::setBloodField(ShaderLibrary& shaders, const vk::GpuImage& display) {
+    bloodFilm_ = std::make_unique<BloodFilmPass>(context_, shaders, options_.tier, layouts_, formats_, display.view());
+    bloodTexel_ = {1.0f / static_cast<float>(display.desc().width), 1.0f / static_cast<float>(display.desc().height)};
+}
+
+// After every lighting pass: the stain multiplies what they added up, the gloss adds on top.
+void SceneRenderer::recordBloodFilm(VkCommandBuffer cmd, const std::vector<const Draw*>& visible) {
+    std::vector<const Draw*> receivers;
+    for (const Draw* draw : visible)
+        if (draw->bloodReceiver) receivers.push_back(draw);
+    if (receivers.empty()) return;
+    vk::DebugLabel label(context_.device(), cmd, "blood film");
+    bloodFilm_->bindStain(cmd);
+    for (const Draw* draw : receivers) drawMesh(cmd, *draw, false);
+    stats_.bloodFilmDraws += static_cast<uint32_t>(receivers.size());
+    if (!bloodFilm_->hasGloss()) return;
+    bloodFilm_->bindGloss(cmd);
+    for (const Draw* draw : receivers) drawMesh(cmd, *draw, false);
+    stats_.bloodFilmDraws += static_cast<uint32_t>(receivers.size());
 }
 
 void SceneRenderer::drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex) {
@@ -387,6 +408,7 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
         }
     }
     vkCmdSetScissor(cmd, 0, 1, &scissor);
+    if (bloodFilm_) recordBloodFilm(cmd, visible);
     if (hooks_.afterOpaque) hooks_.afterOpaque(cmd, view);
     device.fn().cmdEndRendering(cmd);
 }

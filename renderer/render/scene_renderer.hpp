@@ -1,6 +1,7 @@
 #pragma once
 // Records one frame of a scene: the sun's shadow pass, then the lit pass into an
 // offscreen colour target that headless readback and the swapchain blit both read.
+#include "blood_film_pass.hpp"
 #include "edge_pass.hpp"
 #include "gpu_scene.hpp"
 #include "pipelines.hpp"
@@ -42,8 +43,9 @@ struct FrameStatistics {
     uint32_t shadowTilesCopied = 0;   // of the cache's 64x64 tiles, how many this frame restored
     uint32_t lightPasses = 0;   // per-light passes recorded (ps1.1), lights off screen skipped
     uint32_t lightPassPixels = 0; // the light passes' scissor areas, summed
-    uint32_t drawLights = 0;
-    uint32_t postPasses = 0;    // post effects run (0 when all are off)    // point lights bound to the lit draws, summed (light_sets.hpp)
+    uint32_t drawLights = 0;    // point lights bound to the lit draws, summed (light_sets.hpp)
+    uint32_t postPasses = 0;    // post effects run (0 when all are off)
+    uint32_t bloodFilmDraws = 0; // receivers drawn by the blood film's passes (0 without a field)
 };
 
 class SceneRenderer {
@@ -70,6 +72,9 @@ public:
     // A camera set by the application (a game camera); without one, the scene's own or a framing.
     void setCamera(const glm::mat4& view, float yfov, float znear, float zfar);
     void setHooks(FrameHooks hooks) { hooks_ = std::move(hooks); }
+    // Draws the blood field's display (sims::GpuBlood::displayImage, which must outlive
+    // the renderer's use of it) over the receivers from the next frame on.
+    void setBloodField(ShaderLibrary& shaders, const vk::GpuImage& display);
     FrameHooks& hooks() { return hooks_; } // to add one hook and keep the others
 
     // The frame as it ends: the lit pass's target, or the post effect's when one is on.
@@ -91,6 +96,7 @@ private:
     void recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, const View& view, VkDescriptorSet frameSet);
     void recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex);
     void drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex = 0);
+    void recordBloodFilm(VkCommandBuffer cmd, const std::vector<const Draw*>& visible);
 
     vk::Context& context_;
     const scene::Scene& scene_;
@@ -101,6 +107,8 @@ private:
     ScenePipelines pipelines_;
     vk::GpuImage color_, depth_, shadowMap_;
     std::unique_ptr<EdgePass> edgePass_; // only when options.edges
+    std::unique_ptr<BloodFilmPass> bloodFilm_; // only with a blood field (setBloodField)
+    glm::vec2 bloodTexel_{0.0f};
     // What never moves casts into a map of its own, rendered once; a frame where only
     // characters moved copies it and adds their shadows (shadow_pass.cpp).
     vk::GpuImage staticShadowMap_;

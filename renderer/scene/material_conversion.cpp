@@ -208,6 +208,12 @@ std::vector<Material> convertMaterials(const LoadContext& context) {
                                           (shading.IsString() ? ", not \"" + name + "\"" : std::string(", not a string")));
         }
 
+        if (source.extras.IsObject() && source.extras.Has("blood")) {
+            const tinygltf::Value& blood = source.extras.Get("blood");
+            if (!blood.IsBool()) context.fail(element, "extras.blood must be true or false");
+            material.bloodReceiver = blood.Get<bool>();
+        }
+
         if (source.alphaMode == "OPAQUE") material.alphaMode = AlphaMode::Opaque;
         else if (source.alphaMode == "MASK") material.alphaMode = AlphaMode::Mask;
         else if (source.alphaMode == "BLEND") material.alphaMode = AlphaMode::Blend;

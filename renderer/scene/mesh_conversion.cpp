@@ -104,6 +104,9 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const tiny
     const std::vector<float> uvs =
         readMatchingAttribute(context, element, attributeAccessor(source, "TEXCOORD_0"), "TEXCOORD_0",
                               TINYGLTF_TYPE_VEC2, ComponentRule::FloatOrNormalizedUnsigned, vertexCount, 2);
+    const std::vector<float> atlasUvs =
+        readMatchingAttribute(context, element, attributeAccessor(source, "TEXCOORD_1"), "TEXCOORD_1",
+                              TINYGLTF_TYPE_VEC2, ComponentRule::FloatOrNormalizedUnsigned, vertexCount, 2);
 
     const auto jointsAccessor = attributeAccessor(source, "JOINTS_0");
     const auto weightsAccessor = attributeAccessor(source, "WEIGHTS_0");
@@ -157,6 +160,7 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const tiny
             vertex.tangent = {tangents[v * 4], tangents[v * 4 + 1], tangents[v * 4 + 2], tangents[v * 4 + 3]};
         }
         if (!uvs.empty()) vertex.uv = {uvs[v * 2], uvs[v * 2 + 1]};
+        vertex.atlasUv = atlasUvs.empty() ? vertex.uv : glm::vec2(atlasUvs[v * 2], atlasUvs[v * 2 + 1]);
     }
 
     if (!joints.empty()) {

@@ -24,6 +24,9 @@ struct Vertex {
     glm::vec3 normal{0.0f, 0.0f, 1.0f};
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f}; // xyz tangent, w bitangent sign
     glm::vec2 uv{0.0f};
+    // Where the vertex lies in the blood field's atlas: TEXCOORD_1, or TEXCOORD_0 when
+    // the primitive has one set only (docs/level-format.md).
+    glm::vec2 atlasUv{0.0f};
 };
 
 struct Bounds {
@@ -95,6 +98,7 @@ struct Material {
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
     Shading shading = Shading::Standard;
+    bool bloodReceiver = false; // extras.blood: blood lands, runs and dries on it (blood_film.frag)
 };
 
 struct Camera {

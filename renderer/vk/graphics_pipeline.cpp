@@ -11,8 +11,10 @@ VkPipelineColorBlendAttachmentState blendState(Blend blend) {
         VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     if (blend == Blend::Opaque) return state;
     state.blendEnable = VK_TRUE;
-    state.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
-    state.dstColorBlendFactor = blend == Blend::Additive ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    state.srcColorBlendFactor = blend == Blend::Multiply ? VK_BLEND_FACTOR_DST_COLOR : VK_BLEND_FACTOR_ONE;
+    state.dstColorBlendFactor = blend == Blend::Additive   ? VK_BLEND_FACTOR_ONE
+                                : blend == Blend::Multiply ? VK_BLEND_FACTOR_ZERO
+                                                           : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
     // The target's alpha is not read by anyone: keep what the opaque pass wrote.
     state.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
     state.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;

@@ -12,6 +12,7 @@ enum class Blend {
     Opaque,
     Additive,             // ONE, ONE: order-independent light and effects
     PremultipliedAlpha,   // ONE, ONE_MINUS_SRC_ALPHA
+    Multiply,             // DST_COLOR, ZERO: a transmittance over what is drawn (stains)
 };
 
 struct DepthBias {

@@ -2,10 +2,12 @@
 
 #include "check.hpp"
 
+#include <vector>
+
 namespace sw::vk {
 
 SingleSet::SingleSet(const Device& device, std::span<const VkDescriptorSetLayoutBinding> bindings,
-                     const VkPushConstantRange& push, const char* name) {
+                     const VkPushConstantRange& push, const char* name, std::span<const VkDescriptorSetLayout> before) {
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.bindingCount = static_cast<uint32_t>(bindings.size());
     setInfo.pBindings = bindings.data();
@@ -26,9 +28,11 @@ SingleSet::SingleSet(const Device& device, std::span<const VkDescriptorSetLayout
     allocate.pSetLayouts = &layout;
     check(vkAllocateDescriptorSets(device.get(), &allocate, &set), "vkAllocateDescriptorSets");
     device.setName(set, name);
+    std::vector<VkDescriptorSetLayout> sets(before.begin(), before.end());
+    sets.push_back(layout);
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &layout;
+    layoutInfo.setLayoutCount = static_cast<uint32_t>(sets.size());
+    layoutInfo.pSetLayouts = sets.data();
     layoutInfo.pushConstantRangeCount = 1;
     layoutInfo.pPushConstantRanges = &push;
     VkPipelineLayout pipeline = VK_NULL_HANDLE;

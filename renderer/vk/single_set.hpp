@@ -15,9 +15,11 @@ struct SingleSet {
     PipelineLayout pipelineLayout;
 
     SingleSet() = default;
-    // Combined image samplers only (all these passes read); `name` names the set.
+    // Combined image samplers only (all these passes read); `name` names the set. The
+    // pipeline layout puts `before` (sets the pass shares with others, bound by them)
+    // ahead of it, so the set's number is before.size().
     SingleSet(const Device& device, std::span<const VkDescriptorSetLayoutBinding> bindings,
-              const VkPushConstantRange& push, const char* name);
+              const VkPushConstantRange& push, const char* name, std::span<const VkDescriptorSetLayout> before = {});
 };
 
 } // namespace sw::vk

@@ -96,6 +96,18 @@ effect)
   printf '{"name": "broken", "rate": -5}' >"$work/broken.json"
   expect_error 1 "broken.json" view "$samples/Box.gltf" --headless --effect "$work/broken.json"
   echo "ok: effect runs; a broken effect file is refused" ;;
+blood)
+  # Spray into the blood field on the wall's receivers; the summary counts the film's draws.
+  "$sweetwater" view "$source_root/assets/scenes/blood_wall.gltf" --blood --frames 60 --headless --width 160 --height 90 \
+    --validation --summary "$work/blood.json" >"$work/out" 2>"$work/err" || fail "--blood exited $?: $(cat "$work/err")"
+  grep -q "units wet" "$work/out" || fail "no blood report: $(cat "$work/out")"
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['blood_film_draws'] == 4 and s['validation_messages'] == 0, s" \
+    "$work/blood.json" || fail "summary: $(cat "$work/blood.json")"
+  # A model without receivers, and a spray that deposits nothing, are refused by name.
+  expect_error 1 "extras.blood" view "$source_root/assets/scenes/courtyard.gltf" --headless --blood
+  expect_error 1 "sparks.json" view "$source_root/assets/scenes/blood_wall.gltf" --headless --blood \
+    --effect "$source_root/assets/effects/sparks.json"
+  echo "ok: blood runs on the receivers; no receivers or no deposit is refused" ;;
 play)
   # The bundled demo completes at every tier with the same state hash, twice in a row.
   hashes=""

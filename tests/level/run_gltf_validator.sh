@@ -1,7 +1,8 @@
 #!/bin/sh
 # CTest level.gltf_validator: the Khronos glTF validator must report 0 errors on every
 # shipped level (assets/levels, at least one required) and every shipped character
-# (assets/characters/*.gltf, see docs/characters.md). Exit 77 (SKIP_RETURN_CODE) only
+# (assets/characters/*.gltf, see docs/characters.md), and the test scenes
+# (assets/scenes/*.gltf). Exit 77 (SKIP_RETURN_CODE) only
 # when node is not installed at all; a missing validator package is a failure (install
 # it: npm ci --prefix tools/level).
 source_root="$1"
@@ -19,5 +20,8 @@ fi
 set -- "$source_root"/assets/characters/*.gltf
 characters=""
 for character in "$@"; do [ -e "$character" ] && characters="$characters $character"; done
+set -- "$source_root"/assets/scenes/*.gltf
+scenes=""
+for scene in "$@"; do [ -e "$scene" ] && scenes="$scenes $scene"; done
 # shellcheck disable=SC2086 # the asset paths have no spaces (they are ours)
-exec node "$source_root/tools/level/validate_gltf.mjs" $levels $characters
+exec node "$source_root/tools/level/validate_gltf.mjs" $levels $characters $scenes

@@ -223,6 +223,9 @@ std::vector<CorruptCase> corpus() {
     cases.push_back({"ShadingNotAString",
                      mutate("Box.gltf", [](Json& d) { d["materials"][0]["extras"] = Json{{"shading", 3}}; }),
                      {"materials[0]", "extras.shading", "not a string"}});
+    cases.push_back({"BloodNotABool",
+                     mutate("Box.gltf", [](Json& d) { d["materials"][0]["extras"] = Json{{"blood", "yes"}}; }),
+                     {"materials[0]", "extras.blood", "true or false"}});
 
     // --- images
     cases.push_back({"MissingExternalImage",

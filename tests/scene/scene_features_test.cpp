@@ -116,6 +116,22 @@ TEST(SceneFeatures, NormalizedUnsignedUvs) {
     EXPECT_NEAR(vertices[2].uv.y, 0.5f, 1e-4f);
 }
 
+TEST(SceneFeatures, TheBloodAtlasUvIsTexcoord1OrElseTexcoord0) {
+    TriangleBuilder t;
+    const float uv0[] = {0, 0, 4, 0, 0, 4};
+    const float uv1[] = {0.5f, 0.25f, 0.75f, 0.25f, 0.5f, 0.5f};
+    const int first = t.builder.addAccessor(t.builder.addView(uv0, sizeof(uv0)), 5126, 3, "VEC2");
+    const int second = t.builder.addAccessor(t.builder.addView(uv1, sizeof(uv1)), 5126, 3, "VEC2");
+    t.builder.document()["materials"] = Json::array({Json{{"extras", {{"blood", true}}}}});
+    t.builder.addNode(Json{{"mesh", t.builder.addMesh(Json{{"POSITION", t.positions}, {"TEXCOORD_0", first}, {"TEXCOORD_1", second}}, -1, 4, 0)}});
+    t.builder.addNode(Json{{"mesh", t.builder.addMesh(Json{{"POSITION", t.positions}, {"TEXCOORD_0", first}})}});
+    const Scene scene = loadDocument(t.builder.finish());
+    EXPECT_EQ(scene.meshes[0].primitives[0].vertices[1].atlasUv, glm::vec2(0.75f, 0.25f));
+    EXPECT_EQ(scene.meshes[0].primitives[0].vertices[1].uv, glm::vec2(4.0f, 0.0f));
+    EXPECT_EQ(scene.meshes[1].primitives[0].vertices[2].atlasUv, glm::vec2(0.0f, 4.0f)) << "one set: the atlas uses it";
+    EXPECT_TRUE(scene.materials[0].bloodReceiver);
+}
+
 TEST(SceneFeatures, UnnormalizedIntegerUvsAreRejected) {
     TriangleBuilder t;
     const uint16_t uv16[] = {0, 0, 1, 0, 0, 1};

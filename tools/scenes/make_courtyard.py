@@ -54,6 +54,17 @@ def panel_height(x, y):
     return min(edge, 2) / 2.0 + rivet * 0.6
 
 
+def turn_minus_z_onto(shine):
+    """The quaternion (x, y, z, w) that turns a node's -Z onto `shine` (glTF lights shine
+    along their node's -Z), about an axis in the xy plane."""
+    length = math.sqrt(sum(c * c for c in shine))
+    shine = tuple(c / length for c in shine)
+    axis = (shine[1], -shine[0], 0.0)  # (0, 0, -1) x shine
+    axis_length = math.sqrt(sum(c * c for c in axis))
+    angle = math.acos(-shine[2])
+    return tuple(c / axis_length * math.sin(angle / 2) for c in axis) + (math.cos(angle / 2),)
+
+
 def solid_grey(level):
     return lambda x, y: (level + (x * 7 + y * 13) % 9, level + (x * 5 + y * 3) % 7, level + 6, 255)
 
@@ -137,6 +148,13 @@ class Builder:
         self.gltf["scenes"][0]["nodes"].append(len(self.gltf["nodes"]) - 1)
 
     def finish(self):
+        # glTF forbids empty top-level arrays (the validator's EMPTY_ENTITY), and a sampler
+        # no texture uses is noise.
+        if not self.gltf["textures"]:
+            del self.gltf["samplers"]
+        for key in [key for key, value in self.gltf.items() if isinstance(value, list) and not value]:
+            del self.gltf[key]
+        self.gltf["buffers"] = self.gltf.get("buffers", [])
         self.gltf["buffers"].append({"byteLength": len(self.binary),
                                      "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(self.binary)).decode()})
         return json.dumps(self.gltf, indent=1, sort_keys=True) + "\n"

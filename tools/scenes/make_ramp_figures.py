@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from make_courtyard import Builder  # noqa: E402
+from make_courtyard import Builder, turn_minus_z_onto  # noqa: E402
 
 
 def lathe(builder, name, profile, material, segments=48):
@@ -79,13 +79,7 @@ def build():
     b.node({"name": "torus", "mesh": torus, "translation": [3.0, 1.3, 0.3],
             "rotation": [math.sin(math.pi / 4), 0, 0, math.cos(math.pi / 4)]})
     # The sun shines from above the camera's left shoulder: its node's -Z turned onto `shine`.
-    shine = (0.45, -0.75, -0.5)
-    length = math.sqrt(sum(c * c for c in shine))
-    shine = tuple(c / length for c in shine)
-    axis = (shine[1], -shine[0], 0.0)  # (0, 0, -1) x shine
-    axis_length = math.sqrt(sum(c * c for c in axis))
-    angle = math.acos(-shine[2])
-    sun = tuple(c / axis_length * math.sin(angle / 2) for c in axis) + (math.cos(angle / 2),)
+    sun = turn_minus_z_onto((0.45, -0.75, -0.5))
     b.node({"name": "sun", "rotation": list(sun), "extensions": {"KHR_lights_punctual": {"light": 0}}})
     b.node({"name": "camera", "camera": 0, "translation": [0, 2.4, 8.5],
             "rotation": [math.sin(-0.09), 0, 0, math.cos(-0.09)]})
