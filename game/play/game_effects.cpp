@@ -40,21 +40,36 @@ std::vector<sims::gpu::ParticleBox> levelBoxes(const Level& level) {
 } // namespace
 
 GameEffects::GameEffects(vk::Context& context, render::ShaderLibrary& shaders, render::SceneRenderer& renderer,
-                         const World& world)
+                         const World& world, LevelBlood* blood)
     : renderer_(renderer), particles_(context, kParticleCapacity),
       pass_(context, shaders, renderer.tier(), renderer.formats().color, renderer.formats().depth, particles_),
-      muzzleFlash_(loadEffect("muzzle_flash")), sparks_(loadEffect("sparks")), bloodSpray_(loadEffect("blood_spray")) {
-    particles_.setBoxes(levelBoxes(world.level()));
-    for (const auto* effect : {&muzzleFlash_, &sparks_, &bloodSpray_})
+      muzzleFlash_(loadEffect("muzzle_flash")), sparks_(loadEffect("sparks")), bloodSpray_(loadEffect("blood_spray")),
+      bloodSplatter_(loadEffect("blood_splatter")), blood_(blood && blood->hasField() ? blood : nullptr) {
+    auto boxes = levelBoxes(world.level());
+    if (blood_) {
+        blood_->attach(renderer, shaders);
+        for (const auto& box : blood_->receiverBoxes())
+            if (boxes.size() < sims::ParticleLimits::maxBoxes) boxes.push_back(box);
+    }
+    particles_.setBoxes(boxes);
+    for (const auto* effect : {&muzzleFlash_, &sparks_, &bloodSpray_, &bloodSplatter_})
         longestLifetime_ = std::max(longestLifetime_, effect->lifetime[1]);
     renderer.hooks().beforePasses = [this](VkCommandBuffer cmd) {
         // Idle when idle: no emitters and every particle past its lifetime means no dispatch.
-        if (pending_.empty() && quietSeconds_ > longestLifetime_) return;
-        quietSeconds_ = pending_.empty() ? quietSeconds_ + frameSeconds_ : 0.0f;
-        particles_.recordStep(cmd, std::move(pending_), std::max(frameSeconds_, 1e-4f));
-        pending_.clear();
-        pass_.recordPrepare(cmd);
-        ++framesSimulated_;
+        const bool stepParticles = !pending_.empty() || quietSeconds_ <= longestLifetime_;
+        if (stepParticles) {
+            quietSeconds_ = pending_.empty() ? quietSeconds_ + frameSeconds_ : 0.0f;
+            particles_.recordStep(cmd, std::move(pending_), std::max(frameSeconds_, 1e-4f));
+            pending_.clear();
+            pass_.recordPrepare(cmd);
+            ++framesSimulated_;
+        }
+        if (!blood_) return;
+        std::optional<sims::BloodDepositSource> landed;
+        if (stepParticles)
+            landed = sims::BloodDepositSource{particles_.depositBuffer(), particles_.depositCountBuffer(),
+                                              sims::GpuParticles::depositCountOffset(), particles_.depositCapacity(), 0};
+        if (blood_->record(cmd, landed, std::max(frameSeconds_, 1e-4f)) && landed) particles_.recordClearDeposits(cmd);
     };
     renderer.hooks().afterOpaque = [this](VkCommandBuffer cmd, const render::View& view) {
         if (framesSimulated_ == 0 || quietSeconds_ > longestLifetime_) return;
@@ -86,12 +101,33 @@ void GameEffects::emit(const sims::ParticleEffect& effect, glm::vec2 position, g
     pending_.push_back(emitter);
 }
 
+// Blood thrown back at the hull behind the wound: its drops land in the level's blood field.
+void GameEffects::splatter(glm::vec2 position, glm::vec2 direction, float scale) {
+    if (!blood_ || pending_.size() >= sims::ParticleLimits::maxEmitters) return;
+    sims::gpu::ParticleEmitter emitter = sims::emitterFor(bloodSplatter_, {position.x, position.y, 0.0f}, ++seed_);
+    const float length = glm::length(direction);
+    const glm::vec2 d = length > 1e-6f ? direction / length : glm::vec2(0.0f);
+    // Mostly back, carried on a little along the shot.
+    const glm::vec3 back = glm::normalize(glm::vec3(d.x * 0.35f, 0.25f, -1.0f));
+    emitter.dirX = back.x;
+    emitter.dirY = back.y;
+    emitter.dirZ = back.z;
+    for (float& size : emitter.size) size *= kGameSizeScale;
+    emitter.requested = std::max(1u, static_cast<uint32_t>(static_cast<float>(bloodSplatter_.burst) * scale));
+    emitted_ += emitter.requested;
+    pending_.push_back(emitter);
+    blood_->noteSplatter({position.x, position.y, 0.0f});
+}
+
 void GameEffects::observeStep(const World& world) {
     for (const GameEvent& event : world.events()) {
         switch (event.kind) {
         case EventKind::Shot: emit(muzzleFlash_, event.position, event.direction, 1.0f); break;
         case EventKind::Impact: emit(sparks_, event.position, -event.direction, 0.5f); break;
-        case EventKind::BloodSpray: emit(bloodSpray_, event.position, event.direction, std::clamp(event.amount, 0.25f, 3.0f) * 0.5f); break;
+        case EventKind::BloodSpray:
+            emit(bloodSpray_, event.position, event.direction, std::clamp(event.amount, 0.25f, 3.0f) * 0.5f);
+            splatter(event.position, event.direction, std::clamp(event.amount, 0.25f, 3.0f) * 0.5f);
+            break;
         default: break;
         }
     }

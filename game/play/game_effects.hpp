@@ -1,11 +1,14 @@
 #pragma once
 // The game's particles on the GPU: a muzzle flash for every shot, sparks where a round
 // hits the hull, and a blood spray where one hits a guard or the player, all from the
-// effect files in assets/effects and colliding with the level's boxes. When nothing is
-// alive and nothing was asked for, the simulation records no work at all.
+// effect files in assets/effects and colliding with the level's boxes. A wound or a death
+// also throws a splatter at the hull behind it, whose drops land in the level's blood
+// field (level_blood.hpp). When nothing is alive and nothing was asked for, the particle
+// simulation records no work at all.
 #include "particle_effect.hpp"
 #include "particle_pass.hpp"
 #include "particle_pool.hpp"
+#include "level_blood.hpp"
 #include "scene_renderer.hpp"
 #include "sim/world.hpp"
 
@@ -13,7 +16,9 @@ namespace sw::game {
 
 class GameEffects {
 public:
-    GameEffects(vk::Context& context, render::ShaderLibrary& shaders, render::SceneRenderer& renderer, const World& world);
+    // `blood` (may be null, or have no field) outlives this object.
+    GameEffects(vk::Context& context, render::ShaderLibrary& shaders, render::SceneRenderer& renderer, const World& world,
+                LevelBlood* blood);
     ~GameEffects();
     GameEffects(const GameEffects&) = delete;
     GameEffects& operator=(const GameEffects&) = delete;
@@ -28,11 +33,13 @@ public:
 
 private:
     void emit(const sims::ParticleEffect& effect, glm::vec2 position, glm::vec2 direction, float scale);
+    void splatter(glm::vec2 position, glm::vec2 direction, float scale);
 
     render::SceneRenderer& renderer_;
     sims::GpuParticles particles_;
     render::ParticlePass pass_;
-    sims::ParticleEffect muzzleFlash_, sparks_, bloodSpray_;
+    sims::ParticleEffect muzzleFlash_, sparks_, bloodSpray_, bloodSplatter_;
+    LevelBlood* blood_;
     std::vector<sims::gpu::ParticleEmitter> pending_;
     float frameSeconds_ = 0.0f;
     float quietSeconds_ = 1e9f; // since the last emission: past the longest lifetime, nothing is alive

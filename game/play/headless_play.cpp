@@ -60,7 +60,8 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
     HudLayer hud(context, shaders, renderer);
     CharacterPresenter characters(rigs, level.player, level.enemies);
-    GameEffects effects(context, shaders, renderer, world);
+    LevelBlood blood(context, level.scene);
+    GameEffects effects(context, shaders, renderer, world, &blood);
 
     render::HeadlessPresenter presenter(context, renderer.colorTarget().extent());
     PlayResult result;
@@ -100,6 +101,8 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     summarizeGpuTimes(presenter.ring().history(), result);
     result.particlesEmitted = effects.emitted();
     result.particleFrames = effects.framesSimulated();
+    result.bloodFrames = blood.framesSimulated();
+    result.bloodUnits = blood.unitsOnTheLevel();
     result.steps = world.stepCount();
     result.stateHash = world.stateHash();
     result.deaths = world.deaths();
@@ -131,6 +134,8 @@ void writePlaySummary(const std::filesystem::path& file, const PlayOptions& opti
     summary["gpu_ms_per_pass"] = passes;
     summary["particles_emitted"] = result.particlesEmitted;
     summary["particle_frames"] = result.particleFrames;
+    summary["blood_frames"] = result.bloodFrames;
+    summary["blood_units"] = result.bloodUnits;
     summary["width"] = options.width;
     summary["height"] = options.height;
     summary["screenshots"] = result.screenshots;

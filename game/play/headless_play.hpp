@@ -34,6 +34,8 @@ struct PlayResult {
     std::vector<std::string> screenshots;
     uint64_t particlesEmitted = 0;
     uint64_t particleFrames = 0; // frames whose particle simulation ran (the rest had nothing alive)
+    uint64_t bloodFrames = 0;    // frames whose blood field ran (the rest had nothing that could move)
+    double bloodUnits = 0.0;     // blood on the level's hull at the end, wet and dried
 };
 
 PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, const Replay& replay,

@@ -64,6 +64,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     rendererOptions.height = options.height;
     rendererOptions.edges = options.edges;
     CharacterPresenter characters(rigs, level.player, level.enemies);
+    LevelBlood blood(context, level.scene); // outlives the renderers: a tier switch keeps the blood
 
     // What draws the level at one tier; the pause menu's tier item rebuilds it while the
     // game goes on (the world, the animation and the sound are not touched).
@@ -80,7 +81,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
         rendererOptions.tier = chooseTier(choice, context, shaders, level.scene, rendererOptions);
         shown.renderer = std::make_unique<render::SceneRenderer>(context, shaders, level.scene, rendererOptions);
         shown.hud = std::make_unique<HudLayer>(context, shaders, *shown.renderer);
-        shown.effects = std::make_unique<GameEffects>(context, shaders, *shown.renderer, world);
+        shown.effects = std::make_unique<GameEffects>(context, shaders, *shown.renderer, world, &blood);
         std::printf("sweetwater: rendering at %s\n", std::string(tiers::tierName(rendererOptions.tier)).c_str());
     };
     present(options.tiers);

@@ -16,7 +16,8 @@ BloodSource findBloodSource(const scene::Scene& scene, const BloodAtlas& atlas) 
         const auto extras = nlohmann::json::parse(node.extrasJson, nullptr, false);
         if (!extras.is_object()) continue;
         const auto flag = extras.find("blood_source");
-        if (flag == extras.end() || !flag->is_boolean() || !flag->get<bool>()) continue;
+        // true, or 1 as Blender's exporter writes a boolean property back.
+        if (flag == extras.end() || !(*flag == true || *flag == 1)) continue;
         const glm::vec3 forward = -glm::vec3(node.world[2]);
         return {glm::vec3(node.world[3]), glm::length(forward) > 0.0f ? glm::normalize(forward) : glm::vec3(0, -1, 0)};
     }

@@ -238,12 +238,30 @@ void SceneRenderer::setBloodField(ShaderLibrary& shaders, const vk::GpuImage& di
     bloodTexel_ = {1.0f / static_cast<float>(display.desc().width), 1.0f / static_cast<float>(display.desc().height)};
 }
 
+void SceneRenderer::setBloodRegion(const scene::Bounds& region) { bloodRegion_ = region; }
+
+namespace {
+bool overlaps(const scene::Bounds& a, const scene::Bounds& b) {
+    return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y && a.min.z <= b.max.z &&
+           b.min.z <= a.max.z;
+}
+} // namespace
+
 // After every lighting pass: the stain multiplies what they added up, the gloss adds on top.
-void SceneRenderer::recordBloodFilm(VkCommandBuffer cmd, const std::vector<const Draw*>& visible) {
+// With a region, only the receivers it touches, scissored to its projection.
+void SceneRenderer::recordBloodFilm(VkCommandBuffer cmd, const std::vector<const Draw*>& visible,
+                                    const glm::mat4& viewProjection) {
     std::vector<const Draw*> receivers;
     for (const Draw* draw : visible)
-        if (draw->bloodReceiver) receivers.push_back(draw);
+        if (draw->bloodReceiver && (!bloodRegion_ || overlaps(draw->worldBounds, *bloodRegion_))) receivers.push_back(draw);
     if (receivers.empty()) return;
+    if (bloodRegion_) {
+        if (!boxInFrustum(viewProjection, *bloodRegion_)) return;
+        const PixelRect rect = screenRect(viewProjection, *bloodRegion_, options_.width, options_.height);
+        if (rect.width == 0 || rect.height == 0) return;
+        const VkRect2D scissor{{rect.x, rect.y}, {rect.width, rect.height}};
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+    }
     vk::DebugLabel label(context_.device(), cmd, "blood film");
     bloodFilm_->bindStain(cmd);
     for (const Draw* draw : receivers) drawMesh(cmd, *draw, false);
@@ -408,7 +426,8 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
         }
     }
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    if (bloodFilm_) recordBloodFilm(cmd, visible);
+    if (bloodFilm_) recordBloodFilm(cmd, visible, uniforms.viewProjection);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
     if (hooks_.afterOpaque) hooks_.afterOpaque(cmd, view);
     device.fn().cmdEndRendering(cmd);
 }

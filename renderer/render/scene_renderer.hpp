@@ -75,6 +75,9 @@ public:
     // Draws the blood field's display (sims::GpuBlood::displayImage, which must outlive
     // the renderer's use of it) over the receivers from the next frame on.
     void setBloodField(ShaderLibrary& shaders, const vk::GpuImage& display);
+    // Where blood can be (world space): the film draws only the receivers it touches,
+    // scissored to its projection; without one, every visible receiver.
+    void setBloodRegion(const scene::Bounds& region);
     FrameHooks& hooks() { return hooks_; } // to add one hook and keep the others
 
     // The frame as it ends: the lit pass's target, or the post effect's when one is on.
@@ -96,7 +99,7 @@ private:
     void recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, const View& view, VkDescriptorSet frameSet);
     void recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex);
     void drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex = 0);
-    void recordBloodFilm(VkCommandBuffer cmd, const std::vector<const Draw*>& visible);
+    void recordBloodFilm(VkCommandBuffer cmd, const std::vector<const Draw*>& visible, const glm::mat4& viewProjection);
 
     vk::Context& context_;
     const scene::Scene& scene_;
@@ -109,6 +112,7 @@ private:
     std::unique_ptr<EdgePass> edgePass_; // only when options.edges
     std::unique_ptr<BloodFilmPass> bloodFilm_; // only with a blood field (setBloodField)
     glm::vec2 bloodTexel_{0.0f};
+    std::optional<scene::Bounds> bloodRegion_;
     // What never moves casts into a map of its own, rendered once; a frame where only
     // characters moved copies it and adds their shadows (shadow_pass.cpp).
     vk::GpuImage staticShadowMap_;

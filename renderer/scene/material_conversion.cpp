@@ -209,9 +209,12 @@ std::vector<Material> convertMaterials(const LoadContext& context) {
         }
 
         if (source.extras.IsObject() && source.extras.Has("blood")) {
+            // Blender's glTF exporter writes a custom boolean property back as 1 or 0.
             const tinygltf::Value& blood = source.extras.Get("blood");
-            if (!blood.IsBool()) context.fail(element, "extras.blood must be true or false");
-            material.bloodReceiver = blood.Get<bool>();
+            const bool asNumber = blood.IsNumber() && (blood.GetNumberAsDouble() == 0.0 || blood.GetNumberAsDouble() == 1.0);
+            if (!blood.IsBool() && !asNumber)
+                context.fail(element, "extras.blood must be true or false (or 1 or 0, as Blender writes them)");
+            material.bloodReceiver = blood.IsBool() ? blood.Get<bool>() : blood.GetNumberAsDouble() == 1.0;
         }
 
         if (source.alphaMode == "OPAQUE") material.alphaMode = AlphaMode::Opaque;

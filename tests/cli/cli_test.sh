@@ -123,6 +123,9 @@ assert s["tier"] == sys.argv[2] and s["result"] == "complete" and s["validation_
 assert s["steps"] > 0 and s["frames"] > 0 and len(s["screenshots"]) >= 1, s
 # Shots, impacts and wounds emit particles; frames with nothing alive simulate nothing.
 assert s["particles_emitted"] > 0 and 0 < s["particle_frames"] < s["frames"], s
+# Wounds and deaths splatter the hull: blood landed in the level's field, which ran only
+# from the first splatter on.
+assert s["blood_units"] > 0 and 0 < s["blood_frames"] < s["frames"], s
 assert set(s["gpu_ms_per_pass"]) >= {"lit", "shadow", "overlay", "simulate"}, s
 PY
     hashes="$hashes $(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['state_hash'])" "$work/play-$tier.json")"

@@ -85,6 +85,22 @@ TEST(BloodRunner, ASceneWithoutReceiversIsRefused) {
     EXPECT_THROW(sw::render::BloodRunner(gpu.context, gpu.shaders, renderer, scene, kBurst, 1.0 / 60), std::runtime_error);
 }
 
+TEST(BloodFilmRegion, OnlyReceiversInTheRegionGetTheFilm) {
+    const auto scene = sw::scene::loadGltf(kBloodWall.string());
+    sw::render::test::TestGpu gpu;
+    sw::render::RendererOptions options;
+    options.width = 96;
+    options.height = 64;
+    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, scene, options);
+    sw::render::BloodRunner blood(gpu.context, gpu.shaders, renderer, scene, kBurst, 1.0 / 60);
+    EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 1).statistics.bloodFilmDraws, 4u) << "no region: every receiver";
+    renderer.setBloodRegion({{-1.0f, 2.0f, -0.5f}, {1.0f, 2.5f, 0.5f}}); // on the wall, above the floor strip
+    EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 1).statistics.bloodFilmDraws, 2u) << "the wall only";
+    renderer.setBloodRegion({{20.0f, 20.0f, 20.0f}, {21.0f, 21.0f, 21.0f}});
+    EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 1).statistics.bloodFilmDraws, 0u) << "nowhere near";
+    EXPECT_EQ(gpu.context.validationMessages(), 0);
+}
+
 class BloodFilmRender : public ::testing::TestWithParam<sw::tiers::Tier> {};
 
 // 150 frames of spray at 60 Hz: drops land, run down and start to dry; the film is

@@ -132,6 +132,16 @@ TEST(SceneFeatures, TheBloodAtlasUvIsTexcoord1OrElseTexcoord0) {
     EXPECT_TRUE(scene.materials[0].bloodReceiver);
 }
 
+TEST(SceneFeatures, ABloodFlagBlenderWroteBackAsOneStillCounts) {
+    TriangleBuilder t;
+    t.builder.document()["materials"] = Json::array({Json{{"extras", {{"blood", 1}}}}, Json{{"extras", {{"blood", 0}}}}});
+    t.builder.addNode(Json{{"mesh", t.builder.addMesh(Json{{"POSITION", t.positions}}, -1, 4, 0)}});
+    t.builder.addNode(Json{{"mesh", t.builder.addMesh(Json{{"POSITION", t.positions}}, -1, 4, 1)}});
+    const Scene scene = loadDocument(t.builder.finish());
+    EXPECT_TRUE(scene.materials[0].bloodReceiver);
+    EXPECT_FALSE(scene.materials[1].bloodReceiver);
+}
+
 TEST(SceneFeatures, UnnormalizedIntegerUvsAreRejected) {
     TriangleBuilder t;
     const uint16_t uv16[] = {0, 0, 1, 0, 0, 1};

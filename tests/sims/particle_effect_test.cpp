@@ -51,7 +51,8 @@ std::string with(const std::string& field, const std::string& value) {
 }
 
 TEST(ParticleEffects, EveryShippedEffectParses) {
-    const std::set<std::string> expected = {"fire", "sparks", "smoke", "blood_spray", "blood_burst", "muzzle_flash"};
+    const std::set<std::string> expected = {"fire", "sparks", "smoke", "blood_spray", "blood_burst", "blood_splatter",
+                                            "muzzle_flash"};
     std::set<std::string> found;
     for (const auto& entry : std::filesystem::directory_iterator(effectsDir())) {
         if (entry.path().extension() != ".json") continue;

@@ -44,17 +44,26 @@ class MeshData:
 
     def __init__(self):
         self.positions, self.normals, self.tangents, self.uvs, self.indices = [], [], [], [], []
+        self.atlas_uvs = []  # TEXCOORD_1, for blood receivers: all of a primitive's vertices or none
 
-    def add_box(self, lo, hi, texels_per_metre=0.5, skip_back=True, cell=3.0):
+    def add_box(self, lo, hi, texels_per_metre=0.5, skip_back=True, cell=3.0, only_front=False, skip_front=False,
+                atlas=None):
         """A box from corner lo to corner hi. UVs come from world position so neighbouring
         boxes tile seamlessly. The back face (-z) is never seen by the side camera and is
         left out to save triangles. Each face is a grid of quads at most `cell` metres on
         a side: the tiers that light per vertex (ps1.1, ps2.0's extra lights) need vertices
-        where the light changes, as levels built for vertex lighting had."""
+        where the light changes, as levels built for vertex lighting had.
+
+        only_front / skip_front keep or drop the +z face (a blood receiver is its own
+        primitive). atlas = (u0, v0, texels per metre, atlas size): the +z face's
+        TEXCOORD_1, from its top-left corner at texel (u0, v0), v growing downwards as
+        TEXCOORD_0's does."""
         centre = tuple((a + b) / 2 for a, b in zip(lo, hi))
         half = tuple((b - a) / 2 for a, b in zip(lo, hi))
         for n, t in BOX_FACES:
             if skip_back and n == (0, 0, -1):
+                continue
+            if (only_front and n != (0, 0, 1)) or (skip_front and n == (0, 0, 1)):
                 continue
             b = cross(n, t)
             extent_t = 2 * sum(abs(t[i]) * half[i] for i in range(3))
@@ -71,6 +80,9 @@ class MeshData:
                     self.normals.append(tuple(float(c) for c in n))
                     self.tangents.append(tuple(float(c) for c in t) + (1.0,))
                     self.uvs.append((dot(p, t) * texels_per_metre, -dot(p, b) * texels_per_metre))
+                    if atlas is not None:
+                        u0, v0, density, size = atlas
+                        self.atlas_uvs.append(((u0 + (p[0] - lo[0]) * density) / size, (v0 + (hi[1] - p[1]) * density) / size))
             row = steps_t + 1
             for j in range(steps_b):
                 for i in range(steps_t):
@@ -142,13 +154,17 @@ class GltfWriter:
         for material, data in parts:
             if not data.indices:
                 continue
-            primitives.append({"attributes": {
+            attributes = {
                 "POSITION": self._accessor(data.positions, "VEC3", 3, ARRAY_BUFFER, minmax=True),
                 "NORMAL": self._accessor(data.normals, "VEC3", 3, ARRAY_BUFFER),
                 "TANGENT": self._accessor(data.tangents, "VEC4", 4, ARRAY_BUFFER),
-                "TEXCOORD_0": self._accessor(data.uvs, "VEC2", 2, ARRAY_BUFFER)},
-                "indices": self._accessor(data.indices, "SCALAR", 1, ELEMENT_ARRAY_BUFFER),
-                "material": material})
+                "TEXCOORD_0": self._accessor(data.uvs, "VEC2", 2, ARRAY_BUFFER)}
+            if data.atlas_uvs:
+                assert len(data.atlas_uvs) == len(data.positions), "TEXCOORD_1 for some vertices only"
+                attributes["TEXCOORD_1"] = self._accessor(data.atlas_uvs, "VEC2", 2, ARRAY_BUFFER)
+            primitives.append({"attributes": attributes,
+                               "indices": self._accessor(data.indices, "SCALAR", 1, ELEMENT_ARRAY_BUFFER),
+                               "material": material})
         self.gltf["meshes"].append({"name": name, "primitives": primitives})
         return len(self.gltf["meshes"]) - 1
 

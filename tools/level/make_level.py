@@ -31,6 +31,11 @@ def make_materials(writer):
                                 specular="panel_specular", specular_strength=0.5, shininess=40.0)
     m["hull"] = writer.material("hull panel", (1, 1, 1, 1), diffuse="hull_diffuse", normal="panel_normal",
                                 specular="panel_specular", specular_strength=0.3, shininess=24.0)
+    # The hull's face behind the play plane receives blood (docs/level-format.md).
+    m["hull_blood"] = writer.material("hull panel, blood receiver", (1, 1, 1, 1), diffuse="hull_diffuse",
+                                      normal="panel_normal", specular="panel_specular", specular_strength=0.3,
+                                      shininess=24.0)
+    writer.gltf["materials"][m["hull_blood"]]["extras"]["blood"] = True
     m["red"] = writer.material("red balcony", (1, 1, 1, 1), diffuse="red_paint_diffuse", normal="panel_normal",
                                specular="panel_specular", specular_strength=0.7, shininess=64.0)
     m["hazard"] = writer.material("hazard stripes", (1, 1, 1, 1), diffuse="hazard_diffuse", normal="panel_normal",
@@ -63,7 +68,11 @@ def room_geometry(writer, materials, room):
         parts[look].add_box((x0, y0, layout.SOLID_DEPTH[0]), (x1, y1, layout.SOLID_DEPTH[1]))
     for _n, x0, x1, top in layout.BALCONIES.get(name, []):
         parts["red"].add_box((x0, top - 0.2, layout.BALCONY_DEPTH[0]), (x1, top, layout.BALCONY_DEPTH[1]))
-    parts["hull"].add_box((lo_x, lo_y, layout.HULL_DEPTH[0]), (hi_x, hi_y, layout.HULL_DEPTH[1]), 0.25)
+    hull_lo, hull_hi = (lo_x, lo_y, layout.HULL_DEPTH[0]), (hi_x, hi_y, layout.HULL_DEPTH[1])
+    parts["hull"].add_box(hull_lo, hull_hi, 0.25, skip_front=True)
+    u0, v0 = layout.BLOOD_ATLAS_CHARTS[name]
+    parts["hull_blood"].add_box(hull_lo, hull_hi, 0.25, only_front=True,
+                                atlas=(u0, v0, layout.BLOOD_TEXELS_PER_METRE, layout.BLOOD_ATLAS_SIZE))
     # Two pipes along the back wall under the ceiling: industrial clutter that costs 20 triangles.
     for offset in (0.9, 1.35):
         parts["pipe"].add_box((lo_x, hi_y - offset - 0.25, -1.95), (hi_x, hi_y - offset, -1.7))
@@ -119,7 +128,21 @@ def rotation_x_then_y(pitch, yaw):
     return [cy * sp, sy * cp, -sy * sp, cy * cp]
 
 
+def check_blood_atlas():
+    """Every room's hull chart inside the atlas, and no two overlapping."""
+    placed = []
+    for name, lo_x, lo_y, hi_x, hi_y, _zoom in layout.ROOMS:
+        u0, v0 = layout.BLOOD_ATLAS_CHARTS[name]
+        u1 = u0 + math.ceil((hi_x - lo_x) * layout.BLOOD_TEXELS_PER_METRE)
+        v1 = v0 + math.ceil((hi_y - lo_y) * layout.BLOOD_TEXELS_PER_METRE)
+        assert u1 <= layout.BLOOD_ATLAS_SIZE and v1 <= layout.BLOOD_ATLAS_SIZE, f"{name}: its chart leaves the atlas"
+        for other, (a0, b0, a1, b1) in placed:
+            assert u0 >= a1 or a0 >= u1 or v0 >= b1 or b0 >= v1, f"{name}: its chart overlaps {other}'s"
+        placed.append((name, (u0, v0, u1, v1)))
+
+
 def build():
+    check_blood_atlas()
     writer = GltfWriter(GENERATOR)
     materials = make_materials(writer)
     lights = [{"name": "ship_key_light", "type": "directional", "color": [0.8, 0.86, 1.0], "intensity": 1.2}]

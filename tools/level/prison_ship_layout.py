@@ -82,6 +82,19 @@ ROOMS = [
     ("engine_room", 59.0, -14.0, 80.0, -1.0, 0.8),  # a big hall: see the rifle guard coming
 ]
 
+# The blood field's atlas (docs/sims.md, "Surfaces"): each room's hull face, the wall
+# behind the play plane, is one chart at this density; its top-left texel here. Charts
+# must not overlap (make_level.py checks).
+BLOOD_ATLAS_SIZE = 512
+BLOOD_TEXELS_PER_METRE = 12
+BLOOD_ATLAS_CHARTS = {
+    "cell_block": (0, 0),        # 32 x 6.6 m: 384 x 80 texels
+    "upper_gantry": (0, 80),     # 33 x 6.4 m: 396 x 77
+    "lower_hold": (0, 160),      # 21 x 7 m: 252 x 84
+    "engine_room": (0, 248),     # 21 x 13 m: 252 x 156
+    "shaft": (400, 0),           # 5 x 21 m: 60 x 252
+}
+
 PLAYER_SPAWN = ("cell_block", 28.0, 0.0)
 
 # name, room, feet x, feet y, weapon, patrol offsets (metres from the feet), rounds dropped

@@ -1,0 +1,52 @@
+#include "level_blood.hpp"
+
+#include <glm/common.hpp>
+
+namespace sw::game {
+
+LevelBlood::LevelBlood(vk::Context& context, const scene::Scene& levelScene) {
+    if (!render::hasBloodReceivers(levelScene)) return;
+    atlas_ = render::buildBloodAtlas(levelScene, kLevelBloodSettings.atlasSize, kLevelBloodSettings.atlasSize);
+    if (atlas_.boxes.empty()) return;
+    blood_ = std::make_unique<sims::GpuBlood>(context, atlas_.surface, sims::BloodStorage::Fixed32);
+    params_.speed = kLevelBloodSettings.speed;
+    params_.threshold = kLevelBloodSettings.threshold;
+    params_.gravityX = params_.gravityY = 0.0f; // the atlas holds the gravity along each face
+    params_.dryRate = kLevelBloodSettings.dryRate;
+}
+
+void LevelBlood::attach(render::SceneRenderer& renderer, render::ShaderLibrary& shaders) {
+    if (!blood_) return;
+    renderer_ = &renderer;
+    renderer.setBloodField(shaders, blood_->displayImage());
+    // No splatter yet: a region that touches nothing, so no film is drawn.
+    renderer.setBloodRegion(region_.value_or(scene::Bounds{glm::vec3(1e30f), glm::vec3(1e30f)}));
+}
+
+void LevelBlood::noteSplatter(glm::vec3 position) {
+    if (!blood_) return;
+    const scene::Bounds reach{position - kLevelBloodSettings.reachBelow, position + kLevelBloodSettings.reachAbove};
+    region_ = region_ ? scene::Bounds{glm::min(region_->min, reach.min), glm::max(region_->max, reach.max)} : reach;
+    if (renderer_) renderer_->setBloodRegion(*region_);
+    awakeFor_ = kLevelBloodSettings.awakeSeconds;
+}
+
+bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepositSource>& landed, float seconds) {
+    if (!blood_ || awakeFor_ <= 0.0f) return false;
+    awakeFor_ -= seconds;
+    if (landed) blood_->recordDeposits(cmd, *landed, params_);
+    blood_->recordFrame(cmd, seconds, params_);
+    blood_->recordDisplayCopy(cmd);
+    ++framesSimulated_;
+    return true;
+}
+
+double LevelBlood::unitsOnTheLevel() {
+    if (!blood_) return 0.0;
+    double total = 0.0;
+    for (double units : blood_->amountsInUnits()) total += units;
+    for (double units : blood_->stainsInUnits()) total += units;
+    return total;
+}
+
+} // namespace sw::game

@@ -1,0 +1,60 @@
+#pragma once
+// The blood field on the level: the hull faces behind the play plane (materials with
+// extras.blood, placed in one atlas by the level generator), fed by the splatter that
+// wounds and deaths throw at them (game_effects.hpp). It runs only while blood may still
+// move: a splatter wakes it for kLevelBloodSettings.awakeSeconds; asleep it records no
+// work, and the film keeps showing the last display. The film is drawn only around where
+// splatter was thrown (SceneRenderer::setBloodRegion).
+#include "blood_atlas.hpp"
+#include "scene_renderer.hpp"
+
+#include "blood_gpu.hpp"
+
+#include <memory>
+#include <optional>
+
+namespace sw::game {
+
+// The one table of the level's blood settings.
+struct LevelBloodSettings {
+    uint32_t atlasSize = 512;   // the level generator lays its charts out on this many texels
+    double speed = 30.0;        // texels per second at full slope
+    double threshold = 0.03;    // units: thinner films stop (the trail)
+    double dryRate = 0.02;      // 1/s
+    float awakeSeconds = 30.0f; // after the last splatter: time enough to run down a hull face
+    // Where a splatter's blood can end up around its origin: 3 m aside and up, and down
+    // to the floor it runs towards.
+    glm::vec3 reachBelow{3.0f, 10.0f, 3.0f};
+    glm::vec3 reachAbove{3.0f, 3.0f, 3.0f};
+};
+inline constexpr LevelBloodSettings kLevelBloodSettings{};
+
+class LevelBlood {
+public:
+    // A level without receivers has no field: every call is then a no-op.
+    LevelBlood(vk::Context& context, const scene::Scene& levelScene);
+
+    bool hasField() const { return blood_ != nullptr; }
+    // The receivers' collision boxes (surface 0) for the particles that deposit.
+    const std::vector<sims::gpu::ParticleBox>& receiverBoxes() const { return atlas_.boxes; }
+    // A renderer (a new one after a tier switch) draws the film from now on.
+    void attach(render::SceneRenderer& renderer, render::ShaderLibrary& shaders);
+    void noteSplatter(glm::vec3 position);
+    // In the frame's command buffer, after the particle step (landed: its deposit list,
+    // or none when the particles did not step). Returns whether it recorded anything.
+    bool record(VkCommandBuffer cmd, const std::optional<sims::BloodDepositSource>& landed, float seconds);
+
+    uint64_t framesSimulated() const { return framesSimulated_; }
+    double unitsOnTheLevel(); // wet + dried, read back from the device
+
+private:
+    render::BloodAtlas atlas_;
+    std::unique_ptr<sims::GpuBlood> blood_;
+    sims::BloodParams params_;
+    render::SceneRenderer* renderer_ = nullptr;
+    std::optional<scene::Bounds> region_;
+    float awakeFor_ = 0.0f;
+    uint64_t framesSimulated_ = 0;
+};
+
+} // namespace sw::game
