@@ -17,7 +17,7 @@ using namespace sims;
 
 std::vector<BloodSetting> bloodSettings(bool quick) {
     std::vector<BloodSetting> settings;
-    const BloodStorage storages[] = {BloodStorage::Fixed32, BloodStorage::Fp32};
+    const BloodStorage storages[] = {BloodStorage::Fixed32, BloodStorage::Fp32, BloodStorage::Fp16};
     if (quick) {
         for (BloodStorage storage : storages)
             for (double wet : {0.1, 1.0}) settings.push_back({64, storage, 200, wet, 0.0, true});
@@ -28,7 +28,8 @@ std::vector<BloodSetting> bloodSettings(bool quick) {
     for (BloodStorage storage : storages) {
         settings.push_back({128, storage, 1000, 0.25, 0.0, true});
         settings.push_back({128, storage, 1000, 0.25, 0.05, true});
-        settings.push_back({128, storage, 100000, 0.25, 0.0, true});
+        // fp16 is off by 1e-3 within 1000 steps already: 100k more would say nothing new.
+        if (storage != BloodStorage::Fp16) settings.push_back({128, storage, 100000, 0.25, 0.0, true});
     }
     // Cost against grid size and wet area.
     for (uint32_t grid : {256u, 512u, 1024u, 2048u})

@@ -43,6 +43,11 @@ int main(int argc, char** argv) {
         if (sim == "blood") {
             if (!json) std::printf("%s\n", sw::bench::bloodTableHeader().c_str());
             for (const auto& setting : sw::bench::bloodSettings(quick)) {
+                if (setting.storage == sw::sims::BloodStorage::Fp16 && !context.device().supportsStorage16Bit()) {
+                    std::fprintf(stderr, "swbench: %s has no 16-bit storage: fp16 rows skipped\n",
+                                 context.device().properties().deviceName);
+                    continue;
+                }
                 const auto result = sw::bench::runBloodSetting(context, setting);
                 const std::string line =
                     json ? sw::bench::bloodJson(setting, result) : sw::bench::bloodTableRow(setting, result);

@@ -38,7 +38,7 @@ def table(rows: list[dict]) -> str:
 
 def tile_ratios(rows: list[dict]) -> str:
     lines = []
-    for precision in ("fixed32", "fp32"):
+    for precision in ("fixed32", "fp32", "fp16"):
         for grid in sorted({r["grid"] for r in rows if r["steps"] <= 20}):
             by_wet = {r["wet_fraction"]: r["ms_per_step"] for r in rows
                       if r["grid"] == grid and r["precision"] == precision and r["threshold"] == 0 and r["steps"] <= 20}
@@ -55,7 +55,7 @@ def plot(rows: list[dict]) -> str:
     except ImportError:
         return "(matplotlib is not installed here: no plot; the tables hold the same figures.)\n"
     figure, axes = plt.subplots(figsize=(6, 4))
-    for precision, marker in (("fixed32", "o"), ("fp32", "s")):
+    for precision, marker in (("fixed32", "o"), ("fp32", "s"), ("fp16", "^")):
         points = [(r["ms_per_step"], r["l1_vs_reference"]) for r in rows
                   if r["precision"] == precision and r["l1_vs_reference"]]
         if points:

@@ -1,6 +1,7 @@
 #include "blood_gpu.hpp"
 
 #include "fixed_point.hpp"
+#include "half_float.hpp"
 #include "sims_shaders.hpp"
 #include "sims/particle_shared.h"
 
@@ -22,8 +23,17 @@ constexpr uint32_t kSubstepsPerSubmission = 1024;
 constexpr VkBufferUsageFlags kStorage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 
+uint32_t bytesPerAmount(BloodStorage storage) { return storage == BloodStorage::Fp16 ? 2u : 4u; }
+
+std::vector<double> halvesToUnits(const std::vector<uint16_t>& halves) {
+    std::vector<double> units(halves.size());
+    std::transform(halves.begin(), halves.end(), units.begin(), [](uint16_t h) { return double{halfToFloat(h)}; });
+    return units;
+}
+
 std::vector<shader::Define> storageDefines(BloodStorage storage) {
     if (storage == BloodStorage::Fp32) return {{"BLOOD_STORAGE_FP32", ""}};
+    if (storage == BloodStorage::Fp16) return {{"BLOOD_STORAGE_FP16", ""}};
     return {};
 }
 
@@ -49,12 +59,17 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
     : context_(context), surface_(surface), storage_(storage) {
     if (surface.width == 0 || surface.height == 0) throw std::invalid_argument("blood surface has no texels");
     if (surface.normals.size() != 2 * surface.texels()) throw std::invalid_argument("blood surface: 2 normal components per texel");
+    if (storage == BloodStorage::Fp16 && !context.device().supportsStorage16Bit())
+        throw std::runtime_error(std::string(context.device().properties().deviceName) +
+                                 ": fp16 blood storage needs storageBuffer16BitAccess");
     const auto& device = context.device();
     auto& allocator = context.allocator();
     const VkDeviceSize texels = surface.texels();
     const VkDeviceSize tiles = VkDeviceSize{surface.tilesX()} * surface.tilesY();
     using vk::GpuBuffer, vk::MemoryUse;
-    amounts_ = GpuBuffer(device, allocator, 4 * texels, kStorage, MemoryUse::DeviceLocal, "blood amounts");
+    // Rounded up to whole words: vkCmdFillBuffer clears whole words.
+    const VkDeviceSize amountBytes = (VkDeviceSize{bytesPerAmount(storage)} * texels + 3) / 4 * 4;
+    amounts_ = GpuBuffer(device, allocator, amountBytes, kStorage, MemoryUse::DeviceLocal, "blood amounts");
     normals_ = GpuBuffer(device, allocator, 8 * texels, kStorage, MemoryUse::DeviceLocal, "blood normals");
     fluxes_ = GpuBuffer(device, allocator, 8 * texels, kStorage, MemoryUse::DeviceLocal, "blood fluxes");
     moving_ = GpuBuffer(device, allocator, 4 * tiles, kStorage, MemoryUse::DeviceLocal, "blood moving tiles");
@@ -62,7 +77,7 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
     tileList_ = GpuBuffer(device, allocator, 4 * tiles, kStorage, MemoryUse::DeviceLocal, "blood tile list");
     dispatch_ = GpuBuffer(device, allocator, sizeof(VkDispatchIndirectCommand), kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
                           MemoryUse::DeviceLocal, "blood dispatch");
-    stains_ = GpuBuffer(device, allocator, 4 * texels, kStorage, MemoryUse::DeviceLocal, "blood stains");
+    stains_ = GpuBuffer(device, allocator, amountBytes, kStorage, MemoryUse::DeviceLocal, "blood stains");
     wet_ = GpuBuffer(device, allocator, 4 * tiles, kStorage, MemoryUse::DeviceLocal, "blood wet tiles");
     frameList_ = GpuBuffer(device, allocator, 4 * tiles, kStorage, MemoryUse::DeviceLocal, "blood frame list");
     frameDispatch_ = GpuBuffer(device, allocator, sizeof(VkDispatchIndirectCommand), kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
@@ -172,6 +187,13 @@ void GpuBlood::setAmounts(const std::vector<double>& units) {
         std::vector<uint32_t> steps(units.size());
         std::transform(units.begin(), units.end(), steps.begin(), toFixed);
         setFixedAmounts(steps);
+    } else if (storage_ == BloodStorage::Fp16) {
+        if (units.size() != surface_.texels()) throw std::invalid_argument("blood amounts: one per texel");
+        std::vector<uint16_t> halves(units.size());
+        std::transform(units.begin(), units.end(), halves.begin(),
+                       [](double u) { return floatToHalf(static_cast<float>(u)); });
+        upload(halves.data(), halves.size() * 2, amounts_);
+        flagsStale_ = true;
     } else {
         setFp32Amounts(std::vector<float>(units.begin(), units.end()));
     }
@@ -212,6 +234,11 @@ std::vector<double> GpuBlood::amountsInUnits() {
         std::transform(steps.begin(), steps.end(), units.begin(), fromFixed);
         return units;
     }
+    if (storage_ == BloodStorage::Fp16) {
+        std::vector<uint16_t> halves(surface_.texels());
+        download(halves.data(), halves.size() * 2, amounts_);
+        return halvesToUnits(halves);
+    }
     const auto amounts = fp32Amounts();
     return {amounts.begin(), amounts.end()};
 }
@@ -228,6 +255,10 @@ std::vector<double> GpuBlood::stainsInUnits() {
     if (storage_ == BloodStorage::Fixed32) {
         const auto steps = fixedStains();
         std::transform(steps.begin(), steps.end(), units.begin(), fromFixed);
+    } else if (storage_ == BloodStorage::Fp16) {
+        std::vector<uint16_t> halves(surface_.texels());
+        download(halves.data(), halves.size() * 2, stains_);
+        units = halvesToUnits(halves);
     } else {
         std::vector<float> amounts(surface_.texels());
         download(amounts.data(), amounts.size() * 4, stains_);

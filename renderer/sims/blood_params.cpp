@@ -10,6 +10,7 @@ const char* storageName(BloodStorage storage) {
     switch (storage) {
     case BloodStorage::Fixed32: return "fixed32";
     case BloodStorage::Fp32: return "fp32";
+    case BloodStorage::Fp16: return "fp16";
     }
     return "unknown";
 }

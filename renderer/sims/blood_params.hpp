@@ -5,9 +5,10 @@
 namespace sw::sims {
 
 // How the GPU stores amounts. Fixed32 conserves mass exactly; Fp32 is the float
-// comparison the benchmark measures drift against.
-enum class BloodStorage { Fixed32, Fp32 };
-const char* storageName(BloodStorage storage); // "fixed32", "fp32"
+// comparison the benchmark measures drift against; Fp16 halves the field's memory and
+// bandwidth (arithmetic stays fp32) and shows what that costs in accuracy.
+enum class BloodStorage { Fixed32, Fp32, Fp16 };
+const char* storageName(BloodStorage storage); // "fixed32", "fp32", "fp16"
 
 struct BloodParams {
     double speed = 60.0;    // texels per second at |direction| = 1 along an axis

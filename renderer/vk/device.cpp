@@ -126,9 +126,18 @@ Device::Device(const Instance& instance, const DeviceOptions& options) : instanc
     VkPhysicalDeviceDynamicRenderingFeatures dynamicRendering{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DYNAMIC_RENDERING_FEATURES};
     dynamicRendering.dynamicRendering = VK_TRUE;
     dynamicRendering.pNext = &sync2;
+    // 16-bit storage where the device has it: the blood field's fp16 storage needs it.
+    VkPhysicalDevice16BitStorageFeatures storage16{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES};
+    VkPhysicalDeviceFeatures2 available{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    available.pNext = &storage16;
+    vkGetPhysicalDeviceFeatures2(physical_, &available);
+    storage16Bit_ = storage16.storageBuffer16BitAccess == VK_TRUE;
+    storage16 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES};
+    storage16.storageBuffer16BitAccess = storage16Bit_ ? VK_TRUE : VK_FALSE;
+    storage16.pNext = &dynamicRendering;
     VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     features12.hostQueryReset = VK_TRUE;
-    features12.pNext = &dynamicRendering;
+    features12.pNext = &storage16;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &features12;
 

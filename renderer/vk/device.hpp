@@ -44,6 +44,8 @@ public:
     const Queue& graphicsQueue() const { return graphics_; }
     const Queue& computeQueue() const { return compute_; } // the graphics queue when no dedicated one
     bool hasDedicatedCompute() const { return compute_.family != graphics_.family; }
+    // storageBuffer16BitAccess, enabled when the device has it.
+    bool supportsStorage16Bit() const { return storage16Bit_; }
     VkInstance instance() const { return instance_; }
 
     bool supportsFormat(VkFormat format, VkFormatFeatureFlags features, bool optimalTiling = true) const;
@@ -60,6 +62,7 @@ private:
     VkPhysicalDevice physical_ = VK_NULL_HANDLE;
     VkDevice device_ = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties_{};
+    bool storage16Bit_ = false;
     VkPhysicalDeviceMemoryProperties memory_{};
     Queue graphics_, compute_;
     DeviceFunctions fn_;

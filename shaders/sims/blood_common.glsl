@@ -2,33 +2,52 @@
 // that turns a texel's normal and the gravity into the fractions it sends along x and y.
 // The arithmetic is `precise` (no fused multiply-add), so the CPU model in
 // renderer/sims/blood_scheme.hpp reproduces it bit for bit.
-// Storage: BLOOD_STORAGE_FP32 stores amounts and fluxes as float; otherwise they are
-// fixed point (uint amounts, 2^24 steps per unit; int fluxes).
+// Storage: BLOOD_STORAGE_FP32 stores amounts and fluxes as float; BLOOD_STORAGE_FP16 stores
+// amounts (and stains) as half floats and computes in float (fluxes stay float); otherwise
+// they are fixed point (uint amounts, 2^24 steps per unit; int fluxes).
+#ifdef BLOOD_STORAGE_FP16
+#extension GL_EXT_shader_16bit_storage : require
+#define BLOOD_STORAGE_FLOAT 1
+#endif
+#ifdef BLOOD_STORAGE_FP32
+#define BLOOD_STORAGE_FLOAT 1
+#endif
 #include "sims_shared.h"
 
 layout(push_constant) uniform BloodPush { BloodPushConstants pc; };
 
-#ifdef BLOOD_STORAGE_FP32
+#ifdef BLOOD_STORAGE_FLOAT
 #define Amount float
 #define Flux vec2
 #else
 #define Amount uint
 #define Flux ivec2
 #endif
+#ifdef BLOOD_STORAGE_FP16
+#define StoredAmount float16_t
+#else
+#define StoredAmount Amount
+#endif
 
-layout(std430, binding = SW_BLOOD_BINDING_AMOUNTS) buffer Amounts { Amount amounts[]; };
+layout(std430, binding = SW_BLOOD_BINDING_AMOUNTS) buffer Amounts { StoredAmount amounts[]; };
 layout(std430, binding = SW_BLOOD_BINDING_NORMALS) readonly buffer Normals { vec2 normals[]; };
 layout(std430, binding = SW_BLOOD_BINDING_FLUXES) buffer Fluxes { Flux fluxes[]; };
 layout(std430, binding = SW_BLOOD_BINDING_MOVING) buffer Moving { uint movingTiles[]; };
 layout(std430, binding = SW_BLOOD_BINDING_ACTIVE) buffer Active { uint activeTiles[]; };
 layout(std430, binding = SW_BLOOD_BINDING_TILE_LIST) buffer TileList { uint tileList[]; };
 layout(std430, binding = SW_BLOOD_BINDING_DISPATCH) buffer Dispatch { uint groupsX; uint groupsY; uint groupsZ; };
-layout(std430, binding = SW_BLOOD_BINDING_STAINS) buffer Stains { Amount stains[]; };
+layout(std430, binding = SW_BLOOD_BINDING_STAINS) buffer Stains { StoredAmount stains[]; };
 layout(std430, binding = SW_BLOOD_BINDING_WET) buffer Wet { uint wetTiles[]; };
 layout(std430, binding = SW_BLOOD_BINDING_FRAME_LIST) buffer FrameList { uint frameList[]; };
 layout(std430, binding = SW_BLOOD_BINDING_FRAME_DISPATCH) buffer FrameDispatch { uint frameGroupsX; uint frameGroupsY; uint frameGroupsZ; };
 layout(std430, binding = SW_BLOOD_BINDING_DISPLAY) writeonly buffer Display { uint display[]; };
 layout(std430, binding = SW_BLOOD_BINDING_DIRTY) buffer Dirty { uint dirtyTiles[]; };
+
+// Every pass reads and writes amounts through these: the storage may be narrower than the arithmetic.
+Amount loadAmount(uint index) { return Amount(amounts[index]); }
+void storeAmount(uint index, Amount value) { amounts[index] = StoredAmount(value); }
+Amount loadStain(uint index) { return Amount(stains[index]); }
+void storeStain(uint index, Amount value) { stains[index] = StoredAmount(value); }
 
 // Exponent all ones: NaN or +-Inf. A bit test, because a compiler may assume that
 // floats are finite and fold isnan()/isinf() away.
@@ -81,7 +100,7 @@ uvec2 frameListedTexel() {
 bool insideGrid(uvec2 texel) { return texel.x < pc.width && texel.y < pc.height; }
 
 float inUnits(Amount amount) {
-#ifdef BLOOD_STORAGE_FP32
+#ifdef BLOOD_STORAGE_FLOAT
     return amount;
 #else
     return float(amount) * (1.0 / SW_BLOOD_FIXED_ONE);
@@ -100,7 +119,7 @@ void writeDisplay(uint index, Amount wet, Amount stain) {
 bool isWet(Amount amount) { return amount > Amount(0); }
 
 bool isMoving(Amount amount) {
-#ifdef BLOOD_STORAGE_FP32
+#ifdef BLOOD_STORAGE_FLOAT
     return amount > 0.0 && amount >= pc.thresholdFloat;
 #else
     return amount >= max(pc.thresholdFixed, 1u);

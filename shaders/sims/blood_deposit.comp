@@ -37,7 +37,7 @@ void main() {
     const uvec2 texel = uvec2(min(uint(fx), pc.width - 1u), min(uint(fy), pc.height - 1u));
     const uint index = texelIndex(texel);
 #ifdef DEPOSIT_FLAGS
-    const uint amount = amounts[index];
+    const uint amount = loadAmount(index);
     const uint tile = tileIndexOf(texel);
     if (isMoving(amount)) atomicOr(movingTiles[tile], 1u);
     if (isWet(amount)) atomicOr(wetTiles[tile], 1u);

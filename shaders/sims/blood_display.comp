@@ -9,5 +9,5 @@ void main() {
     const uvec2 texel = frameListedTexel();
     if (!insideGrid(texel)) return;
     const uint index = texelIndex(texel);
-    writeDisplay(index, amounts[index], stains[index]);
+    writeDisplay(index, loadAmount(index), loadStain(index));
 }

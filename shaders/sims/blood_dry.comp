@@ -16,9 +16,9 @@ void main() {
     const uvec2 texel = frameListedTexel();
     if (insideGrid(texel)) {
         const uint index = texelIndex(texel);
-        Amount wet = amounts[index];
-        Amount stain = stains[index];
-#ifdef BLOOD_STORAGE_FP32
+        Amount wet = loadAmount(index);
+        Amount stain = loadStain(index);
+#ifdef BLOOD_STORAGE_FLOAT
         const float limit = float(SW_BLOOD_STAIN_LIMIT) / SW_BLOOD_FIXED_ONE;
         const float allBelow = float(SW_BLOOD_DRY_ALL_BELOW) / SW_BLOOD_FIXED_ONE;
         precise float dried = wet < allBelow ? wet : wet * (float(pc.dryFraction32) * (1.0 / 4294967296.0));
@@ -32,8 +32,8 @@ void main() {
         if (stain < limit && dried > Amount(0)) {
             wet -= dried;
             stain += dried;
-            amounts[index] = wet;
-            stains[index] = stain;
+            storeAmount(index, wet);
+            storeStain(index, stain);
         }
         if (isWet(wet)) atomicOr(tileWet, 1u);
     }

@@ -6,7 +6,7 @@
 
 layout(local_size_x = 16, local_size_y = 16) in;
 
-#ifdef BLOOD_STORAGE_FP32
+#ifdef BLOOD_STORAGE_FLOAT
 const float ACCEPT_LIMIT = float(SW_BLOOD_ACCEPT_LIMIT) / SW_BLOOD_FIXED_ONE;
 const float MAX_FLUX = float(SW_BLOOD_MAX_FLUX) / SW_BLOOD_FIXED_ONE;
 #else
@@ -24,7 +24,7 @@ void main() {
     const uvec2 texel = listedTexel();
     if (!insideGrid(texel)) return;
     const uint index = texelIndex(texel);
-    const Amount amount = amounts[index];
+    const Amount amount = loadAmount(index);
     Flux flux = Flux(0);
     if (isMoving(amount)) {
         Outflow out_ = outflowOf(normals[index]);
@@ -35,9 +35,9 @@ void main() {
         // A full neighbour (>= 2^31 steps, 128 units) accepts nothing, and one flux is
         // capped, so a fixed-point amount can never wrap; fp32 follows the same rule so
         // that all storages run one scheme.
-        if (out_.step.x != 0 && amounts[texelIndex(uvec2(target.x, texel.y))] >= ACCEPT_LIMIT) out_.step.x = 0;
-        if (out_.step.y != 0 && amounts[texelIndex(uvec2(texel.x, target.y))] >= ACCEPT_LIMIT) out_.step.y = 0;
-#ifdef BLOOD_STORAGE_FP32
+        if (out_.step.x != 0 && loadAmount(texelIndex(uvec2(target.x, texel.y))) >= ACCEPT_LIMIT) out_.step.x = 0;
+        if (out_.step.y != 0 && loadAmount(texelIndex(uvec2(texel.x, target.y))) >= ACCEPT_LIMIT) out_.step.y = 0;
+#ifdef BLOOD_STORAGE_FLOAT
         const float sendX = out_.step.x != 0 ? min(amount * out_.fraction.x, MAX_FLUX) : 0.0;
         float sendY = out_.step.y != 0 ? min(amount * out_.fraction.y, MAX_FLUX) : 0.0;
         sendY = min(sendY, amount - sendX); // rounding must not take more than is there

@@ -37,9 +37,9 @@ void main() {
         if (texel.x + 1u < pc.width) { const Flux f = neighbourFlux(texel + uvec2(1, 0), ownTile); if (f.x < 0) inflow += Amount(-f.x); }
         if (texel.y > 0u) { const Flux f = neighbourFlux(texel - uvec2(0, 1), ownTile); if (f.y > 0) inflow += Amount(f.y); }
         if (texel.y + 1u < pc.height) { const Flux f = neighbourFlux(texel + uvec2(0, 1), ownTile); if (f.y < 0) inflow += Amount(-f.y); }
-        const Amount kept = amounts[index] - Amount(abs(own.x)) - Amount(abs(own.y));
+        const Amount kept = loadAmount(index) - Amount(abs(own.x)) - Amount(abs(own.y));
         const Amount updated = kept + inflow;
-        amounts[index] = updated;
+        storeAmount(index, updated);
         if (isMoving(updated)) atomicOr(tileMoving, 1u); // shared-memory integer atomics: order-free
         if (isWet(updated)) atomicOr(tileWet, 1u);
     }

@@ -18,8 +18,8 @@ void main() {
     const uvec2 texel = gl_WorkGroupID.xy * SW_BLOOD_TILE_SIZE + gl_LocalInvocationID.xy;
     if (insideGrid(texel)) {
         const uint index = texelIndex(texel);
-        const Amount amount = amounts[index];
-        writeDisplay(index, amount, stains[index]);
+        const Amount amount = loadAmount(index);
+        writeDisplay(index, amount, loadStain(index));
         if (isMoving(amount)) atomicOr(tileMoving, 1u);
         if (isWet(amount)) atomicOr(tileWet, 1u);
     }

@@ -4,6 +4,7 @@
 #include "blood_scheme.hpp"
 #include "field_stats.hpp"
 #include "fixed_point.hpp"
+#include "half_float.hpp"
 
 #include <gtest/gtest.h>
 
@@ -115,6 +116,26 @@ TEST(BloodDrying, TheFractionIsZeroWhenDryingIsOffAndSaturatesNearOne) {
     EXPECT_EQ(sw::sims::dryFraction32(1.0, 0.0), 0u);
     EXPECT_EQ(sw::sims::dryFraction32(1.0, std::nan("")), 0u);
     EXPECT_EQ(sw::sims::dryFraction32(1e9, 1.0), 4294967040u);
+}
+
+} // namespace
+
+namespace {
+
+TEST(HalfFloat, RoundsToNearestEvenAndKeepsTheSpecialValues) {
+    using sw::sims::floatToHalf;
+    using sw::sims::halfToFloat;
+    EXPECT_EQ(floatToHalf(1.0f), 0x3c00u);
+    EXPECT_EQ(floatToHalf(-2.0f), 0xc000u);
+    EXPECT_EQ(floatToHalf(65504.0f), 0x7bffu);
+    EXPECT_EQ(floatToHalf(1e6f), 0x7c00u) << "too large: infinity";
+    EXPECT_EQ(floatToHalf(1.0f + 1.0f / 2048.0f), 0x3c00u) << "a tie rounds to even";
+    EXPECT_EQ(floatToHalf(1.0f + 3.0f / 2048.0f), 0x3c02u) << "a tie rounds to even";
+    EXPECT_EQ(floatToHalf(std::ldexp(1.0f, -24)), 0x0001u) << "the smallest subnormal";
+    EXPECT_EQ(floatToHalf(std::ldexp(1.0f, -26)), 0x0000u);
+    EXPECT_TRUE(std::isnan(halfToFloat(floatToHalf(std::nanf("")))));
+    for (uint32_t bits = 0; bits < 0x7c00u; ++bits) // every finite non-negative half survives the round trip
+        ASSERT_EQ(floatToHalf(halfToFloat(static_cast<uint16_t>(bits))), bits) << bits;
 }
 
 } // namespace

@@ -186,3 +186,33 @@ TEST_F(BloodGpuTest, ANegativeOrNonFiniteDryingRateIsRefused) {
 }
 
 } // namespace
+
+namespace {
+
+TEST_F(BloodGpuTest, Fp16StorageHalvesTheFieldAndStaysNearTheReference) {
+    if (!context->device().supportsStorage16Bit()) GTEST_SKIP() << "the device has no 16-bit storage";
+    const BloodSurface surface = scenes::noisySurface(64, 64, 1.0f, 21);
+    const auto start = scenes::blob(surface, 0.25, 1.0);
+    BloodParams params;
+    GpuBlood blood(*context, surface, BloodStorage::Fp16);
+    blood.setAmounts(start);
+    const auto stored = blood.amountsInUnits(); // rounded to half floats
+    double before = 0.0;
+    for (double units : stored) before += units;
+    blood.advance(1.0 / 60, params, 200);
+    const auto end = blood.amountsInUnits();
+    double after = 0.0, lowest = 0.0;
+    for (double units : end) {
+        after += units;
+        lowest = std::min(lowest, units);
+    }
+    std::vector<double> reference = stored;
+    for (int i = 0; i < 200; ++i) advanceReference(reference, surface, params, 1.0 / 60);
+    EXPECT_GE(lowest, 0.0);
+    EXPECT_LT(std::abs(after - before) / before, 1e-2) << "half floats round every sum: drift, but bounded";
+    EXPECT_LT(relativeL1(end, reference), 1e-2);
+    EXPECT_NE(end, stored) << "the blood moved";
+    EXPECT_THROW((void)blood.fixedAmounts(), std::logic_error);
+}
+
+} // namespace

@@ -36,11 +36,13 @@ def main() -> int:
         if row["precision"] == "fixed32" and row["mass_drift_rel"] != 0:
             print(f"fixed point must conserve mass exactly: {line}")
             return 1
-        if row["l1_vs_reference"] is None or not math.isfinite(row["l1_vs_reference"]) or row["l1_vs_reference"] > 1e-4:
+        # Half floats keep 11 significant bits: their field is ~1e-3 off the reference.
+        limit = 1e-2 if row["precision"] == "fp16" else 1e-4
+        if row["l1_vs_reference"] is None or not math.isfinite(row["l1_vs_reference"]) or row["l1_vs_reference"] > limit:
             print(f"far from the double reference: {line}")
             return 1
-    if precisions != {"fixed32", "fp32"}:
-        print(f"expected fixed32 and fp32 rows, got {precisions}")
+    if not {"fixed32", "fp32"} <= precisions <= {"fixed32", "fp32", "fp16"}:
+        print(f"expected fixed32 and fp32 rows (and fp16 where the device has 16-bit storage), got {precisions}")
         return 1
     print(f"{len(lines)} settings checked")
     return 0
