@@ -5,6 +5,7 @@
 // was printed, 1 otherwise, 2 on bad usage or input.
 #include "matrix_scenes.hpp"
 
+#include "blood_runner.hpp"
 #include "context.hpp"
 #include "headless.hpp"
 #include "image_compare.hpp"
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 
 namespace fs = std::filesystem;
 using namespace sw;
@@ -31,6 +33,9 @@ double median(std::vector<double> values) {
     const size_t mid = values.size() / 2;
     return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
 }
+
+// Frames a blood scene runs (at 60 Hz): its spray lands, runs down and begins to dry.
+constexpr uint32_t kBloodFrames = 150;
 
 struct CellResult {
     double gpuMs = 0.0; // median over the steady frames of the sum of passes
@@ -99,7 +104,13 @@ int main(int argc, char** argv) {
                 options.height = height;
                 options.tier = tier;
                 render::SceneRenderer renderer(context, shaders, loaded, options);
-                const auto result = render::renderHeadless(context, renderer, frames);
+                // A blood scene runs its spray long enough for drops to land, run and dry.
+                std::unique_ptr<render::BloodRunner> blood;
+                if (scene.blood)
+                    blood = std::make_unique<render::BloodRunner>(context, shaders, renderer, loaded,
+                                                                  render::sourceRoot() / "assets" / "effects" / "blood_burst.json",
+                                                                  1.0 / 60.0);
+                const auto result = render::renderHeadless(context, renderer, scene.blood ? std::max(frames, kBloodFrames) : frames);
                 const fs::path image = fs::path(out) / scene.name / (tierName + ".png");
                 render::writePng(image, result.image);
                 CellResult cell = measure(result);

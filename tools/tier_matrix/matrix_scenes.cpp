@@ -16,12 +16,13 @@ std::vector<MatrixScene> readSceneList(const std::filesystem::path& listFile) {
         std::istringstream words(line);
         std::string name, path, extra;
         if (!(words >> name)) continue;
-        if (!(words >> path) || (words >> extra))
-            throw std::runtime_error(listFile.string() + ":" + std::to_string(number) + ": expected 'NAME PATH'");
+        std::string more;
+        if (!(words >> path) || ((words >> extra) && extra != "blood") || (words >> more))
+            throw std::runtime_error(listFile.string() + ":" + std::to_string(number) + ": expected 'NAME PATH' or 'NAME PATH blood'");
         if (name.find_first_of("/\\.") != std::string::npos)
             throw std::runtime_error(listFile.string() + ":" + std::to_string(number) + ": scene name '" + name +
                                      "' must not contain '/', '\\' or '.' (it names a folder)");
-        scenes.push_back({name, (listFile.parent_path() / path).lexically_normal()});
+        scenes.push_back({name, (listFile.parent_path() / path).lexically_normal(), extra == "blood"});
     }
     if (scenes.empty()) throw std::runtime_error(listFile.string() + ": no scenes listed");
     return scenes;
