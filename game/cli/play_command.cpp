@@ -40,6 +40,7 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
                    "in a window, test aid: at step N flip vsync as the pause menu would")
         ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
     app.add_flag("--edges", options.edges, "darken the edges: a post effect through render-to-texture, per tier");
+    app.add_flag("--glow", options.glow, "make what is bright glow: a post effect through render-to-texture (ps2.0 and ps3.0)");
     app.add_flag("!--no-sound", options.sound, "in a window: no sound (it is also silent without an audio device)");
     app.add_option("--settings", options.settingsFile,
                    "settings file (default: $XDG_CONFIG_HOME/sweetwater/settings.json)");
@@ -50,6 +51,7 @@ namespace {
 PlayOptions playOptions(const PlayCommandOptions& options) {
     PlayOptions play;
     play.edges = options.edges;
+    play.glow = options.glow;
     play.width = options.width;
     play.height = options.height;
     if (!options.screenshotEvery.empty()) {
@@ -125,6 +127,7 @@ int runPlay(const PlayCommandOptions& options) {
         windowed.settings = settings;
         windowed.sound = options.sound;
         windowed.edges = options.edges;
+        windowed.glow = options.glow;
         windowed.toggleVsyncAtStep = options.toggleVsync;
         windowed.settingsFile = settingsFile;
         const PlayResult result = playWindowed(windows, context, shaders, windowed);

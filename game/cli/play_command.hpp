@@ -26,6 +26,7 @@ struct PlayCommandOptions {
     std::string windowScreenshot; // in a window: write the last frame as the window shows it
     std::string switchTier;       // in a window, test aid: "N:TIER"
     bool edges = false;           // the edge post effect
+    bool glow = false;            // the glow post effect
     uint64_t toggleVsync = 0;     // in a window, test aid: the step at which vsync flips
     std::string settingsFile;     // default: the XDG config location
     bool sound = true;

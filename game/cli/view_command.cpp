@@ -30,6 +30,7 @@ void addViewCommand(CLI::App& app, ViewOptions& options) {
     view->add_option("--resize-cycles", options.resizeCycles, "test aid: resize the window N times while rendering");
     addTierOptions(*view, options.tiers);
     view->add_flag("--edges", options.edges, "darken the edges: a post effect through render-to-texture, per tier");
+    view->add_flag("--glow", options.glow, "make what is bright glow: a post effect through render-to-texture (ps2.0 and ps3.0)");
     view->add_option("--effect", options.effect, "run this particle effect (assets/effects/*.json) above the model; reloaded on change");
     view->add_flag("--blood", options.blood,
                    "throw blood spray at the model's blood receivers (extras.blood): the blood field runs, dries and is drawn per tier; "
@@ -90,6 +91,10 @@ render::RendererOptions chooseRendererOptions(const ViewOptions& options, vk::Co
     rendererOptions.height = options.height;
     rendererOptions.tier = chooseTier(options.tiers, context, shaders, scene, rendererOptions);
     rendererOptions.edges = options.edges;
+    rendererOptions.glow = options.glow;
+    if (options.glow && !render::tierHasGlow(rendererOptions.tier))
+        std::printf("note: %s has no glow (ps2.0 and up); rendering without it\n",
+                    std::string(tiers::tierName(rendererOptions.tier)).c_str());
     return rendererOptions;
 }
 

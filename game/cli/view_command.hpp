@@ -24,6 +24,7 @@ struct ViewOptions {
     TierOptions tiers;
     std::string effect; // a particle effect file to run at the model's centre
     bool edges = false; // the edge post effect
+    bool glow = false;  // the glow post effect
     bool blood = false; // blood spray into the blood field on the receivers
 };
 

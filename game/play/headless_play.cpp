@@ -57,6 +57,10 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     rendererOptions.height = options.height;
     rendererOptions.tier = options.tier;
     rendererOptions.edges = options.edges;
+    rendererOptions.glow = options.glow;
+    if (options.glow && !render::tierHasGlow(options.tier))
+        std::printf("note: %s has no glow (ps2.0 and up); playing without it\n",
+                    std::string(tiers::tierName(options.tier)).c_str());
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
     HudLayer hud(context, shaders, renderer);
     CharacterPresenter characters(rigs, level.player, level.enemies);

@@ -20,6 +20,7 @@ struct PlayOptions {
     std::filesystem::path screenshotDir;
     uint64_t timeoutSteps = 60 * 60 * 10; // ten minutes of game time
     bool edges = false;               // the edge post effect (--edges)
+    bool glow = false;  // the glow post effect (--glow; ps2.0 and ps3.0)
 };
 
 struct PlayResult {

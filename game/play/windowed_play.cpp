@@ -63,6 +63,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
     rendererOptions.edges = options.edges;
+    rendererOptions.glow = options.glow;
     CharacterPresenter characters(rigs, level.player, level.enemies);
     LevelBlood blood(context, level.scene); // outlives the renderers: a tier switch keeps the blood
 

@@ -8,6 +8,7 @@
 //   ps3.0: the same, and depth edges: the depth's Laplacian relative to 1/z, which is
 //          zero on any plane and large at silhouettes and creases.
 // Off (the default), none of it exists and the pass costs nothing.
+#include "fullscreen.hpp"
 #include "resources.hpp"
 #include "shader_library.hpp"
 #include "single_set.hpp"
@@ -38,12 +39,12 @@ public:
 private:
     vk::Context& context_;
     VkFormat colorFormat_;
+    FullScreenTriangle triangle_;
     uint32_t width_ = 0, height_ = 0;
     vk::GpuImage output_;
     vk::Sampler sampler_;
     vk::SingleSet set_;
     vk::Pipeline pipeline_;
-    vk::GpuBuffer triangle_;
 };
 
 } // namespace sw::render

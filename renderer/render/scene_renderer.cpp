@@ -48,6 +48,8 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
     if (!device.supportsFormat(formats_.color, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT))
         throw std::runtime_error(std::string(device.properties().deviceName) + ": R8G8B8A8_SRGB cannot be rendered");
     if (options.edges) edgePass_ = std::make_unique<EdgePass>(context, shaders, options.tier, formats_.color);
+    if (options.glow && tierHasGlow(options.tier))
+        glowPass_ = std::make_unique<GlowPass>(context, shaders, options.tier, formats_.color);
     createTargets();
     const bool linearCompare = device.supportsFormat(formats_.shadow, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -88,6 +90,7 @@ void SceneRenderer::createTargets() {
         shadowMap_ = vk::GpuImage(device, context_.allocator(), shadow, "sun shadow map");
     }
     if (edgePass_) edgePass_->setSources(color_, depth_, options_.width, options_.height);
+    if (glowPass_) glowPass_->setSource(edgePass_ ? edgePass_->output() : color_, options_.width, options_.height);
 }
 
 void SceneRenderer::resize(uint32_t width, uint32_t height) {
@@ -189,11 +192,17 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
     slot.timer->begin(slot.cmd, "lit");
     recordLitPass(slot.cmd, lighting, view, frameSet);
     slot.timer->end(slot.cmd);
-    if (edgePass_) {
+    if (edgePass_ || glowPass_) {
         slot.timer->begin(slot.cmd, "post");
-        edgePass_->record(slot.cmd, color_, depth_);
+        if (edgePass_) {
+            edgePass_->record(slot.cmd, color_, depth_);
+            stats_.postPasses++;
+        }
+        if (glowPass_) {
+            glowPass_->record(slot.cmd, edgePass_ ? edgePass_->output() : color_);
+            stats_.postPasses++;
+        }
         slot.timer->end(slot.cmd);
-        stats_.postPasses++;
     }
     if (hooks_.overlay) {
         slot.timer->begin(slot.cmd, "overlay");

@@ -3,6 +3,7 @@
 // offscreen colour target that headless readback and the swapchain blit both read.
 #include "blood_film_pass.hpp"
 #include "edge_pass.hpp"
+#include "glow_pass.hpp"
 #include "gpu_scene.hpp"
 #include "pipelines.hpp"
 #include "view.hpp"
@@ -22,6 +23,7 @@ struct RendererOptions {
     uint32_t framesInFlight = 2;
     tiers::Tier tier = tiers::Tier::PS30;
     bool edges = false; // the edge post effect (edge_pass.hpp); off, it costs nothing
+    bool glow = false;  // the glow post effect (glow_pass.hpp), ps2.0 and ps3.0; off, it costs nothing
 };
 
 // Work an application adds to a frame: compute (simulations) before the passes, and
@@ -81,7 +83,9 @@ public:
     FrameHooks& hooks() { return hooks_; } // to add one hook and keep the others
 
     // The frame as it ends: the lit pass's target, or the post effect's when one is on.
-    const vk::GpuImage& colorTarget() const { return edgePass_ ? edgePass_->output() : color_; }
+    const vk::GpuImage& colorTarget() const {
+        return glowPass_ ? glowPass_->output() : edgePass_ ? edgePass_->output() : color_;
+    }
     const FrameStatistics& statistics() const { return stats_; }
     const TargetFormats& formats() const { return formats_; }
     size_t litVariantCount() const { return pipelines_.litCount(); }
@@ -110,6 +114,7 @@ private:
     ScenePipelines pipelines_;
     vk::GpuImage color_, depth_, shadowMap_;
     std::unique_ptr<EdgePass> edgePass_; // only when options.edges
+    std::unique_ptr<GlowPass> glowPass_; // only when options.glow, at a tier that has it; after the edges
     std::unique_ptr<BloodFilmPass> bloodFilm_; // only with a blood field (setBloodField)
     glm::vec2 bloodTexel_{0.0f};
     std::optional<scene::Bounds> bloodRegion_;

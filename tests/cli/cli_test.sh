@@ -96,6 +96,18 @@ effect)
   printf '{"name": "broken", "rate": -5}' >"$work/broken.json"
   expect_error 1 "broken.json" view "$samples/Box.gltf" --headless --effect "$work/broken.json"
   echo "ok: effect runs; a broken effect file is refused" ;;
+glow)
+  # Both post effects at once; at ps1.1 the glow is absent and the run says so.
+  "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --glow --edges --tier ps3.0 --frames 3 --headless \
+    --width 160 --height 90 --validation --summary "$work/glow.json" >"$work/out" 2>"$work/err" || fail "--glow exited $?: $(cat "$work/err")"
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert 'post' in s['gpu_ms'] and s['validation_messages'] == 0, s" \
+    "$work/glow.json" || fail "summary: $(cat "$work/glow.json")"
+  "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --glow --tier ps1.1 --frames 2 --headless --width 160 \
+    --height 90 --summary "$work/glow11.json" >"$work/out" 2>"$work/err" || fail "--glow at ps1.1 exited $?: $(cat "$work/err")"
+  grep -q "ps1.1 has no glow" "$work/out" || fail "no note about ps1.1: $(cat "$work/out")"
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert 'post' not in s['gpu_ms'], s" "$work/glow11.json" \
+    || fail "ps1.1 ran a post pass: $(cat "$work/glow11.json")"
+  echo "ok: glow and edges chain; ps1.1 has none and says so" ;;
 blood)
   # Spray into the blood field on the wall's receivers; the summary counts the film's draws.
   "$sweetwater" view "$source_root/assets/scenes/blood_wall.gltf" --blood --frames 60 --headless --width 160 --height 90 \

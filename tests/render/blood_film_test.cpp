@@ -6,6 +6,7 @@
 #include "headless.hpp"
 #include "image_compare.hpp"
 #include "test_gpu.hpp"
+#include "tier_param.hpp"
 
 #include "fixed_point.hpp"
 
@@ -134,11 +135,6 @@ TEST_P(BloodFilmRender, EachTierDrawsTheFieldAndMatchesItsGolden) {
     EXPECT_TRUE(compare.matches) << compare.message;
 }
 
-INSTANTIATE_TEST_SUITE_P(Tiers, BloodFilmRender, ::testing::ValuesIn(sw::tiers::kAllTiers),
-                         [](const ::testing::TestParamInfo<sw::tiers::Tier>& param) {
-                             std::string name(sw::tiers::tierName(param.param));
-                             name.erase(std::remove(name.begin(), name.end(), '.'), name.end());
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Tiers, BloodFilmRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);
 
 } // namespace

@@ -6,6 +6,7 @@
 #include "animation_sampling.hpp"
 #include "shader_library.hpp"
 #include "test_gpu.hpp"
+#include "tier_param.hpp"
 
 #include <gtest/gtest.h>
 
@@ -107,12 +108,66 @@ TEST_P(EdgeRender, EachTierDarkensItsEdgesAndMatchesItsGolden) {
     EXPECT_TRUE(compare.matches) << compare.message;
 }
 
-INSTANTIATE_TEST_SUITE_P(Tiers, EdgeRender, ::testing::ValuesIn(sw::tiers::kAllTiers),
-                         [](const ::testing::TestParamInfo<sw::tiers::Tier>& param) {
-                             std::string name(sw::tiers::tierName(param.param));
-                             name.erase(std::remove(name.begin(), name.end(), '.'), name.end());
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Tiers, EdgeRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);
+
+class GlowRender : public ::testing::TestWithParam<sw::tiers::Tier> {};
+
+// The glow at every tier on the courtyard: only adds light (its lamp and the bright
+// panels bloom), matches its golden at ps2.0 and ps3.0, and is absent at ps1.1.
+TEST_P(GlowRender, BrightPartsBloomAbovePs11AndMatchTheGolden) {
+    const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
+    sw::render::test::TestGpu gpu;
+    sw::render::RendererOptions options;
+    options.width = 320;
+    options.height = 240;
+    options.tier = GetParam();
+    sw::render::SceneRenderer plain(gpu.context, gpu.shaders, scene, options);
+    const auto without = sw::render::renderHeadless(gpu.context, plain, 2);
+    options.glow = true;
+    sw::render::SceneRenderer glowing(gpu.context, gpu.shaders, scene, options);
+    const auto with = sw::render::renderHeadless(gpu.context, glowing, 3);
+    EXPECT_EQ(gpu.context.validationMessages(), 0);
+    if (!sw::render::tierHasGlow(GetParam())) {
+        EXPECT_EQ(with.statistics.postPasses, 0u) << "ps1.1 has no glow: nothing of it runs";
+        EXPECT_EQ(with.image.pixels, without.image.pixels);
+        return;
+    }
+    EXPECT_EQ(with.statistics.postPasses, 1u);
+    size_t brighter = 0, darker = 0;
+    for (size_t i = 0; i < with.image.pixels.size(); i += 4) {
+        const int a = with.image.pixels[i] + with.image.pixels[i + 1] + with.image.pixels[i + 2];
+        const int b = without.image.pixels[i] + without.image.pixels[i + 1] + without.image.pixels[i + 2];
+        brighter += a > b + 6;
+        darker += a + 6 < b;
+    }
+    const size_t pixels = with.image.pixels.size() / 4;
+    EXPECT_GT(brighter, pixels / 100) << "something glows";
+    EXPECT_LT(darker, pixels / 1000) << "the glow only adds light";
+    const std::string name = "courtyard_glow_" + std::string(sw::tiers::tierName(GetParam())) + ".png";
+    const auto compare = sw::render::compareWithGolden(with.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" / name,
+                                                     fs::path(SW_TEST_OUTPUT_DIR) / "golden");
+    EXPECT_TRUE(compare.matches) << compare.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Tiers, GlowRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);
+
+// Both post effects at once: the glow reads the edge effect's output, with every hazard
+// between them and the next frame covered (synchronization validation is on).
+TEST(PostEffects, EdgesThenGlowChainWithoutHazards) {
+    const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
+    sw::render::test::TestGpu gpu;
+    sw::render::RendererOptions options;
+    options.width = 160;
+    options.height = 120;
+    options.edges = options.glow = true;
+    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, scene, options);
+    const auto result = sw::render::renderHeadless(gpu.context, renderer, 4);
+    EXPECT_EQ(result.statistics.postPasses, 2u);
+    EXPECT_EQ(gpu.context.validationMessages(), 0);
+    renderer.resize(96, 64); // the chain follows a resize
+    EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 2).image.width, 96u);
+    EXPECT_EQ(gpu.context.validationMessages(), 0);
+}
 
 // A skinned character posed by one of its clips: the CPU-skinned vertices reach every
 // pass (the shadow included), and the image differs from the bind pose where it should.

@@ -2,6 +2,7 @@
 // scene, translucent ones blend in linear light, glyphs draw their texels, and pixels
 // outside every quad keep the scene; with validation (synchronization included) on.
 #include "context.hpp"
+#include "tier_param.hpp"
 #include "headless.hpp"
 #include "overlay_font.hpp"
 #include "overlay_pass.hpp"
@@ -105,9 +106,4 @@ TEST_P(OverlayPassTest, QuadsCoverExactlyTheirPixels) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tiers, OverlayPassTest,
-                         ::testing::Values(sw::tiers::Tier::PS11, sw::tiers::Tier::PS20, sw::tiers::Tier::PS30),
-                         [](const auto& param) {
-                             std::string name(sw::tiers::tierName(param.param));
-                             name.erase(std::remove(name.begin(), name.end(), '.'), name.end());
-                             return name;
-                         });
+                         ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);

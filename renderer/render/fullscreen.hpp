@@ -1,0 +1,27 @@
+#pragma once
+// What every post effect shares: a full-screen triangle, and one pass of it that writes
+// every pixel of a target (COLOR_ATTACHMENT_OPTIMAL) with one pipeline and one set.
+#include "context.hpp"
+#include "resources.hpp"
+
+#include <span>
+
+namespace sw::render {
+
+class FullScreenTriangle {
+public:
+    explicit FullScreenTriangle(vk::Context& context);
+
+    // The vertex input of the triangle: location 0, a vec2 in clip space.
+    static VkVertexInputBindingDescription binding() { return {0, 2 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}; }
+    static VkVertexInputAttributeDescription attribute() { return {0, 0, VK_FORMAT_R32G32_SFLOAT, 0}; }
+
+    void draw(VkCommandBuffer cmd, const vk::GpuImage& target, VkPipeline pipeline, VkPipelineLayout layout,
+              VkDescriptorSet set, std::span<const std::byte> push) const;
+
+private:
+    const vk::Device& device_;
+    vk::GpuBuffer vertices_;
+};
+
+} // namespace sw::render
