@@ -1,8 +1,8 @@
 #pragma once
 // The comparison scenes of the tier matrix, read from a list file: one "NAME PATH" per
-// line, PATH relative to the list file's folder, optionally followed by "blood" (the
-// scene's blood receivers get spray and a running field, blood_runner.hpp); '#' starts
-// a comment.
+// line, PATH relative to the list file's folder, optionally followed by options: "blood"
+// (the scene's blood receivers get spray and a running field, blood_runner.hpp), "edges"
+// and "glow" (the post effects); '#' starts a comment.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -13,6 +13,8 @@ struct MatrixScene {
     std::string name;
     std::filesystem::path file;
     bool blood = false;
+    bool edges = false;
+    bool glow = false;
 };
 
 // Throws std::runtime_error naming the list file and line for a malformed entry.
