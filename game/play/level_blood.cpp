@@ -2,6 +2,8 @@
 
 #include <glm/common.hpp>
 
+#include <algorithm>
+
 namespace sw::game {
 
 LevelBlood::LevelBlood(vk::Context& context, const scene::Scene& levelScene) {
@@ -18,6 +20,7 @@ LevelBlood::LevelBlood(vk::Context& context, const scene::Scene& levelScene) {
 void LevelBlood::attach(render::SceneRenderer& renderer, render::ShaderLibrary& shaders) {
     if (!blood_) return;
     renderer_ = &renderer;
+    framesInFlight_ = std::min(renderer.framesInFlight(), sims::GpuBlood::kActivitySlots);
     renderer.setBloodField(shaders, blood_->displayImage());
     // No splatter yet: a region that touches nothing, so no film is drawn.
     renderer.setBloodRegion(region_.value_or(scene::Bounds{glm::vec3(1e30f), glm::vec3(1e30f)}));
@@ -33,10 +36,21 @@ void LevelBlood::noteSplatter(glm::vec3 position) {
 
 bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepositSource>& landed, float seconds) {
     if (!blood_ || awakeFor_ <= 0.0f) return false;
+    // This slot's last readback is from framesInFlight_ recorded frames ago: the frame ring
+    // waited for that frame's fence before this one is recorded into its slot.
+    const uint32_t slot = frame_ % framesInFlight_;
+    if (pending_[slot]) {
+        moving_ = blood_->activityAt(slot) > 0;
+        // Blood still moving keeps the field awake past the splatter's few seconds.
+        if (moving_) awakeFor_ = std::max(awakeFor_, seconds * static_cast<float>(framesInFlight_ + 1));
+    }
     awakeFor_ -= seconds;
     if (landed) blood_->recordDeposits(cmd, *landed, params_);
     blood_->recordFrame(cmd, seconds, params_);
     blood_->recordDisplayCopy(cmd);
+    blood_->recordActivity(cmd, slot);
+    pending_[slot] = true;
+    ++frame_;
     ++framesSimulated_;
     return true;
 }

@@ -2,14 +2,16 @@
 // The blood field on the level: the hull faces behind the play plane (materials with
 // extras.blood, placed in one atlas by the level generator), fed by the splatter that
 // wounds and deaths throw at them (game_effects.hpp). It runs only while blood may still
-// move: a splatter wakes it for kLevelBloodSettings.awakeSeconds; asleep it records no
-// work, and the film keeps showing the last display. The film is drawn only around where
-// splatter was thrown (SceneRenderer::setBloodRegion).
+// move: a splatter wakes it for a few seconds (the drops' flight), and it stays awake
+// while the GPU's own count of active tiles, read back a frame-ring turn late, says blood
+// is moving; asleep it records no work, and the film keeps showing the last display.
+// The film is drawn only around where splatter was thrown (SceneRenderer::setBloodRegion).
 #include "blood_atlas.hpp"
 #include "scene_renderer.hpp"
 
 #include "blood_gpu.hpp"
 
+#include <array>
 #include <memory>
 #include <optional>
 
@@ -21,7 +23,7 @@ struct LevelBloodSettings {
     double speed = 30.0;        // texels per second at full slope
     double threshold = 0.03;    // units: thinner films stop (the trail)
     double dryRate = 0.02;      // 1/s
-    float awakeSeconds = 30.0f; // after the last splatter: time enough to run down a hull face
+    float awakeSeconds = 3.0f;  // after a splatter: its drops' flight, then the active-tile count decides
     // Where a splatter's blood can end up around its origin: 3 m aside and up, and down
     // to the floor it runs towards.
     glm::vec3 reachBelow{3.0f, 10.0f, 3.0f};
@@ -39,6 +41,8 @@ public:
     const std::vector<sims::gpu::ParticleBox>& receiverBoxes() const { return atlas_.boxes; }
     // A renderer (a new one after a tier switch) draws the film from now on.
     void attach(render::SceneRenderer& renderer, render::ShaderLibrary& shaders);
+    // Whether the last frames' readbacks found blood moving (for tests and the summary).
+    bool moving() const { return moving_; }
     void noteSplatter(glm::vec3 position);
     // In the frame's command buffer, after the particle step (landed: its deposit list,
     // or none when the particles did not step). Returns whether it recorded anything.
@@ -55,6 +59,10 @@ private:
     std::optional<scene::Bounds> region_;
     float awakeFor_ = 0.0f;
     uint64_t framesSimulated_ = 0;
+    uint32_t framesInFlight_ = 2; // the renderer's: a readback is safe that many frames later
+    std::array<bool, sims::GpuBlood::kActivitySlots> pending_{}; // an activity readback waits in that slot
+    uint32_t frame_ = 0;          // frames recorded while awake, for the readback slot
+    bool moving_ = false;
 };
 
 } // namespace sw::game

@@ -86,6 +86,9 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
     display_ = GpuBuffer(device, allocator, 4 * texels, kStorage, MemoryUse::DeviceLocal, "blood display");
     deposits_ = GpuBuffer(device, allocator, sizeof(gpu::BloodDepositHeader) + VkDeviceSize{SW_BLOOD_MAX_DEPOSITS} * sizeof(gpu::BloodDeposit),
                           kStorage, MemoryUse::DeviceLocal, "blood deposits");
+    activity_ = GpuBuffer(device, allocator, 4 * kActivitySlots, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostReadback,
+                          "blood activity readback");
+    std::memset(activity_.mapped(), 0, 4 * kActivitySlots);
     vk::ImageDesc displayDesc;
     displayDesc.format = VK_FORMAT_R8G8B8A8_UNORM;
     displayDesc.width = surface.width;
@@ -399,6 +402,24 @@ void GpuBlood::recordDisplayCopy(VkCommandBuffer cmd) {
     region.imageExtent = {surface_.width, surface_.height, 1};
     vkCmdCopyBufferToImage(cmd, display_.get(), displayImage_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     vk::imageBarrier(device, cmd, displayImage_.get(), VK_IMAGE_ASPECT_COLOR_BIT, copying, sampled);
+}
+
+void GpuBlood::recordActivity(VkCommandBuffer cmd, uint32_t slot) {
+    if (slot >= kActivitySlots) throw std::out_of_range("GpuBlood::recordActivity: slot " + std::to_string(slot));
+    const auto& device = context_.device();
+    vk::computeChainBarrier(device, cmd); // the last tile pass counted into dispatch_
+    const VkBufferCopy region{0, VkDeviceSize{4} * slot, sizeof(uint32_t)};
+    vkCmdCopyBuffer(cmd, dispatch_.get(), activity_.get(), 1, &region);
+    vk::memoryBarrier(device, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
+}
+
+uint32_t GpuBlood::activityAt(uint32_t slot) const {
+    if (slot >= kActivitySlots) throw std::out_of_range("GpuBlood::activityAt: slot " + std::to_string(slot));
+    activity_.invalidate(context_.device());
+    uint32_t count = 0;
+    std::memcpy(&count, static_cast<const char*>(activity_.mapped()) + 4 * slot, sizeof count);
+    return count;
 }
 
 BloodRun GpuBlood::advance(double dt, const BloodParams& params, uint32_t frames) {

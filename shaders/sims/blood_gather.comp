@@ -2,7 +2,7 @@
 // Pass 2 of a substep: each texel of an active tile keeps what it did not send and adds
 // what its four neighbours sent towards it. It writes only its own amount, so the update
 // is in place, race-free and without atomics on amounts: reruns are bit-identical.
-// Then the tile records whether it still holds moving blood, for the next tile list,
+// Then the tile records whether blood moved in it, for the next tile list,
 // and wet blood, for drying, and that the display must follow its new amounts.
 #include "blood_common.glsl"
 
@@ -40,7 +40,11 @@ void main() {
         const Amount kept = loadAmount(index) - Amount(abs(own.x)) - Amount(abs(own.y));
         const Amount updated = kept + inflow;
         storeAmount(index, updated);
-        if (isMoving(updated)) atomicOr(tileMoving, 1u); // shared-memory integer atomics: order-free
+        // Blood that moved (sent or received) keeps the tile listed. A texel at or above the
+        // threshold that sent nothing cannot send next substep either unless a neighbour
+        // changes, and a changing neighbour's tile is listed, so this one is dispatched too:
+        // pooled blood against a wall lets the field go idle.
+        if (own != Flux(0) || inflow != Amount(0)) atomicOr(tileMoving, 1u); // shared-memory integer atomics: order-free
         if (isWet(updated)) atomicOr(tileWet, 1u);
     }
 
