@@ -4,13 +4,14 @@
 // falloff from a volume texture, one dp3 with the normal map.
 #include "include/bindings.glsl"
 #include "include/features.glsl"
+#include "include/sway.glsl"
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 #ifdef USES_TANGENT
 layout(location = 2) in vec4 inTangent;
 #endif
-#ifdef USES_UV
+#ifdef READS_UV
 layout(location = 3) in vec2 inUv;
 #endif
 
@@ -24,6 +25,9 @@ layout(location = 3) out vec2 outUv;
 void main() {
     PointLight light = lights.pointLights[int(draw.lightIndex.x)];
     vec4 world = draw.model * vec4(inPosition, 1.0);
+#ifdef VERTEX_SWAY
+    world = swayed(world, inUv.y);
+#endif
     vec3 n = normalize(normalMatrix() * inNormal);
 #ifdef USES_TANGENT
     vec3 t = normalize(mat3(draw.model) * inTangent.xyz);

@@ -3,13 +3,14 @@
 // lights per vertex, because a ps1.1 pixel shader cannot normalize or divide.
 #include "include/bindings.glsl"
 #include "include/features.glsl"
+#include "include/sway.glsl"
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 #ifdef USES_TANGENT
 layout(location = 2) in vec4 inTangent;
 #endif
-#ifdef USES_UV
+#ifdef READS_UV
 layout(location = 3) in vec2 inUv;
 #endif
 
@@ -60,6 +61,9 @@ vec3 vertexPointLights(vec3 n, vec3 world, float first) {
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
+#ifdef VERTEX_SWAY
+    world = swayed(world, inUv.y);
+#endif
 #ifdef USES_UV
     outUv = inUv;
 #endif

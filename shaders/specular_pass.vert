@@ -3,6 +3,7 @@
 // first pass (lit.vert/lit.frag) has no slot left for it, so, as ps1.1 engines did, the
 // surface is drawn again, pulled forward by a small depth bias, and the result added.
 #include "include/bindings.glsl"
+#include "include/sway.glsl"
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -16,6 +17,9 @@ layout(location = 3) out vec4 outShadowCoord;
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
+#ifdef VERTEX_SWAY
+    world = swayed(world, inUv.y);
+#endif
     vec3 n = normalize(normalMatrix() * inNormal);
     vec3 t = normalize(mat3(draw.model) * inTangent.xyz);
     t = normalize(t - n * dot(n, t));

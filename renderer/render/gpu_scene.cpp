@@ -92,6 +92,11 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
             draw.world = node.world;
             draw.localBounds = range.bounds;
             draw.worldBounds = scene::transformBounds(range.bounds, node.world);
+            if (draw.features & kVertexSway) {
+                draw.swayAmplitude = scene.materials[static_cast<size_t>(range.material)].swayAmplitude;
+                draw.worldBounds.min -= glm::vec3(draw.swayAmplitude);
+                draw.worldBounds.max += glm::vec3(draw.swayAmplitude);
+            }
             if (node.skin >= 0 && range.primitive->skinned()) {
                 draw.skinnedNode = static_cast<int>(nodeIndex);
                 draw.source = range.primitive;
@@ -101,6 +106,11 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
                             : scene::Bounds{glm::min(bounds_.min, draw.worldBounds.min), glm::max(bounds_.max, draw.worldBounds.max)};
             first = false;
             draws_.push_back(draw);
+            // A swaying draw moves every frame: its shadow is never cached with the level's.
+            if (draw.swayAmplitude > 0.0f) {
+                markDynamic(draws_.back());
+                ++swayingDraws_;
+            }
         }
     }
     if (vertices.empty()) {

@@ -23,6 +23,7 @@ struct Draw {
     bool doubleSided = false;
     uint32_t features = 0; // the material's variant features (variant_key.hpp)
     bool bloodReceiver = false; // the blood film pass draws it again (blood_film_pass.hpp)
+    float swayAmplitude = 0.0f; // its vertices swing this far (kVertexSway): its bounds include the swing
     // Skinned draws read world-space vertices skinned on the CPU each time the pose
     // changes, from the frame's own dynamic buffer at this vertex offset; -1: static.
     int32_t skinnedVertexOffset = -1;
@@ -54,6 +55,8 @@ public:
     }
     bool hasSkins() const { return skinnedVertexCount_ > 0; }
     bool hasDynamicDraws() const { return dynamicDraws_ > 0; }
+    // Draws that sway move every frame: their shadows with them.
+    bool hasSwayingDraws() const { return swayingDraws_ > 0; }
     // Changes when a draw stops being static: a cached shadow of the static draws is stale.
     uint64_t staticVersion() const { return staticVersion_; }
 
@@ -76,6 +79,7 @@ private:
     uint64_t poseVersion_ = 1;
     size_t skinnedVertexCount_ = 0;
     size_t dynamicDraws_ = 0;
+    size_t swayingDraws_ = 0;
     uint64_t staticVersion_ = 1;
     void markDynamic(Draw& draw);
     std::vector<Draw> draws_;

@@ -102,13 +102,16 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
                                                false, true, formats.color, formats.depth, ("ps1.1 light pass " + name).c_str()}));
         }
         // ps1.1 spends its 8 slots on diffuse light: the normal map's highlight is a second pass.
+        const bool sways = (variant.features & kVertexSway) != 0;
         if (tier == tiers::Tier::PS11 && (key.featuresFor(shader::Stage::Fragment) & kNormalMap) &&
-            !specular_.contains(variant.doubleSided)) {
+            !specular_.contains({variant.doubleSided, sways})) {
+            const std::vector<shader::Define> swayDefine = sways ? std::vector<shader::Define>{{"VERTEX_SWAY", "1"}}
+                                                                 : std::vector<shader::Define>{};
             const VkShaderModule specularVertex =
-                shaders.get({"specular_pass.vert", shader::Stage::Vertex, {}, tier}).module.get();
+                shaders.get({"specular_pass.vert", shader::Stage::Vertex, swayDefine, tier}).module.get();
             const VkShaderModule specularFragment =
                 shaders.get({"specular_pass.frag", shader::Stage::Fragment, {}, tier}).module.get();
-            specular_.emplace(variant.doubleSided,
+            specular_.emplace(std::pair{variant.doubleSided, sways},
                               build(context, layouts,
                                     {specularVertex, specularFragment, 0xFu,
                                      VkCullModeFlags(variant.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT),
@@ -119,6 +122,14 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
     shadow_ = build(context, layouts,
                     {shadowVertex, VK_NULL_HANDLE, 0x1u, VK_CULL_MODE_NONE, true, false, VK_FORMAT_UNDEFINED, formats.shadow,
                      "shadow"});
+    // Swaying casters sway in the shadow pass too (position and the weight's v).
+    if (std::any_of(used.begin(), used.end(), [](const LitVariant& v) { return (v.features & kVertexSway) != 0; })) {
+        const VkShaderModule swayVertex =
+            shaders.get({"shadow.vert", shader::Stage::Vertex, {{"VERTEX_SWAY", "1"}}, tier}).module.get();
+        shadowSway_ = build(context, layouts,
+                            {swayVertex, VK_NULL_HANDLE, 0x9u, VK_CULL_MODE_NONE, true, false, VK_FORMAT_UNDEFINED,
+                             formats.shadow, "shadow, swaying"});
+    }
 }
 
 } // namespace sw::render

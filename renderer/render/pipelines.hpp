@@ -37,10 +37,10 @@ public:
 
     // The light count is clamped to what the tier's shader has slots for.
     VkPipeline lit(LitVariant variant);
-    VkPipeline shadow() const { return shadow_.get(); }
+    VkPipeline shadow(bool sways = false) const { return sways ? shadowSway_.get() : shadow_.get(); }
     // ps1.1's additive highlight pass for normal-mapped draws; VK_NULL_HANDLE at other tiers.
-    VkPipeline specularPass(bool doubleSided) const {
-        const auto it = specular_.find(doubleSided);
+    VkPipeline specularPass(bool doubleSided, bool sways) const {
+        const auto it = specular_.find({doubleSided, sways});
         return it == specular_.end() ? VK_NULL_HANDLE : it->second.get();
     }
     size_t litCount() const { return lit_.size(); }
@@ -58,7 +58,8 @@ private:
     tiers::Tier tier_;
     std::map<LitVariant, vk::Pipeline> lit_;
     vk::Pipeline shadow_; // depth only, slope-scaled bias
-    std::map<bool, vk::Pipeline> specular_; // by double-sidedness
+    vk::Pipeline shadowSway_; // the same for swaying casters; only when the scene has them
+    std::map<std::pair<bool, bool>, vk::Pipeline> specular_; // by double-sidedness and sway
     std::map<LitVariant, vk::Pipeline> lightPass_;
 };
 

@@ -165,6 +165,10 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
                               : sceneView(scene_, gpuScene_.bounds(), aspect);
     FrameLighting lighting = frameUniforms(scene_, gpuScene_.bounds(), view);
     gpu::FrameUniforms& uniforms = lighting.frame;
+    // The time the swaying vertices follow: the application's, or 60 Hz per recorded frame.
+    uniforms.cameraPosition.w = static_cast<float>(time_ ? *time_ : static_cast<double>(framesRecorded_) / 60.0);
+    ++framesRecorded_;
+    if (gpuScene_.hasSwayingDraws()) shadowsDirty_ = true; // their shadows swing too
     // zw: one texel of the blood atlas, for the film's gradient (blood_gloss.frag).
     uniforms.shadowParams = glm::vec4(0.0015f, 1.0f / static_cast<float>(options_.shadowMapSize), bloodTexel_.x, bloodTexel_.y);
     const vk::GpuBuffer& buffer = frameUniforms_[slotIndex];
@@ -286,7 +290,7 @@ void SceneRenderer::drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMat
     constants.model = draw.world;
     const glm::mat3 normal = glm::transpose(glm::inverse(glm::mat3(draw.world)));
     for (int c = 0; c < 3; ++c) constants.normalColumns[c] = glm::vec4(normal[c], 0.0f);
-    constants.lightIndex = glm::vec4(static_cast<float>(lightIndex), 0.0f, 0.0f, 0.0f);
+    constants.lightIndex = glm::vec4(static_cast<float>(lightIndex), draw.swayAmplitude, 0.0f, 0.0f);
     vkCmdPushConstants(cmd, layouts_.pipeline.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof constants, &constants);
     if (bindMaterial) {
@@ -394,7 +398,9 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     }
     // The additive passes of tiers that light in more than one pass (ps1.1's highlight).
     for (const Draw* draw : visible) {
-        const VkPipeline pipeline = (draw->features & kNormalMap) ? pipelines_.specularPass(draw->doubleSided) : VK_NULL_HANDLE;
+        const VkPipeline pipeline = (draw->features & kNormalMap)
+                                        ? pipelines_.specularPass(draw->doubleSided, (draw->features & kVertexSway) != 0)
+                                        : VK_NULL_HANDLE;
         if (!pipeline) continue;
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);

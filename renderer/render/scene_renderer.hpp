@@ -73,6 +73,8 @@ public:
     }
     // A camera set by the application (a game camera); without one, the scene's own or a framing.
     void setCamera(const glm::mat4& view, float yfov, float znear, float zfar);
+    // The time (seconds) swaying vertices follow; without one, 1/60 s per recorded frame.
+    void setTime(double seconds) { time_ = seconds; }
     void setHooks(FrameHooks hooks) { hooks_ = std::move(hooks); }
     // Draws the blood field's display (sims::GpuBlood::displayImage, which must outlive
     // the renderer's use of it) over the receivers from the next frame on.
@@ -118,6 +120,8 @@ private:
     std::unique_ptr<BloodFilmPass> bloodFilm_; // only with a blood field (setBloodField)
     glm::vec2 bloodTexel_{0.0f};
     std::optional<scene::Bounds> bloodRegion_;
+    std::optional<double> time_;
+    uint64_t framesRecorded_ = 0;
     // What never moves casts into a map of its own, rendered once; a frame where only
     // characters moved copies it and adds their shadows (shadow_pass.cpp).
     vk::GpuImage staticShadowMap_;

@@ -69,7 +69,8 @@ void SceneRenderer::recordCasters(VkCommandBuffer cmd, const vk::GpuImage& targe
     const VkRect2D scissor{{0, 0}, {options_.shadowMapSize, options_.shadowMapSize}};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow());
+    VkPipeline bound = pipelines_.shadow();
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
     const uint32_t noLights = 0; // the shadow pass reads no light block
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layouts_.pipeline.get(), 0, 1, &frameSet, 1, &noLights);
     boundVertices_ = VK_NULL_HANDLE;
@@ -78,6 +79,11 @@ void SceneRenderer::recordCasters(VkCommandBuffer cmd, const vk::GpuImage& targe
         if (casters == Casters::Static && draw.dynamic) continue;
         if (casters == Casters::Dynamic && !draw.dynamic) continue;
         if (!boxInFrustum(uniforms.lightViewProjection, draw.worldBounds)) continue;
+        const VkPipeline pipeline = pipelines_.shadow(draw.swayAmplitude > 0.0f);
+        if (pipeline != bound) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+            bound = pipeline;
+        }
         drawMesh(cmd, draw, false);
         stats_.shadowDraws++;
     }

@@ -20,6 +20,7 @@ uint32_t VariantKey::featuresFor(shader::Stage stage) const {
     for (const FeatureInfo& feature : kFeatures) {
         if (tier == tiers::Tier::PS11 && !feature.ps11Has) continue;
         if (stage == shader::Stage::Vertex && !feature.vertexReads) continue;
+        if (stage == shader::Stage::Fragment && !feature.fragmentReads) continue;
         mask |= feature.bit;
     }
     return features & mask;
@@ -42,7 +43,7 @@ uint32_t VariantKey::litVertexAttributes() const {
     const uint32_t seen = featuresFor(shader::Stage::Vertex);
     uint32_t attributes = 0x3; // position, normal
     if (seen & kNormalMap) attributes |= 0x4;
-    if (seen & (kBaseColorMap | kNormalMap | kEmissiveMap)) attributes |= 0x8;
+    if (seen & (kBaseColorMap | kNormalMap | kEmissiveMap | kVertexSway)) attributes |= 0x8; // sway: its weight is v
     return attributes;
 }
 
@@ -56,7 +57,8 @@ uint32_t materialFeatures(const scene::Scene& scene, int material) {
     if (has(m.normalTexture)) features |= kNormalMap;
     if (has(m.emissiveTexture)) features |= kEmissiveMap;
     if (m.alphaMode == scene::AlphaMode::Mask) features |= kAlphaMask;
-    // The ramp shader lights the base colour alone: no normal or emissive map, no mask.
+    if (m.swayAmplitude > 0.0f) features |= kVertexSway;
+    // The ramp shader lights the base colour alone: no normal or emissive map, no mask, no sway.
     if (m.shading == scene::Shading::Ramp) features = (features & kBaseColorMap) | kRampShading;
     return features;
 }

@@ -19,6 +19,7 @@ enum Feature : uint32_t {
     kEmissiveMap = 1u << 2,
     kAlphaMask = 1u << 3,
     kRampShading = 1u << 4, // shaders/ramp.*: the falloff ramp instead of Blinn-Phong
+    kVertexSway = 1u << 5,  // shaders/include/sway.glsl: vertices swing from a time uniform
 };
 
 struct FeatureInfo {
@@ -26,6 +27,7 @@ struct FeatureInfo {
     const char* define;
     bool vertexReads;  // the vertex stage changes with it (it passes UVs, tangents)
     bool ps11Has;      // ps1.1 has the slots for it
+    bool fragmentReads = true; // the fragment stage changes with it
 };
 
 // The one table of features: the shaders' #if blocks use these names.
@@ -36,6 +38,7 @@ inline constexpr FeatureInfo kFeatures[] = {
     {kEmissiveMap, "HAS_EMISSIVE_MAP", true, false},
     {kAlphaMask, "ALPHA_MASK", false, true},
     {kRampShading, "RAMP_SHADING", true, true},
+    {kVertexSway, "VERTEX_SWAY", true, true, false}, // a vertex-stage effect: every pixel shader ignores it
 };
 
 // How many point lights the lit fragment shader of a tier adds per pixel: ps3.0 loops

@@ -217,6 +217,14 @@ std::vector<Material> convertMaterials(const LoadContext& context) {
             material.bloodReceiver = blood.IsBool() ? blood.Get<bool>() : blood.GetNumberAsDouble() == 1.0;
         }
 
+        if (source.extras.IsObject() && source.extras.Has("sway")) {
+            const tinygltf::Value& sway = source.extras.Get("sway");
+            const double metres = sway.IsNumber() ? sway.GetNumberAsDouble() : -1.0;
+            if (!(metres >= 0.0 && metres <= 10.0))
+                context.fail(element, "extras.sway must be an amplitude in metres from 0 to 10");
+            material.swayAmplitude = static_cast<float>(metres);
+        }
+
         if (source.alphaMode == "OPAQUE") material.alphaMode = AlphaMode::Opaque;
         else if (source.alphaMode == "MASK") material.alphaMode = AlphaMode::Mask;
         else if (source.alphaMode == "BLEND") material.alphaMode = AlphaMode::Blend;

@@ -99,6 +99,7 @@ struct Material {
     bool doubleSided = false;
     Shading shading = Shading::Standard;
     bool bloodReceiver = false; // extras.blood: blood lands, runs and dries on it (blood_film.frag)
+    float swayAmplitude = 0.0f; // extras.sway (m): its vertices swing in the wind (shaders/include/sway.glsl)
 };
 
 struct Camera {

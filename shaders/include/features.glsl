@@ -5,6 +5,10 @@
 #if defined(HAS_BASE_COLOR_MAP) || defined(HAS_NORMAL_MAP) || defined(HAS_EMISSIVE_MAP)
 #define USES_UV 1
 #endif
+// The vertex stage reads TEXCOORD_0 for the UVs it passes on, or for the sway's weight.
+#if defined(USES_UV) || defined(VERTEX_SWAY)
+#define READS_UV 1
+#endif
 #ifdef HAS_NORMAL_MAP
 // TIER 30/20: the tangent frame per pixel. TIER 11: the sun in tangent space (dot3 bump).
 #define USES_TANGENT 1

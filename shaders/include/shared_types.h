@@ -35,7 +35,7 @@ SW_STRUCT(PointLight) {
 SW_STRUCT(FrameUniforms) {
     mat4 viewProjection;
     mat4 lightViewProjection;  // world -> shadow map clip space
-    vec4 cameraPosition;       // xyz, w unused
+    vec4 cameraPosition;       // xyz; w: the time in seconds (include/sway.glsl)
     vec4 sunDirection;         // xyz unit vector towards the light, w intensity
     vec4 sunColor;             // rgb linear
     vec4 ambientColor;         // rgb linear
@@ -61,7 +61,7 @@ SW_STRUCT(DrawConstants) {
     // The inverse transpose of the model's upper 3x3, as three columns (xyz used): the
     // 16 bytes this saves against a mat4 hold the light index of a per-light pass.
     vec4 normalColumns[3];
-    vec4 lightIndex;   // x: the point light a per-light pass adds (ps1.1)
+    vec4 lightIndex;   // x: the point light a per-light pass adds (ps1.1); y: the sway amplitude (m, include/sway.glsl)
 };
 
 #ifdef __cplusplus

@@ -169,6 +169,41 @@ TEST(PostEffects, EdgesThenGlowChainWithoutHazards) {
     EXPECT_EQ(gpu.context.validationMessages(), 0);
 }
 
+class SwayRender : public ::testing::TestWithParam<sw::tiers::Tier> {};
+
+// Banners and grass swing from the time uniform at every tier: the picture moves from one
+// time to another, the shadow follows every frame, the same time gives the same picture
+// however many frames led there, and a fixed time matches the golden.
+TEST_P(SwayRender, SwayingVerticesFollowTheTimeAndMatchTheGolden) {
+    const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/sway_banners.gltf").string());
+    sw::render::test::TestGpu gpu;
+    sw::render::RendererOptions options;
+    options.width = 320;
+    options.height = 240;
+    options.tier = GetParam();
+    sw::render::SceneRenderer early(gpu.context, gpu.shaders, scene, options);
+    early.setTime(0.5);
+    const auto atHalf = sw::render::renderHeadless(gpu.context, early, 2);
+    sw::render::SceneRenderer late(gpu.context, gpu.shaders, scene, options);
+    late.setTime(1.4);
+    const auto atLater = sw::render::renderHeadless(gpu.context, late, 4);
+    EXPECT_TRUE(atLater.statistics.shadowPassRun) << "swaying casters re-render the shadow every frame";
+    size_t moved = 0;
+    for (size_t i = 0; i < atHalf.image.pixels.size(); i += 4)
+        moved += std::abs(int(atHalf.image.pixels[i]) - int(atLater.image.pixels[i])) > 24;
+    EXPECT_GT(moved, atHalf.image.pixels.size() / 4 / 200) << "the banners swung";
+    late.setTime(0.5);
+    EXPECT_EQ(sw::render::renderHeadless(gpu.context, late, 1).image.pixels, atHalf.image.pixels)
+        << "the same time, the same picture";
+    EXPECT_EQ(gpu.context.validationMessages(), 0);
+    const std::string name = "sway_banners_" + std::string(sw::tiers::tierName(GetParam())) + ".png";
+    const auto compare = sw::render::compareWithGolden(atHalf.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" / name,
+                                                     fs::path(SW_TEST_OUTPUT_DIR) / "golden");
+    EXPECT_TRUE(compare.matches) << compare.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Tiers, SwayRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);
+
 // A skinned character posed by one of its clips: the CPU-skinned vertices reach every
 // pass (the shadow included), and the image differs from the bind pose where it should.
 TEST(SkinnedRender, PosedByAClipMatchesGolden) {

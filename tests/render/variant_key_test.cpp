@@ -28,6 +28,16 @@ TEST(VariantKey, VertexStageIgnoresFragmentOnlyFeatures) {
     EXPECT_TRUE(hasDefine(key.defines(Stage::Fragment), "ALPHA_MASK"));
 }
 
+TEST(VariantKey, SwayIsAVertexStageFeatureAtEveryTier) {
+    for (Tier tier : {Tier::PS11, Tier::PS20, Tier::PS30}) {
+        const VariantKey key{tier, kVertexSway | kBaseColorMap, 1};
+        EXPECT_TRUE(hasDefine(key.defines(Stage::Vertex), "VERTEX_SWAY"));
+        EXPECT_FALSE(hasDefine(key.defines(Stage::Fragment), "VERTEX_SWAY")) << "pixel shaders are shared with still draws";
+        EXPECT_EQ(key.featuresFor(Stage::Fragment), uint32_t(kBaseColorMap));
+    }
+    EXPECT_EQ((VariantKey{Tier::PS30, kVertexSway}.litVertexAttributes()), 0xBu) << "the weight is TEXCOORD_0's v";
+}
+
 TEST(VariantKey, Ps11DropsTheEmissiveMapItHasNoRegistersFor) {
     const VariantKey key{Tier::PS11, kNormalMap | kBaseColorMap | kEmissiveMap};
     EXPECT_EQ(key.featuresFor(Stage::Fragment), uint32_t(kNormalMap | kBaseColorMap));

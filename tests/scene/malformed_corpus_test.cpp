@@ -226,6 +226,12 @@ std::vector<CorruptCase> corpus() {
     cases.push_back({"BloodNotABool",
                      mutate("Box.gltf", [](Json& d) { d["materials"][0]["extras"] = Json{{"blood", "yes"}}; }),
                      {"materials[0]", "extras.blood", "true or false"}});
+    cases.push_back({"SwayNegative",
+                     mutate("Box.gltf", [](Json& d) { d["materials"][0]["extras"] = Json{{"sway", -0.5}}; }),
+                     {"materials[0]", "extras.sway", "metres"}});
+    cases.push_back({"SwayNotANumber",
+                     mutate("Box.gltf", [](Json& d) { d["materials"][0]["extras"] = Json{{"sway", "gentle"}}; }),
+                     {"materials[0]", "extras.sway"}});
     cases.push_back({"BloodANumberOtherThanOneOrZero",
                      mutate("Box.gltf", [](Json& d) { d["materials"][0]["extras"] = Json{{"blood", 2}}; }),
                      {"materials[0]", "extras.blood", "1 or 0"}});
