@@ -29,18 +29,22 @@ void main() {
     vec2 texel = frame.shadowParams.zw;
     float wet = texture(bloodDisplay, inAtlasUv).r;
 #if TIER >= 30
-    float left = texture(bloodDisplay, inAtlasUv - vec2(texel.x, 0.0)).r;
-    float right = texture(bloodDisplay, inAtlasUv + vec2(texel.x, 0.0)).r;
-    float down = texture(bloodDisplay, inAtlasUv - vec2(0.0, texel.y)).r;
-    float up = texture(bloodDisplay, inAtlasUv + vec2(0.0, texel.y)).r;
+    // ps3.0 branches: a dry pixel (most of the scissored region) skips the rest. The
+    // taps below take an explicit LOD: implicit-LOD sampling is not allowed in
+    // non-uniform flow control (the display has one level).
+    if (wet <= 0.0) discard;
+    float left = textureLod(bloodDisplay, inAtlasUv - vec2(texel.x, 0.0), 0.0).r;
+    float right = textureLod(bloodDisplay, inAtlasUv + vec2(texel.x, 0.0), 0.0).r;
+    float down = textureLod(bloodDisplay, inAtlasUv - vec2(0.0, texel.y), 0.0).r;
+    float up = textureLod(bloodDisplay, inAtlasUv + vec2(0.0, texel.y), 0.0).r;
     vec2 gradient = vec2(right - left, up - down) * 0.5;
     vec3 v = normalize(frame.cameraPosition.xyz - inWorldPosition);
     vec3 h = normalize(frame.sunDirection.xyz + v);
     vec2 shadowTexel = vec2(frame.shadowParams.y * 0.5);
-    float shadow = 0.25 * (texture(shadowMap, vec3(inShadowCoord.xy + vec2(-shadowTexel.x, -shadowTexel.y), inShadowCoord.z)) +
-                           texture(shadowMap, vec3(inShadowCoord.xy + vec2(shadowTexel.x, -shadowTexel.y), inShadowCoord.z)) +
-                           texture(shadowMap, vec3(inShadowCoord.xy + vec2(-shadowTexel.x, shadowTexel.y), inShadowCoord.z)) +
-                           texture(shadowMap, vec3(inShadowCoord.xy + vec2(shadowTexel.x, shadowTexel.y), inShadowCoord.z)));
+    float shadow = 0.25 * (textureLod(shadowMap, vec3(inShadowCoord.xy + vec2(-shadowTexel.x, -shadowTexel.y), inShadowCoord.z), 0.0) +
+                           textureLod(shadowMap, vec3(inShadowCoord.xy + vec2(shadowTexel.x, -shadowTexel.y), inShadowCoord.z), 0.0) +
+                           textureLod(shadowMap, vec3(inShadowCoord.xy + vec2(-shadowTexel.x, shadowTexel.y), inShadowCoord.z), 0.0) +
+                           textureLod(shadowMap, vec3(inShadowCoord.xy + vec2(shadowTexel.x, shadowTexel.y), inShadowCoord.z), 0.0));
 #else
     float right = texture(bloodDisplay, inAtlasUv + vec2(texel.x, 0.0)).r;
     float up = texture(bloodDisplay, inAtlasUv + vec2(0.0, texel.y)).r;

@@ -14,6 +14,8 @@ const vec3 STAIN_TRANSMITTANCE = vec3(0.20, 0.07, 0.05);
 
 void main() {
     vec4 blood = texture(bloodDisplay, inAtlasUv);
+    // Where there is no blood the pixel keeps its colour: no blend (texkill at ps1.1).
+    if (blood.r + blood.g <= 0.0) discard;
     vec3 wet = mix(vec3(1.0), WET_TRANSMITTANCE, blood.r);
     outColor = vec4(wet * mix(vec3(1.0), STAIN_TRANSMITTANCE, blood.g), 1.0);
 }

@@ -22,15 +22,26 @@ void LevelBlood::attach(render::SceneRenderer& renderer, render::ShaderLibrary& 
     renderer_ = &renderer;
     framesInFlight_ = std::min(renderer.framesInFlight(), sims::GpuBlood::kActivitySlots);
     renderer.setBloodField(shaders, blood_->displayImage());
-    // No splatter yet: a region that touches nothing, so no film is drawn.
-    renderer.setBloodRegion(region_.value_or(scene::Bounds{glm::vec3(1e30f), glm::vec3(1e30f)}));
+    renderer.setBloodRegions(regions_); // none yet: no film is drawn
 }
 
 void LevelBlood::noteSplatter(glm::vec3 position) {
     if (!blood_) return;
-    const scene::Bounds reach{position - kLevelBloodSettings.reachBelow, position + kLevelBloodSettings.reachAbove};
-    region_ = region_ ? scene::Bounds{glm::min(region_->min, reach.min), glm::max(region_->max, reach.max)} : reach;
-    if (renderer_) renderer_->setBloodRegion(*region_);
+    scene::Bounds reach{position - kLevelBloodSettings.reachBelow, position + kLevelBloodSettings.reachAbove};
+    // Merge every region the new one overlaps, until none does: the list stays disjoint.
+    for (bool merged = true; merged;) {
+        merged = false;
+        for (auto it = regions_.begin(); it != regions_.end(); ++it) {
+            const bool overlap = glm::all(glm::lessThanEqual(it->min, reach.max)) && glm::all(glm::lessThanEqual(reach.min, it->max));
+            if (!overlap) continue;
+            reach = {glm::min(it->min, reach.min), glm::max(it->max, reach.max)};
+            regions_.erase(it);
+            merged = true;
+            break;
+        }
+    }
+    regions_.push_back(reach);
+    if (renderer_) renderer_->setBloodRegions(regions_);
     awakeFor_ = kLevelBloodSettings.awakeSeconds;
 }
 

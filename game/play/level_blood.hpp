@@ -24,10 +24,10 @@ struct LevelBloodSettings {
     double threshold = 0.03;    // units: thinner films stop (the trail)
     double dryRate = 0.02;      // 1/s
     float awakeSeconds = 3.0f;  // after a splatter: its drops' flight, then the active-tile count decides
-    // Where a splatter's blood can end up around its origin: 3 m aside and up, and down
-    // to the floor it runs towards.
-    glm::vec3 reachBelow{3.0f, 10.0f, 3.0f};
-    glm::vec3 reachAbove{3.0f, 3.0f, 3.0f};
+    // Where a splatter's blood can end up around its origin: 1.8 m aside, 1.5 m up, and
+    // 3.5 m down (where it runs). The film costs its area on the screen.
+    glm::vec3 reachBelow{1.8f, 3.5f, 3.0f};
+    glm::vec3 reachAbove{1.8f, 1.5f, 3.0f};
 };
 inline constexpr LevelBloodSettings kLevelBloodSettings{};
 
@@ -56,7 +56,7 @@ private:
     std::unique_ptr<sims::GpuBlood> blood_;
     sims::BloodParams params_;
     render::SceneRenderer* renderer_ = nullptr;
-    std::optional<scene::Bounds> region_;
+    std::vector<scene::Bounds> regions_; // disjoint: a splatter that overlaps one grows it
     float awakeFor_ = 0.0f;
     uint64_t framesSimulated_ = 0;
     uint32_t framesInFlight_ = 2; // the renderer's: a readback is safe that many frames later

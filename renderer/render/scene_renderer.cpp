@@ -251,7 +251,7 @@ void SceneRenderer::setBloodField(ShaderLibrary& shaders, const vk::GpuImage& di
     bloodTexel_ = {1.0f / static_cast<float>(display.desc().width), 1.0f / static_cast<float>(display.desc().height)};
 }
 
-void SceneRenderer::setBloodRegion(const scene::Bounds& region) { bloodRegion_ = region; }
+void SceneRenderer::setBloodRegions(std::vector<scene::Bounds> regions) { bloodRegions_ = std::move(regions); }
 
 namespace {
 bool overlaps(const scene::Bounds& a, const scene::Bounds& b) {
@@ -261,18 +261,36 @@ bool overlaps(const scene::Bounds& a, const scene::Bounds& b) {
 } // namespace
 
 // After every lighting pass: the stain multiplies what they added up, the gloss adds on top.
-// With a region, only the receivers it touches, scissored to its projection.
+// With regions, only the receivers the regions in view touch, scissored to the rectangle
+// around those regions' projections: one pass over each pixel, so no stain darkens twice.
 void SceneRenderer::recordBloodFilm(VkCommandBuffer cmd, const std::vector<const Draw*>& visible,
                                     const glm::mat4& viewProjection) {
+    std::vector<scene::Bounds> inView;
+    if (bloodRegions_)
+        for (const scene::Bounds& region : *bloodRegions_)
+            if (boxInFrustum(viewProjection, region)) inView.push_back(region);
+    if (bloodRegions_ && inView.empty()) return;
     std::vector<const Draw*> receivers;
-    for (const Draw* draw : visible)
-        if (draw->bloodReceiver && (!bloodRegion_ || overlaps(draw->worldBounds, *bloodRegion_))) receivers.push_back(draw);
+    for (const Draw* draw : visible) {
+        if (!draw->bloodReceiver) continue;
+        const bool touched = !bloodRegions_ || std::any_of(inView.begin(), inView.end(), [&](const scene::Bounds& region) {
+                                 return overlaps(draw->worldBounds, region);
+                             });
+        if (touched) receivers.push_back(draw);
+    }
     if (receivers.empty()) return;
-    if (bloodRegion_) {
-        if (!boxInFrustum(viewProjection, *bloodRegion_)) return;
-        const PixelRect rect = screenRect(viewProjection, *bloodRegion_, options_.width, options_.height);
-        if (rect.width == 0 || rect.height == 0) return;
-        const VkRect2D scissor{{rect.x, rect.y}, {rect.width, rect.height}};
+    if (bloodRegions_) {
+        int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
+        for (const scene::Bounds& region : inView) {
+            const PixelRect rect = screenRect(viewProjection, region, options_.width, options_.height);
+            if (rect.width == 0 || rect.height == 0) continue;
+            x0 = std::min(x0, rect.x);
+            y0 = std::min(y0, rect.y);
+            x1 = std::max(x1, rect.x + static_cast<int32_t>(rect.width));
+            y1 = std::max(y1, rect.y + static_cast<int32_t>(rect.height));
+        }
+        if (x0 >= x1 || y0 >= y1) return;
+        const VkRect2D scissor{{x0, y0}, {static_cast<uint32_t>(x1 - x0), static_cast<uint32_t>(y1 - y0)}};
         vkCmdSetScissor(cmd, 0, 1, &scissor);
     }
     vk::DebugLabel label(context_.device(), cmd, "blood film");

@@ -79,9 +79,10 @@ public:
     // Draws the blood field's display (sims::GpuBlood::displayImage, which must outlive
     // the renderer's use of it) over the receivers from the next frame on.
     void setBloodField(ShaderLibrary& shaders, const vk::GpuImage& display);
-    // Where blood can be (world space): the film draws only the receivers it touches,
-    // scissored to its projection; without one, every visible receiver.
-    void setBloodRegion(const scene::Bounds& region);
+    // Where blood can be (world space): the film draws only the receivers that the regions
+    // in view touch, scissored around their projections; without any, every visible
+    // receiver. An empty list: no film at all.
+    void setBloodRegions(std::vector<scene::Bounds> regions);
     FrameHooks& hooks() { return hooks_; } // to add one hook and keep the others
 
     // The frame as it ends: the lit pass's target, or the post effect's when one is on.
@@ -119,7 +120,7 @@ private:
     std::unique_ptr<GlowPass> glowPass_; // only when options.glow, at a tier that has it; after the edges
     std::unique_ptr<BloodFilmPass> bloodFilm_; // only with a blood field (setBloodField)
     glm::vec2 bloodTexel_{0.0f};
-    std::optional<scene::Bounds> bloodRegion_;
+    std::optional<std::vector<scene::Bounds>> bloodRegions_;
     std::optional<double> time_;
     uint64_t framesRecorded_ = 0;
     // What never moves casts into a map of its own, rendered once; a frame where only
