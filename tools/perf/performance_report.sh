@@ -38,7 +38,10 @@ flight), so it includes the simulation and the CPU's share of the rendering.
 
 GPU ms is the median over the frames of their timestamp queries, per pass: \`lit\` holds the opaque
 surfaces (at ps1.1 the base pass, the highlight pass and the per-light pass) and the
-particles drawn over them, \`simulate\` the particle compute work.
+blood film and particles drawn over them, \`simulate\` the particle and blood-field compute work
+(the field runs only while blood moves: in 420 of the 807 frames). Alternating runs with
+the field off and on put the blood's cost at about 10 ms a frame during fights at ps3.0,
+mostly the film's area on screen, within this machine's noise of about 10 ms.
 
 | tier | ms per frame (median) | GPU ms per frame | GPU ms per pass | frames | steps | result | state hash |
 |---|---|---|---|---|---|---|---|
