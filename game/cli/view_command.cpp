@@ -166,11 +166,9 @@ int runView(const ViewOptions& options) {
     std::printf("  point lights bound to draws %u; per-light passes %u over %u pixels\n", result.statistics.drawLights,
                 result.statistics.lightPasses, result.statistics.lightPassPixels);
     if (blood) {
-        double wet = 0.0, stain = 0.0;
-        for (double units : blood->field().amountsInUnits()) wet += units;
-        for (double units : blood->field().stainsInUnits()) stain += units;
+        const sims::BloodTotals totals = blood->field().totals();
         std::printf("  blood: %u drops thrown; on the receivers %.3f units wet, %.3f dried; film over %u draw(s)\n",
-                    blood->emittedTotal(), wet, stain, result.statistics.bloodFilmDraws);
+                    blood->emittedTotal(), totals.wet, totals.stain, result.statistics.bloodFilmDraws);
     }
     for (const auto& pass : result.passTimes) std::printf("  gpu %-8s %.3f ms\n", pass.name.c_str(), pass.milliseconds);
     if (!options.screenshot.empty()) std::printf("  wrote %s\n", options.screenshot.c_str());

@@ -66,9 +66,7 @@ GameEffects::GameEffects(vk::Context& context, render::ShaderLibrary& shaders, r
         }
         if (!blood_) return;
         std::optional<sims::BloodDepositSource> landed;
-        if (stepParticles)
-            landed = sims::BloodDepositSource{particles_.depositBuffer(), particles_.depositCountBuffer(),
-                                              sims::GpuParticles::depositCountOffset(), particles_.depositCapacity(), 0};
+        if (stepParticles) landed = particles_.depositSource(0);
         if (blood_->record(cmd, landed, std::max(frameSeconds_, 1e-4f)) && landed) particles_.recordClearDeposits(cmd);
     };
     renderer.hooks().afterOpaque = [this](VkCommandBuffer cmd, const render::View& view) {
@@ -124,10 +122,12 @@ void GameEffects::observeStep(const World& world) {
         switch (event.kind) {
         case EventKind::Shot: emit(muzzleFlash_, event.position, event.direction, 1.0f); break;
         case EventKind::Impact: emit(sparks_, event.position, -event.direction, 0.5f); break;
-        case EventKind::BloodSpray:
-            emit(bloodSpray_, event.position, event.direction, std::clamp(event.amount, 0.25f, 3.0f) * 0.5f);
-            splatter(event.position, event.direction, std::clamp(event.amount, 0.25f, 3.0f) * 0.5f);
+        case EventKind::BloodSpray: {
+            const float scale = std::clamp(event.amount, 0.25f, 3.0f) * 0.5f;
+            emit(bloodSpray_, event.position, event.direction, scale);
+            splatter(event.position, event.direction, scale);
             break;
+        }
         default: break;
         }
     }

@@ -32,8 +32,7 @@ void LevelBlood::noteSplatter(glm::vec3 position) {
     for (bool merged = true; merged;) {
         merged = false;
         for (auto it = regions_.begin(); it != regions_.end(); ++it) {
-            const bool overlap = glm::all(glm::lessThanEqual(it->min, reach.max)) && glm::all(glm::lessThanEqual(reach.min, it->max));
-            if (!overlap) continue;
+            if (!scene::overlaps(*it, reach)) continue;
             reach = {glm::min(it->min, reach.min), glm::max(it->max, reach.max)};
             regions_.erase(it);
             merged = true;
@@ -50,10 +49,9 @@ bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepo
     // This slot's last readback is from framesInFlight_ recorded frames ago: the frame ring
     // waited for that frame's fence before this one is recorded into its slot.
     const uint32_t slot = frame_ % framesInFlight_;
-    if (pending_[slot]) {
-        moving_ = blood_->activityAt(slot) > 0;
+    if (pending_[slot] && blood_->activityAt(slot) > 0) {
         // Blood still moving keeps the field awake past the splatter's few seconds.
-        if (moving_) awakeFor_ = std::max(awakeFor_, seconds * static_cast<float>(framesInFlight_ + 1));
+        awakeFor_ = std::max(awakeFor_, seconds * static_cast<float>(framesInFlight_ + 1));
     }
     awakeFor_ -= seconds;
     if (landed) blood_->recordDeposits(cmd, *landed, params_);
@@ -68,10 +66,8 @@ bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepo
 
 double LevelBlood::unitsOnTheLevel() {
     if (!blood_) return 0.0;
-    double total = 0.0;
-    for (double units : blood_->amountsInUnits()) total += units;
-    for (double units : blood_->stainsInUnits()) total += units;
-    return total;
+    const sims::BloodTotals totals = blood_->totals();
+    return totals.wet + totals.stain;
 }
 
 } // namespace sw::game

@@ -5,7 +5,7 @@
 // move: a splatter wakes it for a few seconds (the drops' flight), and it stays awake
 // while the GPU's own count of active tiles, read back a frame-ring turn late, says blood
 // is moving; asleep it records no work, and the film keeps showing the last display.
-// The film is drawn only around where splatter was thrown (SceneRenderer::setBloodRegion).
+// The film is drawn only around where splatter was thrown (SceneRenderer::setBloodRegions).
 #include "blood_atlas.hpp"
 #include "scene_renderer.hpp"
 
@@ -41,8 +41,6 @@ public:
     const std::vector<sims::gpu::ParticleBox>& receiverBoxes() const { return atlas_.boxes; }
     // A renderer (a new one after a tier switch) draws the film from now on.
     void attach(render::SceneRenderer& renderer, render::ShaderLibrary& shaders);
-    // Whether the last frames' readbacks found blood moving (for tests and the summary).
-    bool moving() const { return moving_; }
     void noteSplatter(glm::vec3 position);
     // In the frame's command buffer, after the particle step (landed: its deposit list,
     // or none when the particles did not step). Returns whether it recorded anything.
@@ -62,7 +60,6 @@ private:
     uint32_t framesInFlight_ = 2; // the renderer's: a readback is safe that many frames later
     std::array<bool, sims::GpuBlood::kActivitySlots> pending_{}; // an activity readback waits in that slot
     uint32_t frame_ = 0;          // frames recorded while awake, for the readback slot
-    bool moving_ = false;
 };
 
 } // namespace sw::game

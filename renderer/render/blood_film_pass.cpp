@@ -1,6 +1,5 @@
 #include "blood_film_pass.hpp"
 
-#include "check.hpp"
 #include "graphics_pipeline.hpp"
 #include "sampler.hpp"
 #include "scene.hpp"
@@ -11,8 +10,6 @@
 
 namespace sw::render {
 namespace {
-
-constexpr vk::DepthBias kOverlayBias{-2.0f, -1.0f}; // as the additive passes (pipelines.cpp)
 
 vk::Pipeline buildPipeline(vk::Context& context, VkPipelineLayout layout, VkShaderModule vertex, VkShaderModule fragment,
                            bool gloss, const TargetFormats& formats, const char* name) {
@@ -31,7 +28,7 @@ vk::Pipeline buildPipeline(vk::Context& context, VkPipelineLayout layout, VkShad
     desc.bindings = {&binding, 1};
     desc.attributes = attributes;
     desc.depthWrite = false;
-    desc.depthBias = &kOverlayBias;
+    desc.depthBias = &kRedrawDepthBias;
     desc.blend = gloss ? vk::Blend::Additive : vk::Blend::Multiply;
     desc.color = formats.color;
     desc.depth = formats.depth;

@@ -63,9 +63,7 @@ void BloodRunner::recordCompute(VkCommandBuffer cmd) {
     emitter.requested = step_ % std::max(burstEvery, 1u) == 0 ? spray_.burst : 0u;
     emitted_ += emitter.requested;
     particles_.recordStep(cmd, {emitter}, static_cast<float>(stepSeconds_));
-    const sims::BloodDepositSource landed{particles_.depositBuffer(), particles_.depositCountBuffer(),
-                                          sims::GpuParticles::depositCountOffset(), particles_.depositCapacity(), 0};
-    blood_->recordDeposits(cmd, landed, params_);
+    blood_->recordDeposits(cmd, particles_.depositSource(0), params_);
     particles_.recordClearDeposits(cmd);
     blood_->recordFrame(cmd, stepSeconds_, params_);
     blood_->recordDisplayCopy(cmd);

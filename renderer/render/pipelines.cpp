@@ -34,12 +34,9 @@ vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const Pipe
     std::vector<VkVertexInputAttributeDescription> used;
     for (uint32_t i = 0; i < 4; ++i)
         if (desc.attributeMask & (1u << i)) used.push_back(attributes[i]);
-    // Shadow casters are pushed back against acne. An additive pass is pulled forward
-    // instead, so the same surface passes LESS_OR_EQUAL whatever rounding its second
-    // transform takes (invariant gl_Position would say it, but Mesa rejects the decoration
-    // on the gl_PerVertex member glslang puts it on).
+    // Shadow casters are pushed back against acne; an additive pass is pulled forward
+    // (kRedrawDepthBias).
     static constexpr vk::DepthBias kShadowBias{1.25f, 1.75f};
-    static constexpr vk::DepthBias kAdditiveBias{-2.0f, -1.0f};
     vk::GraphicsPipelineDesc pipeline;
     pipeline.layout = layouts.pipeline.get();
     pipeline.vertex = desc.vertex;
@@ -48,7 +45,7 @@ vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const Pipe
     pipeline.attributes = used;
     pipeline.cull = desc.cull;
     pipeline.depthWrite = !desc.additive;
-    pipeline.depthBias = desc.additive ? &kAdditiveBias : desc.depthBias ? &kShadowBias : nullptr;
+    pipeline.depthBias = desc.additive ? &kRedrawDepthBias : desc.depthBias ? &kShadowBias : nullptr;
     pipeline.blend = desc.additive ? vk::Blend::Additive : vk::Blend::Opaque;
     pipeline.color = desc.color;
     pipeline.depth = desc.depth;

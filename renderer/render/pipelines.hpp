@@ -1,6 +1,7 @@
 #pragma once
 // Graphics pipelines for the scene passes, built with dynamic rendering against the
 // target formats, through the on-disk pipeline cache.
+#include "graphics_pipeline.hpp"
 #include "layouts.hpp"
 #include "shader_library.hpp"
 #include "variant_key.hpp"
@@ -15,6 +16,12 @@ struct TargetFormats {
     VkFormat depth = VK_FORMAT_D32_SFLOAT;
     VkFormat shadow = VK_FORMAT_D32_SFLOAT;
 };
+
+// A pass that draws surfaces again over their lit selves (ps1.1's additive passes, the
+// blood film) is pulled forward by this, so the same surface passes LESS_OR_EQUAL whatever
+// rounding its second transform takes (invariant gl_Position would say it, but Mesa
+// rejects the decoration on the gl_PerVertex member glslang puts it on).
+inline constexpr vk::DepthBias kRedrawDepthBias{-2.0f, -1.0f};
 
 struct LitVariant {
     uint32_t features = 0;

@@ -253,12 +253,6 @@ void SceneRenderer::setBloodField(ShaderLibrary& shaders, const vk::GpuImage& di
 
 void SceneRenderer::setBloodRegions(std::vector<scene::Bounds> regions) { bloodRegions_ = std::move(regions); }
 
-namespace {
-bool overlaps(const scene::Bounds& a, const scene::Bounds& b) {
-    return a.min.x <= b.max.x && b.min.x <= a.max.x && a.min.y <= b.max.y && b.min.y <= a.max.y && a.min.z <= b.max.z &&
-           b.min.z <= a.max.z;
-}
-} // namespace
 
 // After every lighting pass: the stain multiplies what they added up, the gloss adds on top.
 // With regions, only the receivers the regions in view touch, scissored to the rectangle
@@ -274,7 +268,7 @@ void SceneRenderer::recordBloodFilm(VkCommandBuffer cmd, const std::vector<const
     for (const Draw* draw : visible) {
         if (!draw->bloodReceiver) continue;
         const bool touched = !bloodRegions_ || std::any_of(inView.begin(), inView.end(), [&](const scene::Bounds& region) {
-                                 return overlaps(draw->worldBounds, region);
+                                 return scene::overlaps(draw->worldBounds, region);
                              });
         if (touched) receivers.push_back(draw);
     }

@@ -2,6 +2,7 @@
 #include "scene.hpp"
 
 #include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
 
 #include <limits>
 
@@ -24,6 +25,10 @@ void forEachNodeDepthFirst(const Scene& scene, Visit&& visit) {
 }
 
 } // namespace
+
+bool overlaps(const Bounds& a, const Bounds& b) {
+    return glm::all(glm::lessThanEqual(a.min, b.max)) && glm::all(glm::lessThanEqual(b.min, a.max));
+}
 
 Bounds transformBounds(const Bounds& local, const glm::mat4& transform) {
     glm::vec3 lo(std::numeric_limits<float>::max());

@@ -37,6 +37,8 @@ struct Bounds {
 // The box around `local` transformed by `transform` (its 8 corners): exact for the box,
 // a conservative bound for what it encloses.
 Bounds transformBounds(const Bounds& local, const glm::mat4& transform);
+// Whether two boxes share a point (touching counts).
+bool overlaps(const Bounds& a, const Bounds& b);
 
 struct Primitive {
     std::vector<Vertex> vertices;

@@ -25,12 +25,6 @@ constexpr VkBufferUsageFlags kStorage =
 
 uint32_t bytesPerAmount(BloodStorage storage) { return storage == BloodStorage::Fp16 ? 2u : 4u; }
 
-std::vector<double> halvesToUnits(const std::vector<uint16_t>& halves) {
-    std::vector<double> units(halves.size());
-    std::transform(halves.begin(), halves.end(), units.begin(), [](uint16_t h) { return double{halfToFloat(h)}; });
-    return units;
-}
-
 std::vector<shader::Define> storageDefines(BloodStorage storage) {
     if (storage == BloodStorage::Fp32) return {{"BLOOD_STORAGE_FP32", ""}};
     if (storage == BloodStorage::Fp16) return {{"BLOOD_STORAGE_FP16", ""}};
@@ -230,21 +224,26 @@ std::vector<float> GpuBlood::fp32Amounts() {
     return amounts;
 }
 
-std::vector<double> GpuBlood::amountsInUnits() {
+// A per-texel field (the amounts or the stains) in units, whatever the storage.
+std::vector<double> GpuBlood::unitsIn(const vk::GpuBuffer& field) {
+    std::vector<double> units(surface_.texels());
     if (storage_ == BloodStorage::Fixed32) {
-        const auto steps = fixedAmounts();
-        std::vector<double> units(steps.size());
+        std::vector<uint32_t> steps(units.size());
+        download(steps.data(), steps.size() * 4, field);
         std::transform(steps.begin(), steps.end(), units.begin(), fromFixed);
-        return units;
+    } else if (storage_ == BloodStorage::Fp16) {
+        std::vector<uint16_t> halves(units.size());
+        download(halves.data(), halves.size() * 2, field);
+        std::transform(halves.begin(), halves.end(), units.begin(), [](uint16_t h) { return double{halfToFloat(h)}; });
+    } else {
+        std::vector<float> amounts(units.size());
+        download(amounts.data(), amounts.size() * 4, field);
+        std::copy(amounts.begin(), amounts.end(), units.begin());
     }
-    if (storage_ == BloodStorage::Fp16) {
-        std::vector<uint16_t> halves(surface_.texels());
-        download(halves.data(), halves.size() * 2, amounts_);
-        return halvesToUnits(halves);
-    }
-    const auto amounts = fp32Amounts();
-    return {amounts.begin(), amounts.end()};
+    return units;
 }
+
+std::vector<double> GpuBlood::amountsInUnits() { return unitsIn(amounts_); }
 
 std::vector<uint32_t> GpuBlood::fixedStains() {
     if (storage_ != BloodStorage::Fixed32) throw std::logic_error("fixedStains of a float field");
@@ -253,21 +252,13 @@ std::vector<uint32_t> GpuBlood::fixedStains() {
     return steps;
 }
 
-std::vector<double> GpuBlood::stainsInUnits() {
-    std::vector<double> units(surface_.texels());
-    if (storage_ == BloodStorage::Fixed32) {
-        const auto steps = fixedStains();
-        std::transform(steps.begin(), steps.end(), units.begin(), fromFixed);
-    } else if (storage_ == BloodStorage::Fp16) {
-        std::vector<uint16_t> halves(surface_.texels());
-        download(halves.data(), halves.size() * 2, stains_);
-        units = halvesToUnits(halves);
-    } else {
-        std::vector<float> amounts(surface_.texels());
-        download(amounts.data(), amounts.size() * 4, stains_);
-        std::copy(amounts.begin(), amounts.end(), units.begin());
-    }
-    return units;
+std::vector<double> GpuBlood::stainsInUnits() { return unitsIn(stains_); }
+
+BloodTotals GpuBlood::totals() {
+    BloodTotals totals;
+    for (double units : amountsInUnits()) totals.wet += units;
+    for (double units : stainsInUnits()) totals.stain += units;
+    return totals;
 }
 
 std::vector<uint32_t> GpuBlood::displayTexels() {
@@ -300,6 +291,22 @@ void GpuBlood::recordSubstep(VkCommandBuffer cmd) {
     vk::computeChainBarrier(device, cmd);
 }
 
+// The set and this pass's push constants, for the passes recorded after it.
+void GpuBlood::bind(VkCommandBuffer cmd, const gpu::BloodPushConstants& push) const {
+    const VkDescriptorSet descriptorSet = set_->set();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set_->layout(), 0, 1, &descriptorSet, 0, nullptr);
+    vkCmdPushConstants(cmd, set_->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+}
+
+// The flags follow the host's amounts and the threshold in use: stale after the host
+// wrote amounts or the threshold changed.
+bool GpuBlood::needsMark(double threshold) const { return flagsStale_ || threshold != markedThreshold_; }
+
+void GpuBlood::marked(double threshold) {
+    flagsStale_ = false;
+    markedThreshold_ = threshold;
+}
+
 void GpuBlood::recordMark(VkCommandBuffer cmd) {
     // The flags and the display follow the host's amounts and this threshold.
     const auto& device = context_.device();
@@ -326,18 +333,15 @@ void GpuBlood::recordFrameListPass(VkCommandBuffer cmd, VkPipeline lister, VkPip
 void GpuBlood::recordDrying(VkCommandBuffer cmd) { recordFrameListPass(cmd, wetTilesPipeline_.get(), dryPipeline_.get()); }
 
 void GpuBlood::recordDisplayUpdate(VkCommandBuffer cmd) {
-    const gpu::BloodPushConstants push = pushConstants(surface_, BloodParams{}, 0.0, 0);
-    const VkDescriptorSet descriptorSet = set_->set();
     vk::computeChainBarrier(context_.device(), cmd);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set_->layout(), 0, 1, &descriptorSet, 0, nullptr);
-    vkCmdPushConstants(cmd, set_->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    bind(cmd, pushConstants(surface_, BloodParams{}, 0.0, 0));
     // Host amounts not yet marked: the mark pass writes the whole display (the next step
     // marks again, with its own threshold).
     if (flagsStale_) recordMark(cmd);
     recordFrameListPass(cmd, dirtyTilesPipeline_.get(), displayPipeline_.get());
 }
 
-// One frame: its substeps, then drying once (when on). push_ is bound already.
+// One frame: its substeps, then drying once (when on). The set is bound already.
 void GpuBlood::recordFrameWork(VkCommandBuffer cmd, uint32_t substeps, bool dry) {
     for (uint32_t i = 0; i < substeps; ++i) recordSubstep(cmd);
     if (dry) recordDrying(cmd);
@@ -347,16 +351,11 @@ void GpuBlood::recordFrame(VkCommandBuffer cmd, double dt, const BloodParams& pa
     validate(params);
     const SubstepPlan plan = planSubsteps(dt, params.speed);
     const uint32_t dryFraction = dryFraction32(params.dryRate, dt);
-    push_ = pushConstants(surface_, params, plan.speedTimesDt, dryFraction);
-    const bool mark = flagsStale_ || params.threshold != markedThreshold_;
-    const VkDescriptorSet descriptorSet = set_->set();
     vk::computeChainBarrier(context_.device(), cmd); // after the last frame's passes and copies
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set_->layout(), 0, 1, &descriptorSet, 0, nullptr);
-    vkCmdPushConstants(cmd, set_->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push_, &push_);
-    if (mark) recordMark(cmd);
+    bind(cmd, pushConstants(surface_, params, plan.speedTimesDt, dryFraction));
+    if (needsMark(params.threshold)) recordMark(cmd);
     recordFrameWork(cmd, plan.count, dryFraction != 0);
-    flagsStale_ = false;
-    markedThreshold_ = params.threshold;
+    marked(params.threshold);
 }
 
 void GpuBlood::recordDeposits(VkCommandBuffer cmd, const BloodDepositSource& source, const BloodParams& params) {
@@ -375,12 +374,9 @@ void GpuBlood::recordDeposits(VkCommandBuffer cmd, const BloodDepositSource& sou
     const VkBufferCopy list{0, sizeof(gpu::BloodDepositHeader), VkDeviceSize{capacity} * sizeof(gpu::BloodDeposit)};
     vkCmdCopyBuffer(cmd, source.deposits, deposits_.get(), 1, &list);
     vk::computeChainBarrier(device, cmd);
-    const VkDescriptorSet descriptorSet = set_->set();
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set_->layout(), 0, 1, &descriptorSet, 0, nullptr);
-    vkCmdPushConstants(cmd, set_->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-    if (flagsStale_ || params.threshold != markedThreshold_) recordMark(cmd);
-    flagsStale_ = false;
-    markedThreshold_ = params.threshold;
+    bind(cmd, push);
+    if (needsMark(params.threshold)) recordMark(cmd);
+    marked(params.threshold);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, depositPipeline_.get());
     vkCmdDispatch(cmd, (capacity + 63) / 64, 1, 1);
     vk::computeChainBarrier(device, cmd); // every deposit landed before the flags read the texels
@@ -431,12 +427,11 @@ BloodRun GpuBlood::advance(double dt, const BloodParams& params, uint32_t frames
     const uint32_t totalFrames = (plan.count > 0 || dry) ? frames : 0;
     const auto& device = context_.device();
     const gpu::BloodPushConstants push = pushConstants(surface_, params, plan.speedTimesDt, dryFraction);
-    const bool mark = flagsStale_ || params.threshold != markedThreshold_;
+    const bool mark = needsMark(params.threshold);
     if (totalFrames == 0 && !mark) return run;
 
     // Whole frames per submission, about kSubstepsPerSubmission substeps each.
     const uint32_t framesPerSubmission = std::max(1u, kSubstepsPerSubmission / std::max(plan.count, 1u));
-    const VkDescriptorSet descriptorSet = set_->set();
     vk::OneShotCommands commands(device);
     vk::GpuTimer timer(device, 1, "blood timer");
     uint32_t done = 0;
@@ -444,8 +439,7 @@ BloodRun GpuBlood::advance(double dt, const BloodParams& params, uint32_t frames
     while (first || done < totalFrames) {
         const uint32_t count = std::min(framesPerSubmission, totalFrames - done);
         commands.run([&](VkCommandBuffer cmd) {
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set_->layout(), 0, 1, &descriptorSet, 0, nullptr);
-            vkCmdPushConstants(cmd, set_->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+            bind(cmd, push);
             if (first && mark) recordMark(cmd);
             timer.reset(cmd);
             timer.begin(cmd, "blood substeps");
@@ -456,8 +450,7 @@ BloodRun GpuBlood::advance(double dt, const BloodParams& params, uint32_t frames
         done += count;
         first = false;
     }
-    flagsStale_ = false;
-    markedThreshold_ = params.threshold;
+    marked(params.threshold);
     run.substeps = plan.count * totalFrames;
     return run;
 }

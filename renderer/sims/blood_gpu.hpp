@@ -13,6 +13,11 @@
 
 namespace sw::sims {
 
+struct BloodTotals {
+    double wet = 0.0;   // units in the moving film
+    double stain = 0.0; // units dried
+};
+
 struct BloodRun {
     uint32_t substeps = 0;
     double gpuMilliseconds = 0.0; // timestamps around the substeps, summed over submissions
@@ -55,6 +60,7 @@ public:
     std::vector<double> amountsInUnits();
     std::vector<uint32_t> fixedStains();   // fixed storage only: the dried blood
     std::vector<double> stainsInUnits();
+    BloodTotals totals(); // summed over the field, in units
     std::vector<uint32_t> displayTexels(); // RGBA8 per texel, as the renderer samples it (brought up to date)
 
     // `frames` frames of `dt` seconds, each planSubsteps(dt) substeps, submitted in chunks.
@@ -92,6 +98,10 @@ private:
     void upload(const void* data, VkDeviceSize bytes, const vk::GpuBuffer& target);
     void download(void* data, VkDeviceSize bytes, const vk::GpuBuffer& source);
     void recordSubstep(VkCommandBuffer cmd);
+    void bind(VkCommandBuffer cmd, const gpu::BloodPushConstants& push) const;
+    bool needsMark(double threshold) const;
+    void marked(double threshold);
+    std::vector<double> unitsIn(const vk::GpuBuffer& field);
     void recordMark(VkCommandBuffer cmd);
     void recordDrying(VkCommandBuffer cmd);
     void recordFrameListPass(VkCommandBuffer cmd, VkPipeline lister, VkPipeline pass);
@@ -112,7 +122,6 @@ private:
     vk::Pipeline depositPipeline_, depositFlagsPipeline_; // fixed storage only
     bool flagsStale_ = true;   // amounts written by the host: every tile's moving flag must be recomputed
     double markedThreshold_ = -1.0;
-    gpu::BloodPushConstants push_{}; // the last recorded frame's, for passes between frames
 };
 
 } // namespace sw::sims

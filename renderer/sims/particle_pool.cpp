@@ -235,7 +235,7 @@ void GpuParticles::clearDeposits() {
 void GpuParticles::recordClearDeposits(VkCommandBuffer cmd) {
     const auto& device = context_.device();
     vk::computeChainBarrier(device, cmd);
-    vkCmdFillBuffer(cmd, counters_.get(), depositCountOffset(), sizeof(uint32_t), 0);
+    vkCmdFillBuffer(cmd, counters_.get(), offsetof(gpu::ParticleCounters, deposits), sizeof(uint32_t), 0);
     vk::computeChainBarrier(device, cmd);
 }
 

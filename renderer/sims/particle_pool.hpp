@@ -4,7 +4,9 @@
 // dead), the simulate pass's indirect arguments), emit, simulate (indirect, over the
 // alive list), finish (one thread, after every simulate workgroup: the draw arguments).
 // See docs/sims.md, "Particles".
+#include "blood_gpu.hpp"
 #include "sims/particle_shared.h"
+#include "sims/sims_shared.h"
 
 #include "compute_pipeline.hpp"
 #include "context.hpp"
@@ -22,7 +24,7 @@ struct ParticleLimits {
     static constexpr uint32_t maxEmitters = SW_PARTICLE_MAX_EMITTERS;
     static constexpr uint32_t maxBoxes = 1024;          // the level's boxes, one storage buffer
     static constexpr uint32_t stepsPerSubmission = 256; // long runs split so one submission stays short
-    static constexpr uint32_t defaultDepositCapacity = 4096;
+    static constexpr uint32_t defaultDepositCapacity = SW_BLOOD_MAX_DEPOSITS; // what a blood field takes in a step
 };
 
 struct ParticleRun {
@@ -74,9 +76,11 @@ public:
     VkBuffer countersBuffer() const { return counters_.get(); }
     VkBuffer emitterBuffer() const { return emitters_.get(); }
     VkBuffer depositBuffer() const { return deposits_.get(); }
-    // The deposit list and its count, as the blood field's deposit pass reads them.
-    VkBuffer depositCountBuffer() const { return counters_.get(); }
-    static constexpr VkDeviceSize depositCountOffset() { return offsetof(gpu::ParticleCounters, deposits); }
+    // The deposit list and its count, as the blood field's deposit pass reads them; only
+    // the deposits for `surface` are taken.
+    BloodDepositSource depositSource(int surface) const {
+        return {deposits_.get(), counters_.get(), offsetof(gpu::ParticleCounters, deposits), depositCapacity_, surface};
+    }
 
 private:
     gpu::ParticlePushConstants push(float dt, uint32_t requested, uint32_t emitterCount) const;

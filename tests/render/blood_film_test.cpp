@@ -128,15 +128,10 @@ TEST_P(BloodFilmRender, EachTierDrawsTheFieldAndMatchesItsGolden) {
     EXPECT_EQ(gpu.context.validationMessages(), 0);
     const uint32_t passes = GetParam() == sw::tiers::Tier::PS11 ? 1u : 2u; // the stain, and the gloss above ps1.1
     EXPECT_EQ(result.statistics.bloodFilmDraws, 2u * passes);
-    double wet = 0.0, stain = 0.0;
-    for (double units : blood.field().amountsInUnits()) wet += units;
-    for (double units : blood.field().stainsInUnits()) stain += units;
-    EXPECT_GT(wet, 1.0) << "spray landed on the wall";
-    EXPECT_GT(stain, 0.0) << "and began to dry";
-    const std::string name = "blood_wall_" + std::string(sw::tiers::tierName(GetParam())) + ".png";
-    const auto compare = sw::render::compareWithGolden(result.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" / name,
-                                                     fs::path(SW_TEST_OUTPUT_DIR) / "golden");
-    EXPECT_TRUE(compare.matches) << compare.message;
+    const sw::sims::BloodTotals totals = blood.field().totals();
+    EXPECT_GT(totals.wet, 1.0) << "spray landed on the wall";
+    EXPECT_GT(totals.stain, 0.0) << "and began to dry";
+    EXPECT_TRUE(sw::render::test::matchesTierGolden(result.image, "blood_wall", GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Tiers, BloodFilmRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);

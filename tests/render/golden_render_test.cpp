@@ -102,10 +102,7 @@ TEST_P(EdgeRender, EachTierDarkensItsEdgesAndMatchesItsGolden) {
     EXPECT_GT(darker, pixels / 200) << "edges were found";
     EXPECT_LT(darker, pixels / 3) << "only edges are darkened";
     EXPECT_LT(brighter, pixels / 1000);
-    const std::string name = "courtyard_edges_" + std::string(sw::tiers::tierName(GetParam())) + ".png";
-    const auto compare = sw::render::compareWithGolden(with.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" / name,
-                                                     fs::path(SW_TEST_OUTPUT_DIR) / "golden");
-    EXPECT_TRUE(compare.matches) << compare.message;
+    EXPECT_TRUE(sw::render::test::matchesTierGolden(with.image, "courtyard_edges", GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Tiers, EdgeRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);
@@ -143,10 +140,7 @@ TEST_P(GlowRender, BrightPartsBloomAbovePs11AndMatchTheGolden) {
     const size_t pixels = with.image.pixels.size() / 4;
     EXPECT_GT(brighter, pixels / 100) << "something glows";
     EXPECT_LT(darker, pixels / 1000) << "the glow only adds light";
-    const std::string name = "courtyard_glow_" + std::string(sw::tiers::tierName(GetParam())) + ".png";
-    const auto compare = sw::render::compareWithGolden(with.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" / name,
-                                                     fs::path(SW_TEST_OUTPUT_DIR) / "golden");
-    EXPECT_TRUE(compare.matches) << compare.message;
+    EXPECT_TRUE(sw::render::test::matchesTierGolden(with.image, "courtyard_glow", GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Tiers, GlowRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);
@@ -196,10 +190,7 @@ TEST_P(SwayRender, SwayingVerticesFollowTheTimeAndMatchTheGolden) {
     EXPECT_EQ(sw::render::renderHeadless(gpu.context, late, 1).image.pixels, atHalf.image.pixels)
         << "the same time, the same picture";
     EXPECT_EQ(gpu.context.validationMessages(), 0);
-    const std::string name = "sway_banners_" + std::string(sw::tiers::tierName(GetParam())) + ".png";
-    const auto compare = sw::render::compareWithGolden(atHalf.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" / name,
-                                                     fs::path(SW_TEST_OUTPUT_DIR) / "golden");
-    EXPECT_TRUE(compare.matches) << compare.message;
+    EXPECT_TRUE(sw::render::test::matchesTierGolden(atHalf.image, "sway_banners", GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Tiers, SwayRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);

@@ -249,8 +249,7 @@ TEST_F(ParticleGpuTest, TheGpuDepositPassMakesTheFieldTheHostWouldMake) {
     GpuBlood byHost(*context, surface, BloodStorage::Fixed32);
     byHost.addDeposits(landed);
     GpuBlood onGpu(*context, surface, BloodStorage::Fixed32);
-    const BloodDepositSource source{pool.depositBuffer(), pool.depositCountBuffer(), GpuParticles::depositCountOffset(),
-                                    pool.depositCapacity(), 0};
+    const BloodDepositSource source = pool.depositSource(0);
     const BloodParams params;
     sw::vk::OneShotCommands commands(context->device());
     commands.run([&](VkCommandBuffer cmd) {
@@ -263,7 +262,7 @@ TEST_F(ParticleGpuTest, TheGpuDepositPassMakesTheFieldTheHostWouldMake) {
     // Deposits for another surface index are skipped.
     GpuBlood other(*context, surface, BloodStorage::Fixed32);
     sprayOntoFloor(pool);
-    commands.run([&](VkCommandBuffer cmd) { other.recordDeposits(cmd, {source.deposits, source.counts, source.countOffset, source.capacity, 1}, params); });
+    commands.run([&](VkCommandBuffer cmd) { other.recordDeposits(cmd, pool.depositSource(1), params); });
     const auto untouched = other.fixedAmounts();
     EXPECT_TRUE(std::all_of(untouched.begin(), untouched.end(), [](uint32_t v) { return v == 0; }));
     // The display shows the landed blood: wet coverage where the field holds blood.
