@@ -34,4 +34,10 @@ JsonLine& JsonLine::add(const std::string& name, long long value) {
     return *this;
 }
 
+JsonLine& JsonLine::addBool(const std::string& name, bool value) {
+    key(name);
+    body_ += value ? "true" : "false";
+    return *this;
+}
+
 } // namespace sw::bench

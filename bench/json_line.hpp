@@ -9,6 +9,7 @@ public:
     JsonLine& add(const std::string& key, const std::string& value);
     JsonLine& add(const std::string& key, double value); // non-finite values become null
     JsonLine& add(const std::string& key, long long value);
+    JsonLine& addBool(const std::string& key, bool value); // named apart: a string literal would pick bool
     std::string str() const { return "{" + body_ + "}"; }
 
 private:

@@ -1,9 +1,10 @@
-// swbench: the simulations' benchmarks. `swbench blood|particles [--json] [--quick] [--validation]`
+// swbench: the simulations' benchmarks. `swbench blood|particles|sort [--json] [--quick] [--validation]`
 // prints one line per setting (a JSON object with --json). Times are the device's own
 // timestamps; errors are against the double-precision CPU reference (blood) or the
-// analytic path (particles).
+// analytic path (particles); the sort's rows say whether its result came out ordered.
 #include "blood_bench.hpp"
 #include "particle_bench.hpp"
+#include "sort_bench.hpp"
 
 #include "context.hpp"
 
@@ -15,7 +16,7 @@ namespace {
 
 int usage() {
     std::fprintf(stderr,
-                 "usage: swbench blood|particles [--json] [--quick] [--validation]\n"
+                 "usage: swbench blood|particles|sort [--json] [--quick] [--validation]\n"
                  "  --json        one JSON object per line, one line per setting\n"
                  "  --quick       a few small settings (CI smoke test)\n"
                  "  --validation  Vulkan validation on; any message makes the exit status 1\n");
@@ -27,7 +28,7 @@ int usage() {
 int main(int argc, char** argv) {
     if (argc < 2) return usage();
     const std::string sim = argv[1];
-    if (sim != "blood" && sim != "particles") return usage();
+    if (sim != "blood" && sim != "particles" && sim != "sort") return usage();
     bool json = false, quick = false, validation = false;
     for (int i = 2; i < argc; ++i) {
         const std::string arg = argv[i];
@@ -51,6 +52,14 @@ int main(int argc, char** argv) {
                 const auto result = sw::bench::runBloodSetting(context, setting);
                 const std::string line =
                     json ? sw::bench::bloodJson(setting, result) : sw::bench::bloodTableRow(setting, result);
+                std::printf("%s\n", line.c_str());
+                std::fflush(stdout);
+            }
+        } else if (sim == "sort") {
+            if (!json) std::printf("%s\n", sw::bench::sortTableHeader().c_str());
+            for (const auto& setting : sw::bench::sortSettings(quick)) {
+                const auto result = sw::bench::runSortSetting(context, setting);
+                const std::string line = json ? sw::bench::sortJson(setting, result) : sw::bench::sortTableRow(setting, result);
                 std::printf("%s\n", line.c_str());
                 std::fflush(stdout);
             }

@@ -54,35 +54,33 @@ GameEffects::GameEffects(vk::Context& context, render::ShaderLibrary& shaders, r
     particles_.setBoxes(boxes);
     for (const auto* effect : {&muzzleFlash_, &sparks_, &bloodSpray_, &bloodSplatter_})
         longestLifetime_ = std::max(longestLifetime_, effect->lifetime[1]);
-    renderer.hooks().beforePasses = [this](VkCommandBuffer cmd) {
+    renderer.hooks().beforePasses = [this](VkCommandBuffer cmd, const render::View& view) {
         // Idle when idle: no emitters and every particle past its lifetime means no dispatch.
         const bool stepParticles = !pending_.empty() || quietSeconds_ <= longestLifetime_;
         if (stepParticles) {
             quietSeconds_ = pending_.empty() ? quietSeconds_ + frameSeconds_ : 0.0f;
             particles_.recordStep(cmd, std::move(pending_), std::max(frameSeconds_, 1e-4f));
             pending_.clear();
-            pass_.recordPrepare(cmd);
+            pass_.recordPrepare(cmd, render::particleCameraFor(view));
             ++framesSimulated_;
         }
+        // A frame with nothing alive has no transparent pass to pay for (ps3.0 reads depth in one).
+        particlesDrawn_ = stepParticles;
+        renderer_.hooks().transparentReadsDepth = particlesDrawn_ && pass_.readsSceneDepth();
         if (!blood_) return;
         std::optional<sims::BloodDepositSource> landed;
         if (stepParticles) landed = particles_.depositSource(0);
         if (blood_->record(cmd, landed, std::max(frameSeconds_, 1e-4f)) && landed) particles_.recordClearDeposits(cmd);
     };
-    renderer.hooks().afterOpaque = [this](VkCommandBuffer cmd, const render::View& view) {
-        if (framesSimulated_ == 0 || quietSeconds_ > longestLifetime_) return;
-        render::ParticleCamera camera;
-        const glm::mat4 viewProjection = view.projection * view.view;
-        std::memcpy(camera.viewProjection.data(), &viewProjection, sizeof viewProjection);
-        camera.right = {view.view[0][0], view.view[1][0], view.view[2][0]};
-        camera.up = {view.view[0][1], view.view[1][1], view.view[2][1]};
-        pass_.recordDraw(cmd, camera);
+    renderer.hooks().transparent = [this](VkCommandBuffer cmd, const render::View& view, const render::SceneDepth& depth) {
+        if (particlesDrawn_) pass_.recordDraw(cmd, render::particleCameraFor(view), depth);
     };
 }
 
 GameEffects::~GameEffects() {
     renderer_.hooks().beforePasses = nullptr;
-    renderer_.hooks().afterOpaque = nullptr;
+    renderer_.hooks().transparent = nullptr;
+    renderer_.hooks().transparentReadsDepth = false;
 }
 
 void GameEffects::emit(const sims::ParticleEffect& effect, glm::vec2 position, glm::vec2 direction, float scale) {

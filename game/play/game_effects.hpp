@@ -46,6 +46,7 @@ private:
     float longestLifetime_ = 0.0f;
     uint32_t seed_ = 1;
     uint64_t emitted_ = 0, framesSimulated_ = 0;
+    bool particlesDrawn_ = false; // this frame's step ran, so its billboards are drawn
 };
 
 } // namespace sw::game

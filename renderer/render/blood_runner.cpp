@@ -48,12 +48,15 @@ BloodRunner::BloodRunner(vk::Context& context, ShaderLibrary& shaders, SceneRend
     params_.dryRate = kViewBloodSettings.dryRate;
     renderer.setBloodField(shaders, blood_->displayImage());
     FrameHooks hooks;
-    hooks.beforePasses = [this](VkCommandBuffer cmd) { recordCompute(cmd); };
-    hooks.afterOpaque = [this](VkCommandBuffer cmd, const View& view) { pass_.recordDraw(cmd, particleCameraFor(view)); };
+    hooks.beforePasses = [this](VkCommandBuffer cmd, const View& view) { recordCompute(cmd, particleCameraFor(view)); };
+    hooks.transparent = [this](VkCommandBuffer cmd, const View& view, const SceneDepth& depth) {
+        pass_.recordDraw(cmd, particleCameraFor(view), depth);
+    };
+    hooks.transparentReadsDepth = pass_.readsSceneDepth();
     renderer.setHooks(std::move(hooks));
 }
 
-void BloodRunner::recordCompute(VkCommandBuffer cmd) {
+void BloodRunner::recordCompute(VkCommandBuffer cmd, const ParticleCamera& camera) {
     const auto burstEvery = static_cast<uint32_t>(std::lround(kViewBloodSettings.burstSeconds / stepSeconds_));
     sims::gpu::ParticleEmitter emitter =
         sims::emitterFor(spray_, {source_.position.x, source_.position.y, source_.position.z}, 1u + step_);
@@ -67,7 +70,7 @@ void BloodRunner::recordCompute(VkCommandBuffer cmd) {
     particles_.recordClearDeposits(cmd);
     blood_->recordFrame(cmd, stepSeconds_, params_);
     blood_->recordDisplayCopy(cmd);
-    pass_.recordPrepare(cmd);
+    pass_.recordPrepare(cmd, camera);
     ++step_;
 }
 

@@ -48,7 +48,7 @@ public:
     const BloodAtlas& atlas() const { return atlas_; }
 
 private:
-    void recordCompute(VkCommandBuffer cmd);
+    void recordCompute(VkCommandBuffer cmd, const ParticleCamera& camera);
 
     BloodAtlas atlas_;
     std::unique_ptr<sims::GpuBlood> blood_;

@@ -65,7 +65,8 @@ void EdgePass::setSources(const vk::GpuImage& color, const vk::GpuImage& depth, 
     vkUpdateDescriptorSets(device.get(), 2, writes, 0, nullptr);
 }
 
-void EdgePass::record(VkCommandBuffer cmd, const vk::GpuImage& color, const vk::GpuImage& depth) {
+void EdgePass::record(VkCommandBuffer cmd, const vk::GpuImage& color, const vk::GpuImage& depth,
+                      const vk::ImageState& depthBefore) {
     const auto& device = context_.device();
     vk::DebugLabel label(device, cmd, "edge pass");
     const vk::ImageState read{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
@@ -74,11 +75,7 @@ void EdgePass::record(VkCommandBuffer cmd, const vk::GpuImage& color, const vk::
                      {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
                      read);
-    vk::imageBarrier(device, cmd, depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
-                     {VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
-                     read);
+    vk::imageBarrier(device, cmd, depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, depthBefore, read);
     // The output was last read by the previous frame's copy or blit, or its glow.
     vk::imageBarrier(device, cmd, output_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
                      {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,

@@ -8,6 +8,7 @@
 //   ps3.0: the same, and depth edges: the depth's Laplacian relative to 1/z, which is
 //          zero on any plane and large at silhouettes and creases.
 // Off (the default), none of it exists and the pass costs nothing.
+#include "barrier.hpp"
 #include "fullscreen.hpp"
 #include "resources.hpp"
 #include "shader_library.hpp"
@@ -31,9 +32,10 @@ public:
 
     // The images it reads (SAMPLED) and the size it writes; call again after a resize.
     void setSources(const vk::GpuImage& color, const vk::GpuImage& depth, uint32_t width, uint32_t height);
-    // Transitions the sources from their lit-pass writes to shader reads, and writes
-    // output() (COLOR_ATTACHMENT_OPTIMAL afterwards).
-    void record(VkCommandBuffer cmd, const vk::GpuImage& color, const vk::GpuImage& depth);
+    // Transitions the sources from their lit-pass writes (the depth from `depthBefore`, its
+    // last use) to shader reads, and writes output() (COLOR_ATTACHMENT_OPTIMAL afterwards).
+    void record(VkCommandBuffer cmd, const vk::GpuImage& color, const vk::GpuImage& depth,
+                const vk::ImageState& depthBefore);
     const vk::GpuImage& output() const { return output_; }
 
 private:

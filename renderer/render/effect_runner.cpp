@@ -5,31 +5,26 @@
 
 namespace sw::render {
 
-ParticleCamera particleCameraFor(const View& view) {
-    ParticleCamera camera;
-    const glm::mat4 viewProjection = view.projection * view.view;
-    std::memcpy(camera.viewProjection.data(), &viewProjection, sizeof viewProjection);
-    // The camera's right and up are the view matrix's first two rows.
-    camera.right = {view.view[0][0], view.view[1][0], view.view[2][0]};
-    camera.up = {view.view[0][1], view.view[1][1], view.view[2][1]};
-    return camera;
-}
-
 EffectRunner::EffectRunner(vk::Context& context, ShaderLibrary& shaders, SceneRenderer& renderer,
                            const std::filesystem::path& effect, std::array<float, 3> origin, double stepSeconds)
     : file_(effect), particles_(context, 1u << 16),
       pass_(context, shaders, renderer.tier(), renderer.formats().color, renderer.formats().depth, particles_),
       clock_(file_.effect().rate), origin_(origin), stepSeconds_(stepSeconds) {
-    renderer.setHooks({[this](VkCommandBuffer cmd) {
+    FrameHooks hooks;
+    hooks.beforePasses = [this](VkCommandBuffer cmd, const View& view) {
                            poll();
                            sims::gpu::ParticleEmitter emitter = sims::emitterFor(file_.effect(), origin_, 1u + step_);
                            emitter.requested = clock_.take(stepSeconds_) + (step_ == 0 ? file_.effect().burst : 0u);
                            emitted_ += emitter.requested;
                            particles_.recordStep(cmd, {emitter}, static_cast<float>(stepSeconds_));
-                           pass_.recordPrepare(cmd);
+                           pass_.recordPrepare(cmd, particleCameraFor(view));
                            ++step_;
-                       },
-                       [this](VkCommandBuffer cmd, const View& view) { pass_.recordDraw(cmd, particleCameraFor(view)); }});
+                       };
+    hooks.transparent = [this](VkCommandBuffer cmd, const View& view, const SceneDepth& depth) {
+        pass_.recordDraw(cmd, particleCameraFor(view), depth);
+    };
+    hooks.transparentReadsDepth = pass_.readsSceneDepth();
+    renderer.setHooks(std::move(hooks));
 }
 
 void EffectRunner::poll() {

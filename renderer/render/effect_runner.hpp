@@ -1,5 +1,5 @@
 #pragma once
-// One particle effect from a data file, simulated on the GPU and drawn in the lit pass,
+// One particle effect from a data file, simulated on the GPU and drawn after the opaque scene,
 // reloaded when the file changes: `sweetwater view MODEL --effect FILE`.
 #include "particle_pass.hpp"
 #include "scene_renderer.hpp"
@@ -11,9 +11,6 @@
 #include <filesystem>
 
 namespace sw::render {
-
-// The billboards' camera: the view's matrices, its right and up.
-ParticleCamera particleCameraFor(const View& view);
 
 class EffectRunner {
 public:

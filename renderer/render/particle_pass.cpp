@@ -6,17 +6,37 @@
 #include "check.hpp"
 #include "commands.hpp"
 #include "graphics_pipeline.hpp"
+#include "sampler.hpp"
 
 #include <cstring>
+#include <stdexcept>
 
 namespace sw::render {
+
+ParticleCamera particleCameraFor(const View& view) {
+    ParticleCamera camera;
+    const glm::mat4 viewProjection = view.projection * view.view;
+    std::memcpy(camera.viewProjection.data(), &viewProjection, sizeof viewProjection);
+    // The camera's right, up and backward are the view matrix's first three rows.
+    camera.right = {view.view[0][0], view.view[1][0], view.view[2][0]};
+    camera.up = {view.view[0][1], view.view[1][1], view.view[2][1]};
+    camera.forward = {-view.view[0][2], -view.view[1][2], -view.view[2][2]};
+    camera.eye = {view.position.x, view.position.y, view.position.z};
+    camera.depthFromNdc = {view.projection[2][2], view.projection[3][2], view.projection[2][3], view.projection[3][3]};
+    return camera;
+}
+
 namespace {
 
+// The vertex stage reads the first 96 bytes, ps3.0's fragment stage the last 32.
 struct BillboardPush {
     std::array<float, 16> viewProjection;
     std::array<float, 4> right;
     std::array<float, 4> up;
+    std::array<float, 4> depthFromNdc;
+    std::array<float, 4> softness; // 1/width, 1/height of the target, 1/fade distance, -
 };
+static_assert(sizeof(BillboardPush) == 128, "within the 128 bytes every device has");
 
 // The quad as a 4-vertex strip.
 constexpr float kCorners[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
@@ -52,8 +72,10 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
                            VkFormat depthFormat, const sims::GpuParticles& particles)
     : context_(context), particles_(particles) {
     const auto& device = context.device();
+    const bool sortedAndSoft = tier == tiers::Tier::PS30;
+    if (sortedAndSoft) sort_ = std::make_unique<ParticleSort>(context, particles);
     instances_ = vk::GpuBuffer(device, context.allocator(), VkDeviceSize{particles.capacity()} * sizeof(sims::gpu::ParticleInstance),
-                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                vk::MemoryUse::DeviceLocal, "particle instances");
     corners_ = vk::GpuBuffer(device, context.allocator(), sizeof kCorners,
                              VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -66,33 +88,36 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
     });
 
     // Order matches the SW_PARTICLE_EXPAND_BINDING_* numbers.
+    std::vector<VkBuffer> expandBuffers{particles.particleBuffer(), particles.aliveBuffer(), particles.countersBuffer(),
+                                        particles.emitterBuffer(), instances_.get()};
+    if (sort_) expandBuffers.push_back(sort_->order());
     expandSet_ = std::make_unique<vk::StorageBufferSet>(
-        device,
-        std::vector<VkBuffer>{particles.particleBuffer(), particles.aliveBuffer(), particles.countersBuffer(),
-                              particles.emitterBuffer(), instances_.get()},
-        static_cast<uint32_t>(sizeof(sims::gpu::ParticleExpandPushConstants)), "particle expand");
+        device, expandBuffers, static_cast<uint32_t>(sizeof(sims::gpu::ParticleExpandPushConstants)), "particle expand");
+    std::vector<shader::Define> expandDefines;
+    if (sort_) expandDefines.push_back({"SORTED", ""});
     expandPipeline_ = vk::createComputePipeline(device, context.pipelineCache().get(), expandSet_->layout(),
-                                                sims::compileSimsShader("particle_expand.comp", {}), "particle expand");
+                                                sims::compileSimsShader("particle_expand.comp", expandDefines),
+                                                "particle expand");
 
-    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(BillboardPush)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &range;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    vk::check(vkCreatePipelineLayout(device.get(), &layoutInfo, nullptr, &layout), "vkCreatePipelineLayout");
-    drawLayout_ = vk::PipelineLayout(device.get(), layout);
+    const VkDescriptorSetLayoutBinding depthBinding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                                    VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    drawSet_ = vk::SingleSet(device, std::span(&depthBinding, 1),
+                             {VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(BillboardPush)},
+                             "particle scene depth");
+    depthSampler_ = vk::createClampedSampler(device, VK_FILTER_NEAREST, "particle scene depth sampler");
     const VkShaderModule vertex =
         shaders.get({"sims/particle_billboard.vert", shader::Stage::Vertex, {}, tier}).module.get();
     const VkShaderModule fragment =
         shaders.get({"sims/particle_billboard.frag", shader::Stage::Fragment, {}, tier}).module.get();
-    drawPipeline_ = buildBillboardPipeline(context, layout, vertex, fragment, tier == tiers::Tier::PS30, colorFormat,
-                                           depthFormat);
+    drawPipeline_ = buildBillboardPipeline(context, drawSet_.pipelineLayout.get(), vertex, fragment, sortedAndSoft,
+                                           colorFormat, depthFormat);
 }
 
 ParticlePass::~ParticlePass() = default;
 
-void ParticlePass::recordPrepare(VkCommandBuffer cmd) {
+void ParticlePass::recordPrepare(VkCommandBuffer cmd, const ParticleCamera& camera) {
     const auto& device = context_.device();
+    if (sort_) sort_->record(cmd, camera.eye, camera.forward);
     // The step's writes before the expand reads them; the last frame's draw before the
     // expand overwrites its instances.
     vk::memoryBarrier(device, cmd,
@@ -112,13 +137,29 @@ void ParticlePass::recordPrepare(VkCommandBuffer cmd) {
                       VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
 }
 
-void ParticlePass::recordDraw(VkCommandBuffer cmd, const ParticleCamera& camera) {
+void ParticlePass::recordDraw(VkCommandBuffer cmd, const ParticleCamera& camera, const SceneDepth& depth) {
     BillboardPush push{};
     push.viewProjection = camera.viewProjection;
     push.right = {camera.right[0], camera.right[1], camera.right[2], 0.0f};
     push.up = {camera.up[0], camera.up[1], camera.up[2], 0.0f};
+    push.depthFromNdc = camera.depthFromNdc;
+    const VkPipelineLayout layout = drawSet_.pipelineLayout.get();
+    if (readsSceneDepth()) {
+        if (!depth.view || depth.generation == 0)
+            throw std::logic_error("soft particles drawn without the scene depth: see SceneRenderer's transparent pass");
+        if (depth.generation != depthGeneration_) {
+            const VkDescriptorImageInfo image{depthSampler_.get(), depth.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL};
+            const VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, drawSet_.set, 0, 0, 1,
+                                             VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &image, nullptr, nullptr};
+            vkUpdateDescriptorSets(context_.device().get(), 1, &write, 0, nullptr);
+            depthGeneration_ = depth.generation;
+        }
+        push.softness = {1.0f / static_cast<float>(depth.extent.width), 1.0f / static_cast<float>(depth.extent.height),
+                         1.0f / kSoftParticleFadeDistance, 0.0f};
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &drawSet_.set, 0, nullptr);
+    }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipeline_.get());
-    vkCmdPushConstants(cmd, drawLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
     const VkBuffer buffers[] = {corners_.get(), instances_.get()};
     const VkDeviceSize offsets[] = {0, 0};
     vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);

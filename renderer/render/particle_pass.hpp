@@ -1,13 +1,20 @@
 #pragma once
 // Draws a GpuParticles pool as camera-facing billboards with one indirect draw.
 // Two calls per frame, after the pool's step:
-//   recordPrepare(cmd)  outside any render pass: expands the alive list into instances;
-//   recordDraw(cmd,...) inside an already-begun dynamic-rendering pass whose formats
-//                       were given at construction, after the opaque geometry.
-// Blending: colours are premultiplied. ps3.0 blends ONE, ONE_MINUS_SRC_ALPHA (additive
-// effects carry alpha 0, so both kinds share one pipeline); ps1.1 and ps2.0 blend
-// ONE, ONE: everything adds, unsorted. Depth is tested, never written.
+//   recordPrepare(cmd, camera)  outside any render pass: (ps3.0) sorts the alive list back
+//                               to front, then expands it into instances;
+//   recordDraw(cmd, camera, depth) inside an already-begun dynamic-rendering pass whose
+//                               formats were given at construction, after the opaque geometry.
+// Blending: colours are premultiplied. ps3.0 blends ONE, ONE_MINUS_SRC_ALPHA in sorted
+// order (additive effects carry alpha 0, so both kinds share one pipeline) and fades each
+// billboard where it nears the scene's depth (soft particles), so it needs the scene depth
+// readable (readsSceneDepth()); ps1.1 and ps2.0 blend ONE, ONE: everything adds, unsorted,
+// and the quad's edge shows where it cuts the scene. Depth is tested, never written.
+#include "particle_sort.hpp"
+#include "scene_depth.hpp"
 #include "shader_library.hpp"
+#include "single_set.hpp"
+#include "view.hpp"
 
 #include "compute_pipeline.hpp"
 #include "particle_pool.hpp"
@@ -21,7 +28,20 @@ struct ParticleCamera {
     std::array<float, 16> viewProjection{}; // column-major, as glm::mat4's memory
     std::array<float, 3> right{1, 0, 0};    // world space, unit length
     std::array<float, 3> up{0, 1, 0};
+    // For the sort: the eye and the view direction (unit length), world space.
+    std::array<float, 3> eye{0, 0, 0};
+    std::array<float, 3> forward{0, 0, 1};
+    // The projection's (P22, P32, P23, P33) (column, row): a depth-buffer value d is at the view
+    // distance (d P33 - P32) / (d P23 - P22), for perspective and orthographic projections alike.
+    std::array<float, 4> depthFromNdc{-1, 0, 0, 1}; // clip space as the view: distance = d
 };
+
+// The billboards' camera: the view's matrices, its right, up and forward, its eye.
+ParticleCamera particleCameraFor(const View& view);
+
+// How far in front of the scene a ps3.0 billboard starts to fade (metres): the width of
+// the soft edge where smoke or spray meets a wall.
+inline constexpr float kSoftParticleFadeDistance = 0.3f;
 
 class ParticlePass {
 public:
@@ -31,17 +51,24 @@ public:
     ParticlePass(const ParticlePass&) = delete;
     ParticlePass& operator=(const ParticlePass&) = delete;
 
-    void recordPrepare(VkCommandBuffer cmd);
-    // Sets no viewport or scissor: the pass's own (dynamic state) are used.
-    void recordDraw(VkCommandBuffer cmd, const ParticleCamera& camera);
+    void recordPrepare(VkCommandBuffer cmd, const ParticleCamera& camera);
+    // Sets no viewport or scissor: the pass's own (dynamic state) are used. `depth` is the
+    // scene depth bound (read-only) to the pass; it must have a view when readsSceneDepth().
+    void recordDraw(VkCommandBuffer cmd, const ParticleCamera& camera, const SceneDepth& depth = {});
+    bool readsSceneDepth() const { return sort_ != nullptr; }
+    // The billboards in draw order, as the expand wrote them (tests read it back).
+    VkBuffer instanceBuffer() const { return instances_.get(); }
 
 private:
     vk::Context& context_;
     const sims::GpuParticles& particles_;
+    std::unique_ptr<ParticleSort> sort_; // ps3.0 only
     vk::GpuBuffer instances_, corners_;
     std::unique_ptr<vk::StorageBufferSet> expandSet_;
     vk::Pipeline expandPipeline_;
-    vk::PipelineLayout drawLayout_;
+    vk::SingleSet drawSet_; // the scene depth (ps3.0) and the push constants
+    vk::Sampler depthSampler_;
+    uint64_t depthGeneration_ = 0; // the SceneDepth drawSet_ names; 0: none yet
     vk::Pipeline drawPipeline_;
 };
 

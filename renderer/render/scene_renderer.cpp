@@ -17,6 +17,16 @@
 namespace sw::render {
 namespace {
 
+// The scene depth as the lit pass leaves it, and as the transparent pass does.
+constexpr vk::ImageState kDepthWritten{VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
+// Reads only: what follows need wait for them but has nothing to make visible.
+constexpr vk::ImageState kDepthReadOnly{VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
+                                        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+                                            VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                        VK_ACCESS_2_NONE};
+
 // The first depth format that can be both rendered and sampled with a compare; linear
 // filtering only where the format supports it (lavapipe 22.3 crashes when it is assumed).
 VkFormat pickDepthFormat(const vk::Device& device, VkFormatFeatureFlags needs) {
@@ -82,6 +92,7 @@ void SceneRenderer::createTargets() {
     depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     depth_ = vk::GpuImage(device, context_.allocator(), depth, "scene depth");
+    ++depthGeneration_;
     if (!shadowMap_.get()) {
         vk::ImageDesc shadow = depth;
         shadow.format = formats_.shadow;
@@ -183,7 +194,7 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
     const VkDescriptorSet frameSet = frameSets_[slotIndex];
     if (hooks_.beforePasses) {
         slot.timer->begin(slot.cmd, "simulate");
-        hooks_.beforePasses(slot.cmd);
+        hooks_.beforePasses(slot.cmd, view);
         slot.timer->end(slot.cmd);
     }
     if (shadowsDirty_) {
@@ -196,10 +207,16 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
     slot.timer->begin(slot.cmd, "lit");
     recordLitPass(slot.cmd, lighting, view, frameSet);
     slot.timer->end(slot.cmd);
+    if (transparentPassNeeded()) {
+        slot.timer->begin(slot.cmd, "transparent");
+        recordTransparentPass(slot.cmd, view);
+        slot.timer->end(slot.cmd);
+        stats_.transparentPassRun = true;
+    }
     if (edgePass_ || glowPass_) {
         slot.timer->begin(slot.cmd, "post");
         if (edgePass_) {
-            edgePass_->record(slot.cmd, color_, depth_);
+            edgePass_->record(slot.cmd, color_, depth_, transparentPassNeeded() ? kDepthReadOnly : kDepthWritten);
             stats_.postPasses++;
         }
         if (glowPass_) {
@@ -220,6 +237,27 @@ void SceneRenderer::record(vk::FrameSlot& slot, uint32_t slotIndex) {
                       VK_ACCESS_2_TRANSFER_READ_BIT});
 }
 
+void SceneRenderer::beginTargetPass(VkCommandBuffer cmd, VkImageView colorView, VkAttachmentLoadOp colorLoad,
+                                    const VkRenderingAttachmentInfo* depth) {
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = colorView;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = colorLoad;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color = {{0.020f, 0.024f, 0.030f, 1.0f}}; // the background, where nothing is drawn
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = fullTarget();
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = depth;
+    context_.device().fn().cmdBeginRendering(cmd, &rendering);
+    const VkViewport viewport{0, 0, static_cast<float>(options_.width), static_cast<float>(options_.height), 0, 1};
+    const VkRect2D scissor = fullTarget();
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
 void SceneRenderer::recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex) {
     const auto& device = context_.device();
     vk::DebugLabel label(device, cmd, "overlay pass");
@@ -227,21 +265,7 @@ void SceneRenderer::recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex) {
     const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                                     VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
     vk::imageBarrier(device, cmd, colorTarget().get(), VK_IMAGE_ASPECT_COLOR_BIT, attachment, attachment);
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = colorTarget().view();
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, {options_.width, options_.height}};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
-    device.fn().cmdBeginRendering(cmd, &rendering);
-    const VkViewport viewport{0, 0, static_cast<float>(options_.width), static_cast<float>(options_.height), 0, 1};
-    const VkRect2D scissor{{0, 0}, {options_.width, options_.height}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    beginTargetPass(cmd, colorTarget().view(), VK_ATTACHMENT_LOAD_OP_LOAD, nullptr);
     hooks_.overlay(cmd, slotIndex, {options_.width, options_.height});
     device.fn().cmdEndRendering(cmd);
 }
@@ -357,29 +381,14 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
                      depthAttachment);
 
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = color_.view();
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    color.clearValue.color = {{0.020f, 0.024f, 0.030f, 1.0f}};
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = depth_.view();
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = edgePass_ ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.storeOp = edgePass_ || transparentPassNeeded() ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
     depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, {options_.width, options_.height}};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
-    rendering.pDepthAttachment = &depth;
-    device.fn().cmdBeginRendering(cmd, &rendering);
-    const VkViewport viewport{0, 0, static_cast<float>(options_.width), static_cast<float>(options_.height), 0, 1};
-    const VkRect2D scissor{{0, 0}, {options_.width, options_.height}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    beginTargetPass(cmd, color_.view(), VK_ATTACHMENT_LOAD_OP_CLEAR, &depth);
+    const VkRect2D scissor = fullTarget();
     boundVertices_ = VK_NULL_HANDLE;
     vkCmdBindIndexBuffer(cmd, gpuScene_.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
     VkPipeline bound = VK_NULL_HANDLE;
@@ -455,7 +464,28 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     if (bloodFilm_) recordBloodFilm(cmd, visible, uniforms.viewProjection);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    if (hooks_.afterOpaque) hooks_.afterOpaque(cmd, view);
+    if (hooks_.transparent && !transparentPassNeeded()) hooks_.transparent(cmd, view, SceneDepth{});
+    device.fn().cmdEndRendering(cmd);
+}
+
+// The blended draws that read the scene's depth: the lit pass's depth goes read-only, so
+// the same image is the depth test's attachment and the draws' texture at once.
+void SceneRenderer::recordTransparentPass(VkCommandBuffer cmd, const View& view) {
+    const auto& device = context_.device();
+    vk::DebugLabel label(device, cmd, "transparent pass");
+    const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+    vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, attachment, attachment);
+    vk::imageBarrier(device, cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, kDepthWritten,
+                     {VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, kDepthReadOnly.stage,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE; // read only: the edge pass still finds it intact
+    beginTargetPass(cmd, color_.view(), VK_ATTACHMENT_LOAD_OP_LOAD, &depth);
+    hooks_.transparent(cmd, view, SceneDepth{depth_.view(), {options_.width, options_.height}, depthGeneration_});
     device.fn().cmdEndRendering(cmd);
 }
 

@@ -6,6 +6,7 @@
 #include "glow_pass.hpp"
 #include "gpu_scene.hpp"
 #include "pipelines.hpp"
+#include "scene_depth.hpp"
 #include "view.hpp"
 
 #include "frame_ring.hpp"
@@ -27,10 +28,13 @@ struct RendererOptions {
 };
 
 // Work an application adds to a frame: compute (simulations) before the passes, and
-// draws into the lit pass after the opaque surfaces (particles).
+// blended draws after the opaque surfaces and the blood film (particles).
 struct FrameHooks {
-    std::function<void(VkCommandBuffer)> beforePasses;
-    std::function<void(VkCommandBuffer, const View&)> afterOpaque;
+    std::function<void(VkCommandBuffer, const View&)> beforePasses;
+    // Drawn at the end of the lit pass; with transparentReadsDepth, in a pass of its own
+    // after it, whose depth attachment is read-only and may be sampled (SceneDepth).
+    std::function<void(VkCommandBuffer, const View&, const SceneDepth&)> transparent;
+    bool transparentReadsDepth = false;
     // Screen-space drawing (a HUD) in a pass of its own after the lit pass: colour only,
     // loaded, no depth attachment. `slotIndex` is the frame in flight being recorded.
     std::function<void(VkCommandBuffer, uint32_t slotIndex, VkExtent2D)> overlay;
@@ -48,6 +52,7 @@ struct FrameStatistics {
     uint32_t drawLights = 0;    // point lights bound to the lit draws, summed (light_sets.hpp)
     uint32_t postPasses = 0;    // post effects run (0 when all are off)
     uint32_t bloodFilmDraws = 0; // receivers drawn by the blood film's passes (0 without a field)
+    bool transparentPassRun = false; // the blended draws had a pass of their own, reading depth
 };
 
 class SceneRenderer {
@@ -104,7 +109,14 @@ private:
                        const gpu::FrameUniforms& uniforms, VkDescriptorSet frameSet);
     std::vector<const Draw*> visibleFrontToBack(const glm::mat4& viewProjection, const glm::vec3& eye);
     void recordLitPass(VkCommandBuffer cmd, const FrameLighting& lighting, const View& view, VkDescriptorSet frameSet);
+    void recordTransparentPass(VkCommandBuffer cmd, const View& view);
+    bool transparentPassNeeded() const { return hooks_.transparent && hooks_.transparentReadsDepth; }
     void recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex);
+    // Dynamic rendering over the whole target into `colorView` (cleared to the background
+    // or loaded) and `depth` when given, with the viewport and scissor set to the target.
+    void beginTargetPass(VkCommandBuffer cmd, VkImageView colorView, VkAttachmentLoadOp colorLoad,
+                         const VkRenderingAttachmentInfo* depth);
+    VkRect2D fullTarget() const { return {{0, 0}, {options_.width, options_.height}}; }
     void drawMesh(VkCommandBuffer cmd, const Draw& draw, bool bindMaterial, uint32_t lightIndex = 0);
     void recordBloodFilm(VkCommandBuffer cmd, const std::vector<const Draw*>& visible, const glm::mat4& viewProjection);
 
@@ -116,6 +128,7 @@ private:
     GpuScene gpuScene_;
     ScenePipelines pipelines_;
     vk::GpuImage color_, depth_, shadowMap_;
+    uint64_t depthGeneration_ = 0; // SceneDepth::generation: counts the depth targets made
     std::unique_ptr<EdgePass> edgePass_; // only when options.edges
     std::unique_ptr<GlowPass> glowPass_; // only when options.glow, at a tier that has it; after the edges
     std::unique_ptr<BloodFilmPass> bloodFilm_; // only with a blood field (setBloodField)

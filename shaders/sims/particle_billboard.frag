@@ -3,12 +3,31 @@
 // are premultiplied, so one blend state draws both kinds of effect: an additive effect
 // carries alpha 0 (ONE, ONE_MINUS_SRC_ALPHA then adds it), an alpha effect its alpha.
 // Below ps3.0 the pipeline blends ONE, ONE: everything adds, and order does not matter.
+// At ps3.0 the spot also fades as it nears the scene behind it (soft particles), so a
+// billboard cutting into a wall shows no hard line: one read of the scene's depth.
 layout(location = 0) in vec4 inColour;
 layout(location = 1) in vec2 inCorner;
 
 layout(location = 0) out vec4 outColour;
 
+#if TIER >= 30
+layout(set = 0, binding = 0) uniform sampler2D sceneDepth;
+layout(push_constant) uniform SoftPush {
+    layout(offset = 96) vec4 depthFromNdc; // the projection's P22, P32, P23, P33
+    vec4 softness;                         // 1/width, 1/height of the target, 1/fade distance
+} soft;
+
+// A depth-buffer value's distance from the eye along the view direction.
+float viewDistance(float d) {
+    return (d * soft.depthFromNdc.w - soft.depthFromNdc.y) / (d * soft.depthFromNdc.z - soft.depthFromNdc.x);
+}
+#endif
+
 void main() {
     float falloff = clamp(1.0 - dot(inCorner, inCorner), 0.0, 1.0);
+#if TIER >= 30
+    const float scene = viewDistance(texture(sceneDepth, gl_FragCoord.xy * soft.softness.xy).r);
+    falloff *= clamp((scene - viewDistance(gl_FragCoord.z)) * soft.softness.z, 0.0, 1.0);
+#endif
     outColour = inColour * falloff;
 }

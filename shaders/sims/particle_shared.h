@@ -36,6 +36,22 @@ using uint = uint32_t;
 #define SW_PARTICLE_EXPAND_BINDING_COUNTERS 2
 #define SW_PARTICLE_EXPAND_BINDING_EMITTERS 3
 #define SW_PARTICLE_EXPAND_BINDING_INSTANCES 4
+#define SW_PARTICLE_EXPAND_BINDING_ORDER 5 // sorted expands only: ParticleSortPair per instance
+
+// The back-to-front sort of ps3.0's alpha-blended billboards (renderer/render/particle_sort.*):
+// a bitonic network over (key, alive index) pairs. Blocks of SW_PARTICLE_SORT_BLOCK pairs
+// sort and merge in shared memory; only the steps between blocks go through the buffer.
+#define SW_PARTICLE_SORT_BLOCK 1024u
+// A block pass's threads, each taking every 64th compare-exchange of a step: one wave on
+// most GPUs (lavapipe's cost per step did not change between 8 and 512).
+#define SW_PARTICLE_SORT_BLOCK_THREADS 64u
+#define SW_PARTICLE_SORT_STEP_PAIRS 64u // compare-exchanges per workgroup of a step between blocks
+#define SW_PARTICLE_SORT_BINDING_PARTICLES 0
+#define SW_PARTICLE_SORT_BINDING_ALIVE 1
+#define SW_PARTICLE_SORT_BINDING_COUNTERS 2
+#define SW_PARTICLE_SORT_BINDING_PAIRS 3  // ParticleSortPair per element, padded to a power of two
+#define SW_PARTICLE_SORT_BINDING_ARGS 4   // VkDispatchIndirectCommand per dispatch of the network
+#define SW_PARTICLE_SORT_BINDING_STAGES 5 // ParticleSortStage per dispatch of the network
 
 struct Particle {
     float px, py, pz;
@@ -110,6 +126,30 @@ struct ParticleInstance {
     float x, y, z;
     float halfSize;
     float r, g, b, a; // premultiplied; a = 0 for additive effects
+};
+
+// Ascending (key, index) is back to front: the key is the view depth's order, inverted.
+struct ParticleSortPair {
+    uint key;
+    uint index; // into the alive list
+};
+
+// One dispatch of the network, run when it sorts sequences of `k` or fewer and the padded
+// count reaches k; `elementsPerGroup` turns the padded count into its workgroup count.
+struct ParticleSortStage {
+    uint k;
+    uint elementsPerGroup;
+};
+
+struct ParticleSortPushConstants {
+    float eyeX, eyeY, eyeZ;
+    uint list; // the alive list the last step wrote
+    float forwardX, forwardY, forwardZ; // the view direction, unit length
+    uint capacity;
+    uint k;    // the bitonic sequence length being merged; 0: the first pass (keys, then every k up to a block)
+    uint j;    // the compare distance of a step between blocks
+    uint stageCount;
+    uint pad0;
 };
 
 struct ParticleExpandPushConstants {

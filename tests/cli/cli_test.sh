@@ -93,9 +93,23 @@ effect)
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --effect "$source_root/assets/effects/sparks.json" \
     --frames 30 --headless --width 160 --height 90 >"$work/out" 2>"$work/err" || fail "--effect exited $?: $(cat "$work/err")"
   grep -q "gpu simulate" "$work/out" || fail "no simulation pass in the frame: $(cat "$work/out")"
+  # ps3.0 sorts its alpha-blended smoke and fades it into the scene in a pass that reads
+  # depth, before the edges read that depth too; ps2.0 adds it in the lit pass.
+  for tier in ps2.0 ps3.0; do
+    "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --effect "$source_root/assets/effects/smoke.json" \
+      --edges --tier "$tier" --frames 40 --headless --width 160 --height 90 --validation --summary "$work/smoke-$tier.json" \
+      >"$work/out" 2>"$work/err" || fail "smoke at $tier exited $?: $(cat "$work/err")"
+  done
+  python3 - "$work" <<'PY' || fail "summaries: $(cat "$work"/smoke-*.json)"
+import json, sys
+ps20 = json.load(open(f"{sys.argv[1]}/smoke-ps2.0.json"))
+ps30 = json.load(open(f"{sys.argv[1]}/smoke-ps3.0.json"))
+assert "transparent" in ps30["gpu_ms"] and "transparent" not in ps20["gpu_ms"], (ps20, ps30)
+assert ps20["validation_messages"] == 0 and ps30["validation_messages"] == 0, (ps20, ps30)
+PY
   printf '{"name": "broken", "rate": -5}' >"$work/broken.json"
   expect_error 1 "broken.json" view "$samples/Box.gltf" --headless --effect "$work/broken.json"
-  echo "ok: effect runs; a broken effect file is refused" ;;
+  echo "ok: effect runs (sorted and soft at ps3.0); a broken effect file is refused" ;;
 glow)
   # Both post effects at once; at ps1.1 the glow is absent and the run says so.
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --glow --edges --tier ps3.0 --frames 3 --headless \
@@ -166,8 +180,10 @@ window-play)
   echo "ok: $(cat "$work/out")" ;;
 window-resize)
   command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
-  # 100 resizes while rendering, validation on: no message, no crash.
+  # 100 resizes while rendering, validation on: no message, no crash. Smoke and edges
+  # read the scene depth, which every resize makes anew.
   xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" view "$samples/BoxTextured.gltf" --frames 330 \
+    --effect "$source_root/assets/effects/smoke.json" --edges \
     --resize-cycles 100 --no-vsync --width 320 --height 240 >"$work/out" 2>"$work/err"
   status=$?
   [ "$status" -eq 0 ] || fail "exited $status: $(tail -n 20 "$work/err")"
