@@ -106,6 +106,7 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     result.particlesEmitted = effects.emitted();
     result.particleFrames = effects.framesSimulated();
     result.bloodFrames = blood.framesSimulated();
+    result.bloodDryingPasses = blood.dryingPasses();
     result.bloodUnits = blood.unitsOnTheLevel();
     result.steps = world.stepCount();
     result.stateHash = world.stateHash();
@@ -139,6 +140,7 @@ void writePlaySummary(const std::filesystem::path& file, const PlayOptions& opti
     summary["particles_emitted"] = result.particlesEmitted;
     summary["particle_frames"] = result.particleFrames;
     summary["blood_frames"] = result.bloodFrames;
+    summary["blood_drying_passes"] = result.bloodDryingPasses;
     summary["blood_units"] = result.bloodUnits;
     summary["width"] = options.width;
     summary["height"] = options.height;

@@ -36,6 +36,7 @@ struct PlayResult {
     uint64_t particlesEmitted = 0;
     uint64_t particleFrames = 0; // frames whose particle simulation ran (the rest had nothing alive)
     uint64_t bloodFrames = 0;    // frames whose blood field ran (the rest had nothing that could move)
+    uint64_t bloodDryingPasses = 0; // while it slept: drying alone, every few seconds until nothing is wet
     double bloodUnits = 0.0;     // blood on the level's hull at the end, wet and dried
 };
 

@@ -42,26 +42,44 @@ void LevelBlood::noteSplatter(glm::vec3 position) {
     regions_.push_back(reach);
     if (renderer_) renderer_->setBloodRegions(regions_);
     awakeFor_ = kLevelBloodSettings.awakeSeconds;
+    asleepFor_ = 0.0f;
+    mayBeWet_ = true;
+    ++splatters_;
 }
 
 bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepositSource>& landed, float seconds) {
-    if (!blood_ || awakeFor_ <= 0.0f) return false;
+    if (!blood_) return false;
     // This slot's last readback is from framesInFlight_ recorded frames ago: the frame ring
     // waited for that frame's fence before this one is recorded into its slot.
     const uint32_t slot = frame_ % framesInFlight_;
-    if (pending_[slot] && blood_->activityAt(slot) > 0) {
+    if (pending_[slot]) {
+        const sims::GpuBlood::Activity activity = blood_->activityAt(slot);
         // Blood still moving keeps the field awake past the splatter's few seconds.
-        awakeFor_ = std::max(awakeFor_, seconds * static_cast<float>(framesInFlight_ + 1));
+        if (awakeFor_ > 0.0f && activity.movingTiles > 0)
+            awakeFor_ = std::max(awakeFor_, seconds * static_cast<float>(framesInFlight_ + 1));
+        // Nothing wet, as of a pass after the last splatter: nothing left to dry either.
+        if (slotSplatters_[slot] == splatters_ && activity.wetTiles == 0) mayBeWet_ = false;
     }
-    awakeFor_ -= seconds;
-    if (landed) blood_->recordDeposits(cmd, *landed, params_);
-    blood_->recordFrame(cmd, seconds, params_);
+    const bool awake = awakeFor_ > 0.0f;
+    if (awake) {
+        awakeFor_ -= seconds;
+        if (landed) blood_->recordDeposits(cmd, *landed, params_);
+        blood_->recordFrame(cmd, seconds, params_);
+        ++framesSimulated_;
+    } else {
+        if (!mayBeWet_) return false;
+        asleepFor_ += seconds;
+        if (asleepFor_ < kLevelBloodSettings.sleepingDryingSeconds) return false;
+        blood_->recordDryingFrame(cmd, asleepFor_, params_);
+        asleepFor_ = 0.0f;
+        ++dryingPasses_;
+    }
     blood_->recordDisplayCopy(cmd);
     blood_->recordActivity(cmd, slot);
     pending_[slot] = true;
+    slotSplatters_[slot] = splatters_;
     ++frame_;
-    ++framesSimulated_;
-    return true;
+    return awake;
 }
 
 double LevelBlood::unitsOnTheLevel() {

@@ -4,7 +4,9 @@
 // wounds and deaths throw at them (game_effects.hpp). It runs only while blood may still
 // move: a splatter wakes it for a few seconds (the drops' flight), and it stays awake
 // while the GPU's own count of active tiles, read back a frame-ring turn late, says blood
-// is moving; asleep it records no work, and the film keeps showing the last display.
+// is moving. Asleep, the film keeps showing the last display, and every few seconds one
+// pass dries the field for the whole time slept, until the readback says nothing is wet;
+// after that it records no work at all.
 // The film is drawn only around where splatter was thrown (SceneRenderer::setBloodRegions).
 #include "blood_atlas.hpp"
 #include "scene_renderer.hpp"
@@ -24,6 +26,7 @@ struct LevelBloodSettings {
     double threshold = 0.03;    // units: thinner films stop (the trail)
     double dryRate = 0.02;      // 1/s
     float awakeSeconds = 3.0f;  // after a splatter: its drops' flight, then the active-tile count decides
+    float sleepingDryingSeconds = 2.0f; // asleep and still wet: one drying pass this often
     // Where a splatter's blood can end up around its origin: 1.8 m aside, 1.5 m up, and
     // 3.5 m down (where it runs). The film costs its area on the screen.
     glm::vec3 reachBelow{1.8f, 3.5f, 3.0f};
@@ -43,10 +46,12 @@ public:
     void attach(render::SceneRenderer& renderer, render::ShaderLibrary& shaders);
     void noteSplatter(glm::vec3 position);
     // In the frame's command buffer, after the particle step (landed: its deposit list,
-    // or none when the particles did not step). Returns whether it recorded anything.
+    // or none when the particles did not step). Returns whether it took the deposits in
+    // (awake), so the caller may clear them.
     bool record(VkCommandBuffer cmd, const std::optional<sims::BloodDepositSource>& landed, float seconds);
 
-    uint64_t framesSimulated() const { return framesSimulated_; }
+    uint64_t framesSimulated() const { return framesSimulated_; } // awake frames: flow and drying
+    uint64_t dryingPasses() const { return dryingPasses_; }       // asleep: drying alone
     double unitsOnTheLevel(); // wet + dried, read back from the device
 
 private:
@@ -56,10 +61,14 @@ private:
     render::SceneRenderer* renderer_ = nullptr;
     std::vector<scene::Bounds> regions_; // disjoint: a splatter that overlaps one grows it
     float awakeFor_ = 0.0f;
-    uint64_t framesSimulated_ = 0;
+    float asleepFor_ = 0.0f;    // since the last drying pass, while asleep
+    bool mayBeWet_ = false;     // until a readback recorded after the last splatter says no tile is wet
+    uint64_t splatters_ = 0;
+    uint64_t framesSimulated_ = 0, dryingPasses_ = 0;
     uint32_t framesInFlight_ = 2; // the renderer's: a readback is safe that many frames later
     std::array<bool, sims::GpuBlood::kActivitySlots> pending_{}; // an activity readback waits in that slot
-    uint32_t frame_ = 0;          // frames recorded while awake, for the readback slot
+    std::array<uint64_t, sims::GpuBlood::kActivitySlots> slotSplatters_{}; // splatters_ when it was recorded
+    uint32_t frame_ = 0;          // frames that recorded work, for the readback slot
 };
 
 } // namespace sw::game

@@ -80,9 +80,10 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
     display_ = GpuBuffer(device, allocator, 4 * texels, kStorage, MemoryUse::DeviceLocal, "blood display");
     deposits_ = GpuBuffer(device, allocator, sizeof(gpu::BloodDepositHeader) + VkDeviceSize{SW_BLOOD_MAX_DEPOSITS} * sizeof(gpu::BloodDeposit),
                           kStorage, MemoryUse::DeviceLocal, "blood deposits");
-    activity_ = GpuBuffer(device, allocator, 4 * kActivitySlots, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUse::HostReadback,
-                          "blood activity readback");
-    std::memset(activity_.mapped(), 0, 4 * kActivitySlots);
+    wetTileCount_ = GpuBuffer(device, allocator, sizeof(uint32_t), kStorage, MemoryUse::DeviceLocal, "blood wet tile count");
+    activity_ = GpuBuffer(device, allocator, sizeof(Activity) * kActivitySlots, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          MemoryUse::HostReadback, "blood activity readback");
+    std::memset(activity_.mapped(), 0, sizeof(Activity) * kActivitySlots);
     vk::ImageDesc displayDesc;
     displayDesc.format = VK_FORMAT_R8G8B8A8_UNORM;
     displayDesc.width = surface.width;
@@ -120,7 +121,7 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
     vk::OneShotCommands commands(device);
     commands.run([&](VkCommandBuffer cmd) {
         for (const GpuBuffer* buffer : {&amounts_, &fluxes_, &moving_, &active_, &tileList_, &stains_, &wet_, &frameList_,
-                                        &display_, &deposits_, &dirty_})
+                                        &display_, &deposits_, &dirty_, &wetTileCount_})
             vkCmdFillBuffer(cmd, buffer->get(), 0, VK_WHOLE_SIZE, 0);
         // y = z = 1 from now on; x is rewritten per substep (per frame pass for the frame list).
         vkCmdFillBuffer(cmd, dispatch_.get(), 0, VK_WHOLE_SIZE, 1);
@@ -330,7 +331,13 @@ void GpuBlood::recordFrameListPass(VkCommandBuffer cmd, VkPipeline lister, VkPip
     vk::computeChainBarrier(device, cmd);
 }
 
-void GpuBlood::recordDrying(VkCommandBuffer cmd) { recordFrameListPass(cmd, wetTilesPipeline_.get(), dryPipeline_.get()); }
+void GpuBlood::recordDrying(VkCommandBuffer cmd) {
+    recordFrameListPass(cmd, wetTilesPipeline_.get(), dryPipeline_.get());
+    // The list's length, before the next frame list overwrites it: recordActivity reports it.
+    const VkBufferCopy count{0, 0, sizeof(uint32_t)};
+    vkCmdCopyBuffer(cmd, frameDispatch_.get(), wetTileCount_.get(), 1, &count);
+    vk::computeChainBarrier(context_.device(), cmd);
+}
 
 void GpuBlood::recordDisplayUpdate(VkCommandBuffer cmd) {
     vk::computeChainBarrier(context_.device(), cmd);
@@ -355,6 +362,17 @@ void GpuBlood::recordFrame(VkCommandBuffer cmd, double dt, const BloodParams& pa
     bind(cmd, pushConstants(surface_, params, plan.speedTimesDt, dryFraction));
     if (needsMark(params.threshold)) recordMark(cmd);
     recordFrameWork(cmd, plan.count, dryFraction != 0);
+    marked(params.threshold);
+}
+
+void GpuBlood::recordDryingFrame(VkCommandBuffer cmd, double dt, const BloodParams& params) {
+    validate(params);
+    const uint32_t dryFraction = dryFraction32(params.dryRate, dt);
+    if (dryFraction == 0) return;
+    vk::computeChainBarrier(context_.device(), cmd); // after the last frame's passes and copies
+    bind(cmd, pushConstants(surface_, params, 0.0, dryFraction));
+    if (needsMark(params.threshold)) recordMark(cmd);
+    recordFrameWork(cmd, 0, true);
     marked(params.threshold);
 }
 
@@ -404,18 +422,21 @@ void GpuBlood::recordActivity(VkCommandBuffer cmd, uint32_t slot) {
     if (slot >= kActivitySlots) throw std::out_of_range("GpuBlood::recordActivity: slot " + std::to_string(slot));
     const auto& device = context_.device();
     vk::computeChainBarrier(device, cmd); // the last tile pass counted into dispatch_
-    const VkBufferCopy region{0, VkDeviceSize{4} * slot, sizeof(uint32_t)};
-    vkCmdCopyBuffer(cmd, dispatch_.get(), activity_.get(), 1, &region);
+    const VkDeviceSize entry = sizeof(Activity) * slot;
+    const VkBufferCopy moving{0, entry + offsetof(Activity, movingTiles), sizeof(uint32_t)};
+    vkCmdCopyBuffer(cmd, dispatch_.get(), activity_.get(), 1, &moving);
+    const VkBufferCopy wet{0, entry + offsetof(Activity, wetTiles), sizeof(uint32_t)};
+    vkCmdCopyBuffer(cmd, wetTileCount_.get(), activity_.get(), 1, &wet);
     vk::memoryBarrier(device, cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                       VK_ACCESS_2_HOST_READ_BIT);
 }
 
-uint32_t GpuBlood::activityAt(uint32_t slot) const {
+GpuBlood::Activity GpuBlood::activityAt(uint32_t slot) const {
     if (slot >= kActivitySlots) throw std::out_of_range("GpuBlood::activityAt: slot " + std::to_string(slot));
     activity_.invalidate(context_.device());
-    uint32_t count = 0;
-    std::memcpy(&count, static_cast<const char*>(activity_.mapped()) + 4 * slot, sizeof count);
-    return count;
+    Activity activity;
+    std::memcpy(&activity, static_cast<const char*>(activity_.mapped()) + sizeof(Activity) * slot, sizeof activity);
+    return activity;
 }
 
 BloodRun GpuBlood::advance(double dt, const BloodParams& params, uint32_t frames) {

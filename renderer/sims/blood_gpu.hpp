@@ -84,12 +84,21 @@ public:
     // Brings the display up to date (the tiles that changed since the last copy), copies it
     // into displayImage() and leaves that readable by fragment shaders.
     void recordDisplayCopy(VkCommandBuffer cmd);
+    // Drying alone, `dt` seconds of it in one pass, with no flow: for a field whose blood
+    // has stopped (the flow's substeps would find no tile to move). Drying composes, so one
+    // pass over a long interval dries as much as a pass per frame would, to the rounding.
+    void recordDryingFrame(VkCommandBuffer cmd, double dt, const BloodParams& params);
     // After a frame's work: the last substep's count of active tiles (0: no blood can move)
-    // into host-visible entry `slot` (below kActivitySlots), and, once the caller knows that
-    // frame finished (its frame ring's fence), activityAt(slot) reads it back.
+    // and the last drying pass's count of wet tiles (0: nothing left to dry) into
+    // host-visible entry `slot` (below kActivitySlots), and, once the caller knows that
+    // frame finished (its frame ring's fence), activityAt(slot) reads them back.
     static constexpr uint32_t kActivitySlots = 8;
     void recordActivity(VkCommandBuffer cmd, uint32_t slot);
-    uint32_t activityAt(uint32_t slot) const;
+    struct Activity {
+        uint32_t movingTiles = 0;
+        uint32_t wetTiles = 0;
+    };
+    Activity activityAt(uint32_t slot) const;
     // RGBA8 UNORM, the field's size: r the wet film's coverage, g the stain's
     // (SW_BLOOD_DISPLAY_*); in SHADER_READ_ONLY_OPTIMAL outside recordDisplayCopy.
     const vk::GpuImage& displayImage() const { return displayImage_; }
@@ -114,7 +123,8 @@ private:
     BloodStorage storage_;
     vk::GpuBuffer amounts_, normals_, fluxes_, moving_, active_, tileList_, dispatch_;
     vk::GpuBuffer stains_, wet_, frameList_, frameDispatch_, display_, deposits_, dirty_;
-    vk::GpuBuffer activity_; // host-visible, kActivitySlots counts
+    vk::GpuBuffer wetTileCount_; // the last drying pass's list length
+    vk::GpuBuffer activity_;     // host-visible, an Activity per slot
     vk::GpuImage displayImage_;
     std::unique_ptr<vk::StorageBufferSet> set_;
     vk::Pipeline tilesPipeline_, fluxPipeline_, gatherPipeline_, markPipeline_;

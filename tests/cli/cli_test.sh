@@ -152,6 +152,8 @@ assert s["particles_emitted"] > 0 and 0 < s["particle_frames"] < s["frames"], s
 # Wounds and deaths splatter the hull: blood landed in the level's field, which ran only
 # from the first splatter on.
 assert s["blood_units"] > 0 and 0 < s["blood_frames"] < s["frames"], s
+# Between fights the field sleeps, and dries only every few seconds.
+assert 0 < s["blood_drying_passes"] < (s["frames"] - s["blood_frames"]) / 10, s
 assert set(s["gpu_ms_per_pass"]) >= {"lit", "shadow", "overlay", "simulate"}, s
 PY
     hashes="$hashes $(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['state_hash'])" "$work/play-$tier.json")"

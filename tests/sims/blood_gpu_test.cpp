@@ -6,6 +6,8 @@
 #include "field_stats.hpp"
 #include "fixed_point.hpp"
 
+#include "commands.hpp"
+
 #include <algorithm>
 #include <limits>
 
@@ -174,6 +176,34 @@ TEST_F(BloodGpuTest, DryingEndsAndLeavesOnlyTheStain) {
             EXPECT_GT(stains[i], 0u) << "texel " << i;
         }
     }
+}
+
+// A field whose blood stopped moving sleeps; a drying pass every few seconds, over the
+// whole interval at once, still dries it out, and the activity readback says when
+// nothing wet is left, so the sleeper can stop waking up.
+TEST_F(BloodGpuTest, AStoppedFieldDriesInLongPassesUntilTheReadbackSaysNothingIsWet) {
+    const BloodSurface surface = scenes::noisySurface(64, 64, 1.0f, 5);
+    const auto start = scenes::blob(surface, 0.2, 0.8);
+    BloodParams params;
+    params.gravityX = params.gravityY = 0.0f; // nothing runs: only drying changes the field
+    params.dryRate = 0.5;
+    GpuBlood blood(*context, surface, BloodStorage::Fixed32);
+    blood.setAmounts(start);
+    std::vector<uint32_t> wetTiles;
+    for (int pass = 0; pass < 40 && (wetTiles.empty() || wetTiles.back() > 0); ++pass) {
+        sw::vk::OneShotCommands commands(context->device());
+        commands.run([&](VkCommandBuffer cmd) {
+            blood.recordDryingFrame(cmd, 2.0, params);
+            blood.recordActivity(cmd, 0);
+        });
+        wetTiles.push_back(blood.activityAt(0).wetTiles);
+    }
+    ASSERT_GE(wetTiles.size(), 2u);
+    EXPECT_GT(wetTiles.front(), 0u) << "the first pass found the blob's tiles wet";
+    EXPECT_EQ(wetTiles.back(), 0u) << "the field dried out within 80 s at 0.5/s";
+    EXPECT_TRUE(std::is_sorted(wetTiles.rbegin(), wetTiles.rend())) << "fewer tiles wet, pass after pass";
+    EXPECT_EQ(sumOf(blood.fixedAmounts()), 0u);
+    EXPECT_EQ(sumOf(blood.fixedStains()), sumOf(quantised(start))) << "every unit dried into the stain";
 }
 
 TEST_F(BloodGpuTest, ANegativeOrNonFiniteDryingRateIsRefused) {
