@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regenerates the measured part of docs/sims.md from one full `swbench blood --json` run.
+"""Regenerates the measured part of docs/sims.md from full `swbench blood|particles|sort --json` runs.
 
     python3 bench/make_sims_doc.py build-sims/bench/swbench
 
@@ -17,8 +17,8 @@ MARKER = "<!-- swbench tables: everything below is written by bench/make_sims_do
 DOC = pathlib.Path(__file__).resolve().parent.parent / "docs" / "sims.md"
 
 
-def run_swbench(swbench: str) -> list[dict]:
-    run = subprocess.run([swbench, "blood", "--json"], capture_output=True, text=True, check=True)
+def run_swbench(swbench: str, sim: str) -> list[dict]:
+    run = subprocess.run([swbench, sim, "--json"], capture_output=True, text=True, check=True)
     return [json.loads(line) for line in run.stdout.splitlines() if line.strip()]
 
 
@@ -45,6 +45,25 @@ def tile_ratios(rows: list[dict]) -> str:
             if 0.01 in by_wet and 1.0 in by_wet and by_wet[1.0]:
                 lines.append(f"| {grid}² | {precision} | {by_wet[0.01] / by_wet[1.0]:.1%} |")
     return "| grid | precision | 1% wet step / 100% wet step |\n|---:|:---|---:|\n" + "\n".join(lines) + "\n"
+
+
+def particle_table(rows: list[dict]) -> str:
+    head = ("| alive | emitters | ms/step | analytic error (mm) after 1.5 s | drag spread 30/60/144 Hz | "
+            "bandwidth fraction | copy GB/s |\n|---:|---:|---:|---:|---:|---:|---:|\n")
+    body = "".join(
+        f"| {r['count']:,} | {r['emitters']} | {fmt(r['ms_per_step'], '.3f')} | {fmt(r['analytic_error_mm'], '.3f')} | "
+        f"{fmt(r['drag_rel_spread'], '.1e')} | {fmt(r['bandwidth_fraction'], '.3f')} | {fmt(r['copy_gb_per_s'], '.2f')} |\n"
+        for r in rows)
+    return head + body
+
+
+def sort_table(rows: list[dict]) -> str:
+    head = ("| pool | alive | dispatches run / recorded | ms per sort | ordered |\n"
+            "|---:|---:|---:|---:|:---|\n")
+    body = "".join(
+        f"| {r['capacity']:,} | {r['alive']:,} | {r['dispatches_run']} / {r['dispatches']} | "
+        f"{fmt(r['ms_per_sort'], '.3f')} | {'yes' if r['ordered'] else 'NO'} |\n" for r in rows)
+    return head + body
 
 
 def plot(rows: list[dict]) -> str:
@@ -74,7 +93,9 @@ def main() -> int:
     if len(sys.argv) != 2:
         print(__doc__)
         return 2
-    rows = run_swbench(sys.argv[1])
+    rows = run_swbench(sys.argv[1], "blood")
+    particles = run_swbench(sys.argv[1], "particles")
+    sorts = run_swbench(sys.argv[1], "sort")
     accuracy = [r for r in rows if r["grid"] == 128]
     timing = [r for r in rows if r["grid"] != 128]
     text = DOC.read_text() if DOC.exists() else ""
@@ -86,9 +107,16 @@ def main() -> int:
                  f"### Accuracy (128² field, 25% wet)\n\n{table(accuracy)}\n"
                  f"### Cost against grid size and wet area\n\n{table(timing)}\n"
                  f"### Active tiles: a 1% wet step against a fully wet step\n\n{tile_ratios(timing)}\n"
-                 f"### Time against error\n\n{plot(rows)}")
+                 f"### Time against error\n\n{plot(rows)}\n"
+                 f"### Particles (`swbench particles --json`)\n\n"
+                 f"One burst alive through the timed steps, or 150 emitters live at once (the last row); the "
+                 f"error is against the analytic path, the spread between 30, 60 and 144 Hz runs under drag, and "
+                 f"the bandwidth fraction the bytes moved per second over the `vkCmdCopyBuffer` rate the same run "
+                 f"measured.\n\n{particle_table(particles)}\n"
+                 f"### The ps3.0 particle sort (`swbench sort --json`)\n\n"
+                 f"The median of 9 sorts; `ordered` checks the result read back.\n\n{sort_table(sorts)}")
     DOC.write_text(kept + generated)
-    print(f"wrote {DOC} ({len(rows)} settings)")
+    print(f"wrote {DOC} ({len(rows)} blood, {len(particles)} particle and {len(sorts)} sort settings)")
     return 0
 
 
