@@ -102,7 +102,7 @@ def main() -> int:
     kept = text.split(MARKER)[0].rstrip() + "\n\n" if MARKER in text else text
     generated = (f"{MARKER}\n\n"
                  f"Produced by `python3 bench/make_sims_doc.py build-sims/bench/swbench` "
-                 f"(`swbench blood --json`) on {platform.machine()}, {platform.system()}; the device is the "
+                 f"(`swbench blood|particles|sort --json`) on {platform.machine()}, {platform.system()}; the device is the "
                  f"first Vulkan device (llvmpipe when run in CI). Times are device timestamps per step.\n\n"
                  f"### Accuracy (128² field, 25% wet)\n\n{table(accuracy)}\n"
                  f"### Cost against grid size and wet area\n\n{table(timing)}\n"

@@ -128,16 +128,27 @@ def rotation_x_then_y(pitch, yaw):
     return [cy * sp, sy * cp, -sy * sp, cy * cp]
 
 
+def covered_texels(metres):
+    """Texels whose centres a chart of this length covers (the atlas rasterizer's rule)."""
+    return math.ceil(metres * layout.BLOOD_TEXELS_PER_METRE - 0.5)
+
+
 def check_blood_atlas():
-    """Every room's hull chart inside the atlas, and no two overlapping."""
+    """Every room's hull chart inside the atlas, and an uncovered texel between any two.
+
+    The field's flux crosses from a texel to its neighbour whatever chart it belongs to:
+    two rooms' charts that touched would pass blood from one hull to the other. An
+    uncovered texel has no flow, so blood reaching it stops there (it has run off the edge).
+    """
     placed = []
     for name, lo_x, lo_y, hi_x, hi_y, _zoom in layout.ROOMS:
         u0, v0 = layout.BLOOD_ATLAS_CHARTS[name]
-        u1 = u0 + math.ceil((hi_x - lo_x) * layout.BLOOD_TEXELS_PER_METRE)
-        v1 = v0 + math.ceil((hi_y - lo_y) * layout.BLOOD_TEXELS_PER_METRE)
+        u1 = u0 + covered_texels(hi_x - lo_x)  # one past the last covered texel
+        v1 = v0 + covered_texels(hi_y - lo_y)
         assert u1 <= layout.BLOOD_ATLAS_SIZE and v1 <= layout.BLOOD_ATLAS_SIZE, f"{name}: its chart leaves the atlas"
         for other, (a0, b0, a1, b1) in placed:
-            assert u0 >= a1 or a0 >= u1 or v0 >= b1 or b0 >= v1, f"{name}: its chart overlaps {other}'s"
+            apart = u0 > a1 or a0 > u1 or v0 > b1 or b0 > v1
+            assert apart, f"{name}: its chart touches or overlaps {other}'s (keep an uncovered texel between)"
         placed.append((name, (u0, v0, u1, v1)))
 
 

@@ -84,7 +84,8 @@ ROOMS = [
 
 # The blood field's atlas (docs/sims.md, "Surfaces"): each room's hull face, the wall
 # behind the play plane, is one chart at this density; its top-left texel here. Charts
-# must not overlap (make_level.py checks).
+# must keep an uncovered texel between them, or blood would cross from one room's hull
+# to the next (make_level.py checks).
 BLOOD_ATLAS_SIZE = 512
 BLOOD_TEXELS_PER_METRE = 12
 BLOOD_ATLAS_CHARTS = {
