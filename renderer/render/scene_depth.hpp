@@ -11,8 +11,9 @@ namespace sw::render {
 struct SceneDepth {
     VkImageView view = VK_NULL_HANDLE; // null: the pass cannot read depth (drawn inside the lit pass)
     VkExtent2D extent{};
-    // Changes whenever the image is re-created; the old one was destroyed only after every
-    // frame that used it finished, so a set naming it may then be rewritten.
+    // Changes whenever the image is re-created (and differs between renderers); the old one
+    // was destroyed only after every frame that used it finished, so a set naming it may
+    // then be rewritten.
     uint64_t generation = 0;
 };
 

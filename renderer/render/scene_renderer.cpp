@@ -10,6 +10,7 @@
 #include "normalization_cube.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cstring>
 #include <stdexcept>
@@ -92,7 +93,10 @@ void SceneRenderer::createTargets() {
     depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     depth_ = vk::GpuImage(device, context_.allocator(), depth, "scene depth");
-    ++depthGeneration_;
+    // Unique across renderers too: a pass that outlives one renderer never mistakes the
+    // next one's depth for the image it last bound.
+    static std::atomic<uint64_t> depthTargetsMade{0};
+    depthGeneration_ = ++depthTargetsMade;
     if (!shadowMap_.get()) {
         vk::ImageDesc shadow = depth;
         shadow.format = formats_.shadow;

@@ -128,7 +128,7 @@ private:
     GpuScene gpuScene_;
     ScenePipelines pipelines_;
     vk::GpuImage color_, depth_, shadowMap_;
-    uint64_t depthGeneration_ = 0; // SceneDepth::generation: counts the depth targets made
+    uint64_t depthGeneration_ = 0; // SceneDepth::generation of depth_, unique among all renderers' depth targets
     std::unique_ptr<EdgePass> edgePass_; // only when options.edges
     std::unique_ptr<GlowPass> glowPass_; // only when options.glow, at a tier that has it; after the edges
     std::unique_ptr<BloodFilmPass> bloodFilm_; // only with a blood field (setBloodField)

@@ -6,6 +6,7 @@
 #include "matrix_scenes.hpp"
 
 #include "blood_runner.hpp"
+#include "effect_runner.hpp"
 #include "context.hpp"
 #include "headless.hpp"
 #include "image_compare.hpp"
@@ -36,6 +37,8 @@ double median(std::vector<double> values) {
 
 // Frames a blood scene runs (at 60 Hz): its spray lands, runs down and begins to dry.
 constexpr uint32_t kBloodFrames = 150;
+// Frames a smoke scene runs: the plume rises to the top of the frame and overlaps itself.
+constexpr uint32_t kSmokeFrames = 150;
 
 struct CellResult {
     double gpuMs = 0.0; // median over the steady frames of the sum of passes
@@ -112,7 +115,20 @@ int main(int argc, char** argv) {
                     blood = std::make_unique<render::BloodRunner>(context, shaders, renderer, loaded,
                                                                   render::sourceRoot() / "assets" / "effects" / "blood_burst.json",
                                                                   1.0 / 60.0);
-                const auto result = render::renderHeadless(context, renderer, scene.blood ? std::max(frames, kBloodFrames) : frames);
+                // A smoke scene's plume rises from the floor under the scene's centre, through
+                // what stands there: where it meets surfaces and overlaps itself the tiers differ.
+                std::unique_ptr<render::EffectRunner> smoke;
+                if (scene.smoke) {
+                    const scene::Bounds bounds = loaded.worldBounds();
+                    const glm::vec3 centre = (bounds.min + bounds.max) * 0.5f;
+                    smoke = std::make_unique<render::EffectRunner>(context, shaders, renderer,
+                                                                   render::sourceRoot() / "assets" / "effects" / "smoke.json",
+                                                                   std::array<float, 3>{centre.x, bounds.min.y, centre.z}, 1.0 / 60.0);
+                }
+                const uint32_t cellFrames = scene.blood ? std::max(frames, kBloodFrames)
+                                            : scene.smoke ? std::max(frames, kSmokeFrames)
+                                                          : frames;
+                const auto result = render::renderHeadless(context, renderer, cellFrames);
                 const fs::path image = fs::path(out) / scene.name / (tierName + ".png");
                 render::writePng(image, result.image);
                 CellResult cell = measure(result);

@@ -17,11 +17,16 @@ std::vector<MatrixScene> readSceneList(const std::filesystem::path& listFile) {
         std::string name, path;
         if (!(words >> name)) continue;
         const std::string where = listFile.string() + ":" + std::to_string(number);
-        if (!(words >> path)) throw std::runtime_error(where + ": expected 'NAME PATH [blood] [edges] [glow]'");
+        if (!(words >> path)) throw std::runtime_error(where + ": expected 'NAME PATH [blood] [smoke] [edges] [glow]'");
         MatrixScene scene{name, (listFile.parent_path() / path).lexically_normal()};
         for (std::string option; words >> option;) {
-            bool* flag = option == "blood" ? &scene.blood : option == "edges" ? &scene.edges : option == "glow" ? &scene.glow : nullptr;
-            if (!flag) throw std::runtime_error(where + ": unknown option '" + option + "' (expected blood, edges or glow)");
+            bool* flag = option == "blood"   ? &scene.blood
+                         : option == "smoke" ? &scene.smoke
+                         : option == "edges" ? &scene.edges
+                         : option == "glow"  ? &scene.glow
+                                             : nullptr;
+            if (!flag)
+                throw std::runtime_error(where + ": unknown option '" + option + "' (expected blood, smoke, edges or glow)");
             *flag = true;
         }
         if (name.find_first_of("/\\.") != std::string::npos)

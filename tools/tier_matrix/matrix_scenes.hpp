@@ -1,8 +1,10 @@
 #pragma once
 // The comparison scenes of the tier matrix, read from a list file: one "NAME PATH" per
 // line, PATH relative to the list file's folder, optionally followed by options: "blood"
-// (the scene's blood receivers get spray and a running field, blood_runner.hpp), "edges"
-// and "glow" (the post effects); '#' starts a comment.
+// (the scene's blood receivers get spray and a running field, blood_runner.hpp), "smoke"
+// (assets/effects/smoke.json rising from the floor under the scene's centre: additive at
+// ps1.1 and ps2.0, sorted and soft at ps3.0), "edges" and "glow" (the
+// post effects); '#' starts a comment.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@ struct MatrixScene {
     std::string name;
     std::filesystem::path file;
     bool blood = false;
+    bool smoke = false;
     bool edges = false;
     bool glow = false;
 };
