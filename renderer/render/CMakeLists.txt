@@ -1,6 +1,6 @@
 find_package(nlohmann_json CONFIG REQUIRED) # blood_runner.cpp reads node extras
 add_library(sw_renderer STATIC
-  blood_atlas.cpp blood_film_pass.cpp blood_runner.cpp fullscreen.cpp glow_pass.cpp
+  blood_atlas.cpp blood_seams.cpp blood_film_pass.cpp blood_runner.cpp fullscreen.cpp glow_pass.cpp
   shader_library.cpp mipmaps.cpp layouts.cpp gpu_scene.cpp pipelines.cpp view.cpp light_sets.cpp falloff_ramp.cpp edge_pass.cpp scene_renderer.cpp
   variant_key.cpp normalization_cube.cpp light_volume.cpp image_file.cpp image_compare.cpp headless.cpp window.cpp windowed.cpp
   particle_pass.cpp particle_sort.cpp effect_runner.cpp shadow_pass.cpp)

@@ -1,5 +1,7 @@
 #include "blood_atlas.hpp"
 
+#include "blood_seams.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -142,6 +144,7 @@ BloodAtlas buildBloodAtlas(const scene::Scene& scene, uint32_t width, uint32_t h
     BloodAtlas atlas;
     atlas.surface = sims::BloodSurface(width, height);
     std::vector<uint8_t> covered(atlas.surface.texels(), 0);
+    std::vector<AtlasTriangle> triangles;
     for (size_t nodeIndex = 0; nodeIndex < scene.nodes.size(); ++nodeIndex) {
         const scene::Node& node = scene.nodes[nodeIndex];
         if (node.mesh < 0) continue;
@@ -161,9 +164,14 @@ BloodAtlas buildBloodAtlas(const scene::Scene& scene, uint32_t width, uint32_t h
                                           toWorld(primitive.vertices[primitive.indices[i + 2]], node.world, normalMatrix)};
                 if (i == 0) atlas.boxes.push_back(boxFor(scene::transformBounds(primitive.bounds, node.world), v));
                 rasterizeTriangle(atlas, covered, v, worldGravity, normals, where);
+                triangles.push_back({{v[0].position, v[1].position, v[2].position}, {v[0].atlasUv, v[1].atlasUv, v[2].atlasUv}});
             }
         }
     }
+    const SeamSearch seams = findSeams(triangles, width, height, covered);
+    atlas.surface.seams = seams.links;
+    atlas.seamEdges = seams.seamEdges;
+    atlas.unjoinedSeamEdges = seams.unjoinedEdges;
     return atlas;
 }
 

@@ -6,7 +6,8 @@
 // the atlas's texel axes, so that one field holds walls (blood runs down), floors (it
 // pools) and anything between. Also a box per receiver for the particles' collisions,
 // mapping a world point to the same atlas UV, so landed spray deposits where the film
-// is drawn.
+// is drawn. Where two charts meet in the world but not in the atlas, the surface's seams
+// join them (blood_seams.hpp).
 #include "scene.hpp"
 
 #include "blood_surface.hpp"
@@ -28,6 +29,8 @@ struct BloodAtlas {
     sims::BloodSurface surface;              // flow per texel; 0 outside every receiver
     std::vector<sims::gpu::ParticleBox> boxes; // one per receiver primitive instance, surface 0
     size_t coveredTexels = 0;                // texels inside a receiver triangle
+    uint32_t seamEdges = 0;                  // receiver edges where two charts meet (blood_seams.hpp): linked in surface.seams
+    uint32_t unjoinedSeamEdges = 0;          // of those, not along an atlas axis: walls
 };
 
 // Throws std::runtime_error naming the primitive when a receiver's atlas UV leaves

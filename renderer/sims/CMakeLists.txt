@@ -1,6 +1,6 @@
 # The simulations: the blood field on the GPU and its CPU models (reference and mirrors).
 add_library(sw_sims STATIC
-  blood_params.cpp blood_scheme.cpp field_stats.cpp sims_shaders.cpp blood_gpu.cpp
+  blood_params.cpp blood_scheme.cpp seam_table.cpp field_stats.cpp sims_shaders.cpp blood_gpu.cpp
   particle_pool.cpp particle_emitters.cpp particle_effect.cpp particle_effect_file.cpp)
 # "sims/sims_shared.h" is shared with the shaders, so the include root is shaders/.
 target_include_directories(sw_sims PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SW_SOURCE_ROOT}/shaders)

@@ -1,5 +1,7 @@
 #include "blood_gpu.hpp"
 
+#include "seam_table.hpp"
+
 #include "fixed_point.hpp"
 #include "half_float.hpp"
 #include "sims_shaders.hpp"
@@ -84,6 +86,15 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
     activity_ = GpuBuffer(device, allocator, sizeof(Activity) * kActivitySlots, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                           MemoryUse::HostReadback, "blood activity readback");
     std::memset(activity_.mapped(), 0, sizeof(Activity) * kActivitySlots);
+    // The edge table, where the surface has seams; else one-word stand-ins that the
+    // shaders, built without HAS_SEAMS, never read.
+    const BloodSeamTable seams = buildSeamTable(surface);
+    const auto tableBuffer = [&](const std::vector<uint32_t>& words, const char* name) {
+        return GpuBuffer(device, allocator, std::max<VkDeviceSize>(16, 4 * words.size()), kStorage, MemoryUse::DeviceLocal, name);
+    };
+    seamSlots_ = tableBuffer(seams.texelSlots, "blood seam slots");
+    seamSides_ = tableBuffer(seams.slotSides, "blood seam sides");
+    tileSeams_ = tableBuffer(seams.tileSeams, "blood tile seams");
     vk::ImageDesc displayDesc;
     displayDesc.format = VK_FORMAT_R8G8B8A8_UNORM;
     displayDesc.width = surface.width;
@@ -96,9 +107,11 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
         device,
         std::vector<VkBuffer>{amounts_.get(), normals_.get(), fluxes_.get(), moving_.get(), active_.get(),
                               tileList_.get(), dispatch_.get(), stains_.get(), wet_.get(), frameList_.get(),
-                              frameDispatch_.get(), display_.get(), deposits_.get(), dirty_.get()},
+                              frameDispatch_.get(), display_.get(), deposits_.get(), dirty_.get(), seamSlots_.get(),
+                              seamSides_.get(), tileSeams_.get()},
         static_cast<uint32_t>(sizeof(gpu::BloodPushConstants)), "blood");
-    const auto defines = storageDefines(storage);
+    auto defines = storageDefines(storage);
+    if (!seams.empty()) defines.push_back({"HAS_SEAMS", ""});
     const VkPipelineCache cache = context.pipelineCache().get();
     const std::string suffix = std::string(" (") + storageName(storage) + ")";
     tilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_tiles.comp", defines), "blood tiles" + suffix);
@@ -139,6 +152,11 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     });
     setNormals(surface.normals);
+    if (!seams.empty()) {
+        upload(seams.texelSlots.data(), 4 * seams.texelSlots.size(), seamSlots_);
+        upload(seams.slotSides.data(), 4 * seams.slotSides.size(), seamSides_);
+        upload(seams.tileSeams.data(), 4 * seams.tileSeams.size(), tileSeams_);
+    }
 }
 
 GpuBlood::~GpuBlood() = default;

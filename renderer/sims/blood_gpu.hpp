@@ -123,6 +123,7 @@ private:
     BloodStorage storage_;
     vk::GpuBuffer amounts_, normals_, fluxes_, moving_, active_, tileList_, dispatch_;
     vk::GpuBuffer stains_, wet_, frameList_, frameDispatch_, display_, deposits_, dirty_;
+    vk::GpuBuffer seamSlots_, seamSides_, tileSeams_; // the edge table (seam_table.hpp)
     vk::GpuBuffer wetTileCount_; // the last drying pass's list length
     vk::GpuBuffer activity_;     // host-visible, an Activity per slot
     vk::GpuImage displayImage_;

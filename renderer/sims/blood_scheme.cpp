@@ -1,6 +1,7 @@
 #include "blood_scheme.hpp"
 
 #include "fixed_point.hpp"
+#include "seam_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -43,13 +44,6 @@ template <typename Real> Outflow<Real> outflowOf(Real normalX, Real normalY, Rea
     result.stepX = signOf(dx);
     result.stepY = signOf(dy);
     return result;
-}
-
-// Walls at the grid's edges: nothing leaves the field.
-template <typename Real> void stopAtWalls(Outflow<Real>& outflow, const BloodSurface& surface, uint32_t x, uint32_t y) {
-    const int64_t tx = int64_t{x} + outflow.stepX, ty = int64_t{y} + outflow.stepY;
-    if (tx < 0 || tx >= surface.width) outflow.stepX = 0;
-    if (ty < 0 || ty >= surface.height) outflow.stepY = 0;
 }
 
 // What one storage needs: is a texel moving, and what does it send.
@@ -122,44 +116,55 @@ template <typename Amount> Amount magnitude(typename FluxOf<Amount>::type flux) 
     return static_cast<Amount>(flux < 0 ? -flux : flux);
 }
 
-// Flux pass then gather pass, as blood_flux.comp and blood_gather.comp do them.
+// Flux pass then gather pass, as blood_flux.comp and blood_gather.comp do them. A texel
+// sends across the side its outflow points to, to whatever is there (its grid neighbour,
+// or across a seam), and takes in across each side, in BloodSide order, what was sent
+// towards it.
 template <typename Storage>
 void step(std::vector<typename Storage::Amount>& amounts, const BloodSurface& surface, const BloodParams& params,
           typename Storage::Real speedTimesDt, const Storage& storage) {
     using Amount = typename Storage::Amount;
     using Real = typename Storage::Real;
     using Flux = typename FluxOf<Amount>::type;
-    const uint32_t width = surface.width, height = surface.height;
+    const BloodSeamTable seams = buildSeamTable(surface);
+    const auto texels = static_cast<uint32_t>(amounts.size());
     std::vector<Flux> fluxX(amounts.size(), Flux(0)), fluxY(amounts.size(), Flux(0));
-    for (uint32_t y = 0; y < height; ++y) {
-        for (uint32_t x = 0; x < width; ++x) {
-            const size_t i = size_t{y} * width + x;
-            const Amount amount = amounts[i];
-            if (!storage.moving(amount)) continue;
-            Outflow<Real> outflow = outflowOf<Real>(surface.normals[2 * i], surface.normals[2 * i + 1],
-                                                    static_cast<Real>(params.gravityX), static_cast<Real>(params.gravityY),
-                                                    speedTimesDt);
-            stopAtWalls(outflow, surface, x, y);
-            const size_t targetX = outflow.stepX != 0 ? static_cast<size_t>(int64_t(i) + outflow.stepX) : i;
-            const size_t targetY = outflow.stepY != 0 ? static_cast<size_t>(int64_t(i) + int64_t{outflow.stepY} * width) : i;
-            storage.limit(outflow, amounts, targetX, targetY);
-            Flux sendX{}, sendY{};
-            storage.send(amount, outflow, sendX, sendY);
-            fluxX[i] = static_cast<Flux>(outflow.stepX) * sendX;
-            fluxY[i] = static_cast<Flux>(outflow.stepY) * sendY;
-        }
+    for (uint32_t i = 0; i < texels; ++i) {
+        const Amount amount = amounts[i];
+        if (!storage.moving(amount)) continue;
+        Outflow<Real> outflow = outflowOf<Real>(surface.normals[2 * i], surface.normals[2 * i + 1],
+                                                static_cast<Real>(params.gravityX), static_cast<Real>(params.gravityY),
+                                                speedTimesDt);
+        // Nothing is sent across a wall (the grid's edge, or a side a seam closed).
+        uint32_t targetX = i, targetY = i;
+        BloodSide back{};
+        if (outflow.stepX != 0 &&
+            !neighbourAcross(surface, seams, i, outflow.stepX > 0 ? BloodSide::PosX : BloodSide::NegX, targetX, back))
+            outflow.stepX = 0;
+        if (outflow.stepY != 0 &&
+            !neighbourAcross(surface, seams, i, outflow.stepY > 0 ? BloodSide::PosY : BloodSide::NegY, targetY, back))
+            outflow.stepY = 0;
+        storage.limit(outflow, amounts, targetX, targetY);
+        Flux sendX{}, sendY{};
+        storage.send(amount, outflow, sendX, sendY);
+        fluxX[i] = static_cast<Flux>(outflow.stepX) * sendX;
+        fluxY[i] = static_cast<Flux>(outflow.stepY) * sendY;
     }
-    for (uint32_t y = 0; y < height; ++y) {
-        for (uint32_t x = 0; x < width; ++x) {
-            const size_t i = size_t{y} * width + x;
-            Amount inflow = Amount(0);
-            if (x > 0 && fluxX[i - 1] > 0) inflow += magnitude<Amount>(fluxX[i - 1]);
-            if (x + 1 < width && fluxX[i + 1] < 0) inflow += magnitude<Amount>(fluxX[i + 1]);
-            if (y > 0 && fluxY[i - width] > 0) inflow += magnitude<Amount>(fluxY[i - width]);
-            if (y + 1 < height && fluxY[i + width] < 0) inflow += magnitude<Amount>(fluxY[i + width]);
-            const Amount kept = amounts[i] - magnitude<Amount>(fluxX[i]) - magnitude<Amount>(fluxY[i]);
-            amounts[i] = kept + inflow;
+    for (uint32_t i = 0; i < texels; ++i) {
+        Amount inflow = Amount(0);
+        for (const BloodSide side : {BloodSide::NegX, BloodSide::PosX, BloodSide::NegY, BloodSide::PosY}) {
+            uint32_t from = 0;
+            BloodSide back{};
+            if (!neighbourAcross(surface, seams, i, side, from, back)) continue;
+            // What `from` sent across its side `back`, the one facing this texel.
+            const Flux sent = back == BloodSide::PosX ? fluxX[from]
+                              : back == BloodSide::NegX ? -fluxX[from]
+                              : back == BloodSide::PosY ? fluxY[from]
+                                                        : -fluxY[from];
+            if (sent > 0) inflow += static_cast<Amount>(sent);
         }
+        const Amount kept = amounts[i] - magnitude<Amount>(fluxX[i]) - magnitude<Amount>(fluxY[i]);
+        amounts[i] = kept + inflow;
     }
 }
 

@@ -19,9 +19,11 @@ layout(push_constant) uniform BloodPush { BloodPushConstants pc; };
 #ifdef BLOOD_STORAGE_FLOAT
 #define Amount float
 #define Flux vec2
+#define FluxComponent float
 #else
 #define Amount uint
 #define Flux ivec2
+#define FluxComponent int
 #endif
 #ifdef BLOOD_STORAGE_FP16
 #define StoredAmount float16_t
@@ -42,6 +44,11 @@ layout(std430, binding = SW_BLOOD_BINDING_FRAME_LIST) buffer FrameList { uint fr
 layout(std430, binding = SW_BLOOD_BINDING_FRAME_DISPATCH) buffer FrameDispatch { uint frameGroupsX; uint frameGroupsY; uint frameGroupsZ; };
 layout(std430, binding = SW_BLOOD_BINDING_DISPLAY) writeonly buffer Display { uint display[]; };
 layout(std430, binding = SW_BLOOD_BINDING_DIRTY) buffer Dirty { uint dirtyTiles[]; };
+#ifdef HAS_SEAMS
+layout(std430, binding = SW_BLOOD_BINDING_SEAM_SLOTS) readonly buffer SeamSlots { uint seamSlots[]; };
+layout(std430, binding = SW_BLOOD_BINDING_SEAM_SIDES) readonly buffer SeamSides { uvec4 seamSides[]; };
+layout(std430, binding = SW_BLOOD_BINDING_TILE_SEAMS) readonly buffer TileSeams { uvec4 tileSeams[]; };
+#endif
 
 // Every pass reads and writes amounts through these: the storage may be narrower than the arithmetic.
 Amount loadAmount(uint index) { return Amount(amounts[index]); }
@@ -98,6 +105,33 @@ uvec2 frameListedTexel() {
 }
 
 bool insideGrid(uvec2 texel) { return texel.x < pc.width && texel.y < pc.height; }
+
+// A texel's sides, in the order the gather sums its inflows (BloodSide in blood_surface.hpp).
+const uint SIDE_NEG_X = 0u, SIDE_POS_X = 1u, SIDE_NEG_Y = 2u, SIDE_POS_Y = 3u;
+
+// What is across `side` of `texel`: true with the neighbour and the side of it facing
+// back; false at a wall (the grid's edge, or a side a seam closed). Mirrors
+// neighbourAcross() in renderer/sims/seam_table.cpp.
+bool neighbourAcross(uvec2 texel, uint side, out uvec2 neighbour, out uint back) {
+#ifdef HAS_SEAMS
+    const uint slot = seamSlots[texelIndex(texel)];
+    if (slot != 0u) {
+        const uint across = seamSides[slot - 1u][side];
+        if (across == SW_BLOOD_SEAM_WALL) return false;
+        if (across != SW_BLOOD_SEAM_GRID) {
+            const uint index = (across - 1u) / 4u;
+            neighbour = uvec2(index % pc.width, index / pc.width);
+            back = (across - 1u) % 4u;
+            return true;
+        }
+    }
+#endif
+    back = side ^ 1u;
+    const ivec2 offsets[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
+    const ivec2 target = ivec2(texel) + offsets[side];
+    neighbour = uvec2(target);
+    return target.x >= 0 && target.y >= 0 && target.x < int(pc.width) && target.y < int(pc.height);
+}
 
 float inUnits(Amount amount) {
 #ifdef BLOOD_STORAGE_FLOAT

@@ -28,15 +28,17 @@ void main() {
     Flux flux = Flux(0);
     if (isMoving(amount)) {
         Outflow out_ = outflowOf(normals[index]);
-        // Walls at the grid's edges: nothing leaves the field (a later issue joins atlas seams).
-        const ivec2 target = ivec2(texel) + out_.step;
-        if (target.x < 0 || target.x >= int(pc.width)) out_.step.x = 0;
-        if (target.y < 0 || target.y >= int(pc.height)) out_.step.y = 0;
+        // Nothing crosses a wall (the grid's edge, or a side a seam closed); across a seam
+        // the flux goes to the texel the edge table names, stored in this texel's own axes.
+        uvec2 targetX = texel, targetY = texel;
+        uint back;
+        if (out_.step.x != 0 && !neighbourAcross(texel, out_.step.x > 0 ? SIDE_POS_X : SIDE_NEG_X, targetX, back)) out_.step.x = 0;
+        if (out_.step.y != 0 && !neighbourAcross(texel, out_.step.y > 0 ? SIDE_POS_Y : SIDE_NEG_Y, targetY, back)) out_.step.y = 0;
         // A full neighbour (>= 2^31 steps, 128 units) accepts nothing, and one flux is
         // capped, so a fixed-point amount can never wrap; fp32 follows the same rule so
         // that all storages run one scheme.
-        if (out_.step.x != 0 && loadAmount(texelIndex(uvec2(target.x, texel.y))) >= ACCEPT_LIMIT) out_.step.x = 0;
-        if (out_.step.y != 0 && loadAmount(texelIndex(uvec2(texel.x, target.y))) >= ACCEPT_LIMIT) out_.step.y = 0;
+        if (out_.step.x != 0 && loadAmount(texelIndex(targetX)) >= ACCEPT_LIMIT) out_.step.x = 0;
+        if (out_.step.y != 0 && loadAmount(texelIndex(targetY)) >= ACCEPT_LIMIT) out_.step.y = 0;
 #ifdef BLOOD_STORAGE_FLOAT
         const float sendX = out_.step.x != 0 ? min(amount * out_.fraction.x, MAX_FLUX) : 0.0;
         float sendY = out_.step.y != 0 ? min(amount * out_.fraction.y, MAX_FLUX) : 0.0;

@@ -33,10 +33,16 @@ void main() {
         const uint ownTile = tileList[gl_WorkGroupID.x];
         const Flux own = fluxes[index];
         Amount inflow = Amount(0);
-        if (texel.x > 0u) { const Flux f = neighbourFlux(texel - uvec2(1, 0), ownTile); if (f.x > 0) inflow += Amount(f.x); }
-        if (texel.x + 1u < pc.width) { const Flux f = neighbourFlux(texel + uvec2(1, 0), ownTile); if (f.x < 0) inflow += Amount(-f.x); }
-        if (texel.y > 0u) { const Flux f = neighbourFlux(texel - uvec2(0, 1), ownTile); if (f.y > 0) inflow += Amount(f.y); }
-        if (texel.y + 1u < pc.height) { const Flux f = neighbourFlux(texel + uvec2(0, 1), ownTile); if (f.y < 0) inflow += Amount(-f.y); }
+        // Across each side, in a fixed order (fp32 sums round): what the neighbour there
+        // sent across its side facing this texel.
+        for (uint side = SIDE_NEG_X; side <= SIDE_POS_Y; ++side) {
+            uvec2 from;
+            uint back;
+            if (!neighbourAcross(texel, side, from, back)) continue;
+            const Flux f = neighbourFlux(from, ownTile);
+            const FluxComponent sent = back == SIDE_POS_X ? f.x : back == SIDE_NEG_X ? -f.x : back == SIDE_POS_Y ? f.y : -f.y;
+            if (sent > 0) inflow += Amount(sent);
+        }
         const Amount kept = loadAmount(index) - Amount(abs(own.x)) - Amount(abs(own.y));
         const Amount updated = kept + inflow;
         storeAmount(index, updated);

@@ -35,6 +35,13 @@ using uint = uint32_t;
 #define SW_BLOOD_BINDING_DISPLAY 11  // uint per texel: RGBA8 for the renderer (r wet film, g stain)
 #define SW_BLOOD_BINDING_DEPOSITS 12 // BloodDepositHeader + BloodDeposit list: landed spray, copied from the particle pool
 #define SW_BLOOD_BINDING_DIRTY 13    // uint per tile: 1 when its amounts changed since the display was last written
+// The edge table (renderer/sims/seam_table.hpp), read by shaders built with HAS_SEAMS:
+#define SW_BLOOD_BINDING_SEAM_SLOTS 14 // uint per texel: 0, or 1 + its slot
+#define SW_BLOOD_BINDING_SEAM_SIDES 15 // uvec4 per slot: what is across each side
+#define SW_BLOOD_BINDING_TILE_SEAMS 16 // uvec4 per tile: 0, or 1 + a tile a seam joins it to
+// A slot's side: the grid neighbour as usual, a wall, or 1 + 4 * texel + side across a seam.
+#define SW_BLOOD_SEAM_GRID 0u
+#define SW_BLOOD_SEAM_WALL 0xffffffffu
 
 // Drying: a texel holding less than this (1/1024 unit) dries out whole, so drying ends
 // and a dried-out tile stops being visited; above it a texel dries by the frame's fraction.

@@ -1,4 +1,4 @@
-add_executable(sw_sims_tests blood_cpu_test.cpp blood_gpu_test.cpp blood_gpu_guards_test.cpp)
+add_executable(sw_sims_tests blood_cpu_test.cpp blood_gpu_test.cpp blood_gpu_guards_test.cpp blood_seam_test.cpp)
 target_link_libraries(sw_sims_tests PRIVATE sw_sims GTest::gtest_main)
 sw_discover_tests(sw_sims_tests sims)
 
