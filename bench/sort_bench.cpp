@@ -34,8 +34,8 @@ void fill(sims::GpuParticles& pool, uint32_t count) {
 
 // The network's dispatches that get workgroups at `alive` (as particle_sort_args.comp decides).
 uint32_t dispatchesRun(uint32_t capacity, uint32_t alive) {
-    if (alive < 2) return 0;
-    const uint32_t padded = std::max(SW_PARTICLE_SORT_BLOCK, std::bit_ceil(alive));
+    if (alive == 0) return 0;
+    const uint32_t padded = std::max(SW_PARTICLE_SORT_BLOCK, std::bit_ceil(std::max(alive, 2u)));
     uint32_t run = 0;
     for (const auto& dispatch : render::sortSchedule(capacity)) run += std::max(dispatch.k, SW_PARTICLE_SORT_BLOCK) <= padded;
     return run;

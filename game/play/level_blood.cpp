@@ -57,8 +57,8 @@ bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepo
         // Blood still moving keeps the field awake past the splatter's few seconds.
         if (awakeFor_ > 0.0f && activity.movingTiles > 0)
             awakeFor_ = std::max(awakeFor_, seconds * static_cast<float>(framesInFlight_ + 1));
-        // Nothing wet, as of a pass after the last splatter: nothing left to dry either.
-        if (slotSplatters_[slot] == splatters_ && activity.wetTiles == 0) mayBeWet_ = false;
+        // Nothing wet, as of a drying pass asleep after the last splatter: nothing left to dry.
+        if (slotDriedAsleep_[slot] && slotSplatters_[slot] == splatters_ && activity.wetTiles == 0) mayBeWet_ = false;
     }
     const bool awake = awakeFor_ > 0.0f;
     if (awake) {
@@ -70,13 +70,17 @@ bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepo
         if (!mayBeWet_) return false;
         asleepFor_ += seconds;
         if (asleepFor_ < kLevelBloodSettings.sleepingDryingSeconds) return false;
-        blood_->recordDryingFrame(cmd, asleepFor_, params_);
+        if (!blood_->recordDryingFrame(cmd, asleepFor_, params_)) {
+            mayBeWet_ = false; // drying is off: nothing will ever change while it sleeps
+            return false;
+        }
         asleepFor_ = 0.0f;
         ++dryingPasses_;
     }
     blood_->recordDisplayCopy(cmd);
     blood_->recordActivity(cmd, slot);
     pending_[slot] = true;
+    slotDriedAsleep_[slot] = !awake;
     slotSplatters_[slot] = splatters_;
     ++frame_;
     return awake;

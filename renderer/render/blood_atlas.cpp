@@ -1,6 +1,7 @@
 #include "blood_atlas.hpp"
 
 #include "blood_seams.hpp"
+#include "seam_table.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -172,6 +173,13 @@ BloodAtlas buildBloodAtlas(const scene::Scene& scene, uint32_t width, uint32_t h
     atlas.surface.seams = seams.links;
     atlas.seamEdges = seams.seamEdges;
     atlas.unjoinedSeamEdges = seams.unjoinedEdges;
+    // The field would refuse a table it cannot hold (a tile seamed to more than four): say so
+    // here, where the scene is named.
+    try {
+        (void)sims::buildSeamTable(atlas.surface);
+    } catch (const std::invalid_argument& error) {
+        throw std::runtime_error(scene.sourcePath + ": blood receivers' seams: " + error.what());
+    }
     return atlas;
 }
 

@@ -40,8 +40,9 @@ bool texelsInside(const EdgeSide& edge, uint32_t count, uint32_t width, uint32_t
     if (horizontal == vertical) return false;              // diagonal (or degenerate)
     const float line = horizontal ? edge.from.y : edge.from.x;
     const float inside = horizontal ? edge.inside.y : edge.inside.x;
-    // The first row (column) of texel centres on the inside of the line.
-    const auto across = static_cast<int64_t>(inside > line ? std::floor(line - 0.5f) + 1.0f : std::ceil(line - 0.5f) - 1.0f);
+    // The first row (column) of texel centres on the inside of the line, or on it (the
+    // rasterizer covers a centre on a triangle's edge).
+    const auto across = static_cast<int64_t>(inside > line ? std::ceil(line - 0.5f) : std::floor(line - 0.5f));
     outward = horizontal ? (inside > line ? sims::BloodSide::NegY : sims::BloodSide::PosY)
                          : (inside > line ? sims::BloodSide::NegX : sims::BloodSide::PosX);
     texels.clear();

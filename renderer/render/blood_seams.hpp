@@ -29,7 +29,8 @@ struct SeamSearch {
 
 // `covered`: per texel of the width x height atlas, whether a receiver covers it (only
 // covered texels are linked). Charts of different densities are linked one to one at the
-// coarser side's texel count; the denser side's extra texels keep a wall.
+// coarser side's texel count; the denser side's extra texels keep their grid neighbour
+// across the edge, an uncovered texel with no flow, where blood stops as at a wall.
 SeamSearch findSeams(const std::vector<AtlasTriangle>& triangles, uint32_t width, uint32_t height,
                      const std::vector<uint8_t>& covered);
 

@@ -383,15 +383,16 @@ void GpuBlood::recordFrame(VkCommandBuffer cmd, double dt, const BloodParams& pa
     marked(params.threshold);
 }
 
-void GpuBlood::recordDryingFrame(VkCommandBuffer cmd, double dt, const BloodParams& params) {
+bool GpuBlood::recordDryingFrame(VkCommandBuffer cmd, double dt, const BloodParams& params) {
     validate(params);
     const uint32_t dryFraction = dryFraction32(params.dryRate, dt);
-    if (dryFraction == 0) return;
+    if (dryFraction == 0) return false;
     vk::computeChainBarrier(context_.device(), cmd); // after the last frame's passes and copies
     bind(cmd, pushConstants(surface_, params, 0.0, dryFraction));
     if (needsMark(params.threshold)) recordMark(cmd);
     recordFrameWork(cmd, 0, true);
     marked(params.threshold);
+    return true;
 }
 
 void GpuBlood::recordDeposits(VkCommandBuffer cmd, const BloodDepositSource& source, const BloodParams& params) {

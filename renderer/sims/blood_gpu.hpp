@@ -87,7 +87,8 @@ public:
     // Drying alone, `dt` seconds of it in one pass, with no flow: for a field whose blood
     // has stopped (the flow's substeps would find no tile to move). Drying composes, so one
     // pass over a long interval dries as much as a pass per frame would, to the rounding.
-    void recordDryingFrame(VkCommandBuffer cmd, double dt, const BloodParams& params);
+    // Returns false, recording nothing, when the rate and `dt` dry nothing (a rate of 0).
+    bool recordDryingFrame(VkCommandBuffer cmd, double dt, const BloodParams& params);
     // After a frame's work: the last substep's count of active tiles (0: no blood can move)
     // and the last drying pass's count of wet tiles (0: nothing left to dry) into
     // host-visible entry `slot` (below kActivitySlots), and, once the caller knows that

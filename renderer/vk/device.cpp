@@ -137,6 +137,8 @@ Device::Device(const Instance& instance, const DeviceOptions& options) : instanc
     storage16.pNext = &dynamicRendering;
     VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     features12.hostQueryReset = VK_TRUE;
+    // The depth-only layouts (DEPTH_ATTACHMENT_OPTIMAL, DEPTH_READ_ONLY_OPTIMAL) the passes use.
+    features12.separateDepthStencilLayouts = VK_TRUE;
     features12.pNext = &storage16;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &features12;

@@ -90,6 +90,50 @@ TEST_P(ParticleSortTest, BillboardsComeOutFarthestFirstAsACpuSortOrdersThem) {
     }
 }
 
+// A frame with many alive, then one with a single one left: the expand must read this
+// frame's order, not the order the last sort left in the buffer.
+TEST_F(ParticleGpuTest, TheLastParticleAliveIsDrawnWhereItIs) {
+    GpuParticles pool(*context, 1024);
+    gpu::ParticleEmitter lasting = basicEmitter({0.25f, 0.5f, 0.5f}, 0.0f, 10.0f, 5); // nearest: sorted last
+    gpu::ParticleEmitter brief = basicEmitter({0, 0, 5}, 2.0f, 0.03f, 6);
+    brief.coneCos = -1.0f;
+    pool.advance(1, 1.0f / 60.0f, [&](uint32_t step) {
+        gpu::ParticleEmitter a = lasting, b = brief;
+        a.requested = step == 0 ? 1 : 0;
+        b.requested = step == 0 ? 499 : 0;
+        return std::vector<gpu::ParticleEmitter>{b, a}; // the lasting one is emitted last
+    });
+    render::ShaderLibrary shaders(context->device(), render::sourceRoot() / "shaders", shader::SpirvCache::defaultDirectory());
+    render::ParticlePass pass(*context, shaders, tiers::Tier::PS30, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_D32_SFLOAT, pool);
+    const render::ParticleCamera camera;
+    vk::GpuBuffer readback(context->device(), context->allocator(), sizeof(gpu::ParticleInstance),
+                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::HostReadback, "first instance readback");
+    const auto prepareAndReadFirst = [&] {
+        vk::OneShotCommands commands(context->device());
+        commands.run([&](VkCommandBuffer cmd) {
+            pass.recordPrepare(cmd, camera);
+            vk::memoryBarrier(context->device(), cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_WRITE_BIT,
+                              VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+            const VkBufferCopy region{0, 0, sizeof(gpu::ParticleInstance)};
+            vkCmdCopyBuffer(cmd, pass.instanceBuffer(), readback.get(), 1, &region);
+            vk::memoryBarrier(context->device(), cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                              VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+        });
+        readback.invalidate(context->device());
+        gpu::ParticleInstance first{};
+        std::memcpy(&first, readback.mapped(), sizeof first);
+        return first;
+    };
+    prepareAndReadFirst(); // 500 alive: the order buffer now holds their permutation
+    pool.advance(6, 1.0f / 60.0f, burstAtStart(brief, 0)); // the brief ones die
+    const std::vector<gpu::Particle> alive = pool.aliveParticles();
+    ASSERT_EQ(alive.size(), 1u);
+    const gpu::ParticleInstance drawn = prepareAndReadFirst();
+    EXPECT_EQ(drawn.x, alive[0].px);
+    EXPECT_EQ(drawn.y, alive[0].py);
+    EXPECT_EQ(drawn.z, alive[0].pz);
+}
+
 // None, one, a block or less, just over a block, several blocks, the whole pool.
 INSTANTIATE_TEST_SUITE_P(AliveCounts, ParticleSortTest, ::testing::Values(0u, 1u, 2u, 100u, 1000u, 1025u, 5000u, 1u << 14));
 
