@@ -129,6 +129,12 @@ blood)
   grep -q "units wet" "$work/out" || fail "no blood report: $(cat "$work/out")"
   python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['blood_film_draws'] == 4 and s['validation_messages'] == 0, s" \
     "$work/blood.json" || fail "summary: $(cat "$work/blood.json")"
+  # The crate's lid and front are charts apart in the atlas, joined by a seam: the field
+  # runs with the edge table (HAS_SEAMS) under validation.
+  "$sweetwater" view "$source_root/assets/scenes/blood_crate.gltf" --blood --frames 60 --headless --width 160 --height 90 \
+    --validation --summary "$work/crate.json" >"$work/out" 2>"$work/err" || fail "--blood on the crate exited $?: $(cat "$work/err")"
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['blood_film_draws'] == 4 and s['validation_messages'] == 0, s" \
+    "$work/crate.json" || fail "crate summary: $(cat "$work/crate.json")"
   # A model without receivers, and a spray that deposits nothing, are refused by name.
   expect_error 1 "extras.blood" view "$source_root/assets/scenes/courtyard.gltf" --headless --blood
   expect_error 1 "sparks.json" view "$source_root/assets/scenes/blood_wall.gltf" --headless --blood \

@@ -35,6 +35,7 @@ if(Python3_FOUND)
                          "courtyard_reproducible;scenes/make_courtyard.py;assets/scenes/courtyard.gltf"
                          "ramp_figures_reproducible;scenes/make_ramp_figures.py;assets/scenes/ramp_figures.gltf"
                          "blood_wall_reproducible;scenes/make_blood_wall.py;assets/scenes/blood_wall.gltf"
+                         "blood_crate_reproducible;scenes/make_blood_crate.py;assets/scenes/blood_crate.gltf"
                          "sway_banners_reproducible;scenes/make_sway_banners.py;assets/scenes/sway_banners.gltf")
     list(GET check 0 name)
     list(GET check 1 script)

@@ -117,6 +117,34 @@ TEST(BloodSeams, BloodRunsDownTheWallAndOntoTheFloorOnlyThroughTheSeam) {
     EXPECT_GT(unitsIn(apart, 0, 40, 21, 23), 0.5 * total) << "it stops at the wall's bottom edge";
 }
 
+// The shipped crate: its lid's chart is turned and apart from its front's; blood poured
+// on the lid must run down the slope, over the seam and down the front.
+TEST(BloodSeams, OnTheCrateBloodRunsDownTheLidAndOnDownTheFront) {
+    const auto crate = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets" / "scenes" / "blood_crate.gltf").string());
+    constexpr uint32_t kSize = 256;
+    const BloodAtlas atlas = sw::render::buildBloodAtlas(crate, kSize, kSize);
+    EXPECT_EQ(atlas.unjoinedSeamEdges, 0u);
+    EXPECT_EQ(atlas.seamEdges, 4u) << "the lid's lower edge, in the grid's four cells";
+    EXPECT_GE(atlas.surface.seams.size(), 70u) << "a link per texel along the 1.2 m edge at 64 texels per metre";
+    // Lid chart: texels from (141, 13), u down the slope; front chart: from (13, 13), v down.
+    std::vector<uint32_t> amounts(atlas.surface.texels(), 0);
+    for (uint32_t y = 20; y < 80; ++y)
+        for (uint32_t x = 160; x < 190; ++x) amounts[y * kSize + x] = sw::sims::toFixed(0.4);
+    const uint64_t start = std::accumulate(amounts.begin(), amounts.end(), uint64_t{0});
+    sw::sims::BloodParams params;
+    params.gravityX = params.gravityY = 0.0f;
+    params.speed = 30.0;
+    params.threshold = 0.01;
+    for (int frame = 0; frame < 900; ++frame) sw::sims::advanceFixed(amounts, atlas.surface, params, 1.0 / 60);
+    EXPECT_EQ(std::accumulate(amounts.begin(), amounts.end(), uint64_t{0}), start) << "mass exact";
+    uint64_t onFront = 0;
+    for (uint32_t y = 0; y < 80; ++y)
+        for (uint32_t x = 0; x < 100; ++x) onFront += amounts[y * kSize + x];
+    const size_t lidTexel = 50 * kSize + 200;
+    EXPECT_GT(onFront, start / 2) << "most of the blood crossed from the lid onto the front; the lid's flow is ("
+                                  << atlas.surface.normals[2 * lidTexel] << ", " << atlas.surface.normals[2 * lidTexel + 1] << ")";
+}
+
 TEST(BloodSeams, TheShippedScenesChartsAreFoundJoinedOrApart) {
     // The blood wall lays its floor under its wall in the atlas: no seam to link.
     const auto wall = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets" / "scenes" / "blood_wall.gltf").string());
