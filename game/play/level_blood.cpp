@@ -52,13 +52,14 @@ bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepo
     // This slot's last readback is from framesInFlight_ recorded frames ago: the frame ring
     // waited for that frame's fence before this one is recorded into its slot.
     const uint32_t slot = frame_ % framesInFlight_;
-    if (pending_[slot]) {
+    SlotRecord& slotRecord = slots_[slot];
+    if (slotRecord.pending) {
         const sims::GpuBlood::Activity activity = blood_->activityAt(slot);
         // Blood still moving keeps the field awake past the splatter's few seconds.
         if (awakeFor_ > 0.0f && activity.movingTiles > 0)
             awakeFor_ = std::max(awakeFor_, seconds * static_cast<float>(framesInFlight_ + 1));
         // Nothing wet, as of a drying pass asleep after the last splatter: nothing left to dry.
-        if (slotDriedAsleep_[slot] && slotSplatters_[slot] == splatters_ && activity.wetTiles == 0) mayBeWet_ = false;
+        if (slotRecord.driedAsleep && slotRecord.splatters == splatters_ && activity.wetTiles == 0) mayBeWet_ = false;
     }
     const bool awake = awakeFor_ > 0.0f;
     if (awake) {
@@ -79,9 +80,7 @@ bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepo
     }
     blood_->recordDisplayCopy(cmd);
     blood_->recordActivity(cmd, slot);
-    pending_[slot] = true;
-    slotDriedAsleep_[slot] = !awake;
-    slotSplatters_[slot] = splatters_;
+    slotRecord = {true, !awake, splatters_};
     ++frame_;
     return awake;
 }

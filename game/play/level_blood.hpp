@@ -66,12 +66,14 @@ private:
     uint64_t splatters_ = 0;
     uint64_t framesSimulated_ = 0, dryingPasses_ = 0;
     uint32_t framesInFlight_ = 2; // the renderer's: a readback is safe that many frames later
-    std::array<bool, sims::GpuBlood::kActivitySlots> pending_{}; // an activity readback waits in that slot
-    // Whether that slot's readback came from a drying pass while asleep, with no splatter
-    // since: only such a count of 0 wet tiles means the field is dry (awake, drops may
-    // still be in flight towards it).
-    std::array<bool, sims::GpuBlood::kActivitySlots> slotDriedAsleep_{};
-    std::array<uint64_t, sims::GpuBlood::kActivitySlots> slotSplatters_{}; // splatters_ when it was recorded
+    // What each activity slot's readback was recorded after.
+    struct SlotRecord {
+        bool pending = false;     // a readback waits in the slot
+        bool driedAsleep = false; // from a drying pass while asleep: only such a count of 0 wet
+                                  // tiles means the field is dry (awake, drops may still be in flight)
+        uint64_t splatters = 0;   // splatters_ when it was recorded
+    };
+    std::array<SlotRecord, sims::GpuBlood::kActivitySlots> slots_{};
     uint32_t frame_ = 0;          // frames that recorded work, for the readback slot
 };
 

@@ -22,6 +22,10 @@ namespace {
 constexpr vk::ImageState kDepthWritten{VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                                        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                                        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
+// A colour target a later pass blends over: its writes before the next pass's reads and writes.
+constexpr vk::ImageState kColorBlendedOver{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                           VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
 // Reads only: what follows need wait for them but has nothing to make visible.
 constexpr vk::ImageState kDepthReadOnly{VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
                                         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
@@ -266,9 +270,7 @@ void SceneRenderer::recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex) {
     const auto& device = context_.device();
     vk::DebugLabel label(device, cmd, "overlay pass");
     // The lit pass's colour writes before the overlay blends over them.
-    const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-    vk::imageBarrier(device, cmd, colorTarget().get(), VK_IMAGE_ASPECT_COLOR_BIT, attachment, attachment);
+    vk::imageBarrier(device, cmd, colorTarget().get(), VK_IMAGE_ASPECT_COLOR_BIT, kColorBlendedOver, kColorBlendedOver);
     beginTargetPass(cmd, colorTarget().view(), VK_ATTACHMENT_LOAD_OP_LOAD, nullptr);
     hooks_.overlay(cmd, slotIndex, {options_.width, options_.height});
     device.fn().cmdEndRendering(cmd);
@@ -477,9 +479,7 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
 void SceneRenderer::recordTransparentPass(VkCommandBuffer cmd, const View& view) {
     const auto& device = context_.device();
     vk::DebugLabel label(device, cmd, "transparent pass");
-    const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-    vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, attachment, attachment);
+    vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, kColorBlendedOver, kColorBlendedOver);
     vk::imageBarrier(device, cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, kDepthWritten,
                      {VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, kDepthReadOnly.stage,
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});

@@ -372,26 +372,28 @@ void GpuBlood::recordFrameWork(VkCommandBuffer cmd, uint32_t substeps, bool dry)
     if (dry) recordDrying(cmd);
 }
 
+// A frame in a caller's command buffer: bound, marked where the flags are stale, then
+// `substeps` substeps and drying by `dryFraction` (0: none).
+void GpuBlood::recordFrameInto(VkCommandBuffer cmd, const BloodParams& params, double speedTimesDt, uint32_t substeps,
+                               uint32_t dryFraction) {
+    vk::computeChainBarrier(context_.device(), cmd); // after the last frame's passes and copies
+    bind(cmd, pushConstants(surface_, params, speedTimesDt, dryFraction));
+    if (needsMark(params.threshold)) recordMark(cmd);
+    recordFrameWork(cmd, substeps, dryFraction != 0);
+    marked(params.threshold);
+}
+
 void GpuBlood::recordFrame(VkCommandBuffer cmd, double dt, const BloodParams& params) {
     validate(params);
     const SubstepPlan plan = planSubsteps(dt, params.speed);
-    const uint32_t dryFraction = dryFraction32(params.dryRate, dt);
-    vk::computeChainBarrier(context_.device(), cmd); // after the last frame's passes and copies
-    bind(cmd, pushConstants(surface_, params, plan.speedTimesDt, dryFraction));
-    if (needsMark(params.threshold)) recordMark(cmd);
-    recordFrameWork(cmd, plan.count, dryFraction != 0);
-    marked(params.threshold);
+    recordFrameInto(cmd, params, plan.speedTimesDt, plan.count, dryFraction32(params.dryRate, dt));
 }
 
 bool GpuBlood::recordDryingFrame(VkCommandBuffer cmd, double dt, const BloodParams& params) {
     validate(params);
     const uint32_t dryFraction = dryFraction32(params.dryRate, dt);
     if (dryFraction == 0) return false;
-    vk::computeChainBarrier(context_.device(), cmd); // after the last frame's passes and copies
-    bind(cmd, pushConstants(surface_, params, 0.0, dryFraction));
-    if (needsMark(params.threshold)) recordMark(cmd);
-    recordFrameWork(cmd, 0, true);
-    marked(params.threshold);
+    recordFrameInto(cmd, params, 0.0, 0, dryFraction);
     return true;
 }
 

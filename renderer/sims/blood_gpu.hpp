@@ -118,6 +118,8 @@ private:
     // The display of the tiles whose amounts changed since it was last written.
     void recordDisplayUpdate(VkCommandBuffer cmd);
     void recordFrameWork(VkCommandBuffer cmd, uint32_t substeps, bool dry);
+    void recordFrameInto(VkCommandBuffer cmd, const BloodParams& params, double speedTimesDt, uint32_t substeps,
+                         uint32_t dryFraction);
 
     vk::Context& context_;
     BloodSurface surface_;

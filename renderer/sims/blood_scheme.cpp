@@ -120,13 +120,13 @@ template <typename Amount> Amount magnitude(typename FluxOf<Amount>::type flux) 
 // sends across the side its outflow points to, to whatever is there (its grid neighbour,
 // or across a seam), and takes in across each side, in BloodSide order, what was sent
 // towards it.
+// `seams` is buildSeamTable(surface), built once per run of steps.
 template <typename Storage>
-void step(std::vector<typename Storage::Amount>& amounts, const BloodSurface& surface, const BloodParams& params,
-          typename Storage::Real speedTimesDt, const Storage& storage) {
+void step(std::vector<typename Storage::Amount>& amounts, const BloodSurface& surface, const BloodSeamTable& seams,
+          const BloodParams& params, typename Storage::Real speedTimesDt, const Storage& storage) {
     using Amount = typename Storage::Amount;
     using Real = typename Storage::Real;
     using Flux = typename FluxOf<Amount>::type;
-    const BloodSeamTable seams = buildSeamTable(surface);
     const auto texels = static_cast<uint32_t>(amounts.size());
     std::vector<Flux> fluxX(amounts.size(), Flux(0)), fluxY(amounts.size(), Flux(0));
     for (uint32_t i = 0; i < texels; ++i) {
@@ -178,16 +178,16 @@ template <typename StepOne> void advance(const BloodParams& params, double dt, S
 
 void stepReference(std::vector<double>& amounts, const BloodSurface& surface, const BloodParams& params,
                    double speedTimesDt) {
-    step(amounts, surface, params, speedTimesDt, ReferenceStorage{params.threshold});
+    step(amounts, surface, buildSeamTable(surface), params, speedTimesDt, ReferenceStorage{params.threshold});
 }
 
 void stepFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params,
                float speedTimesDt) {
-    step(amounts, surface, params, speedTimesDt, FixedStorage{thresholdSteps(params.threshold)});
+    step(amounts, surface, buildSeamTable(surface), params, speedTimesDt, FixedStorage{thresholdSteps(params.threshold)});
 }
 
 void stepFp32(std::vector<float>& amounts, const BloodSurface& surface, const BloodParams& params, float speedTimesDt) {
-    step(amounts, surface, params, speedTimesDt, Fp32Storage{static_cast<float>(params.threshold)});
+    step(amounts, surface, buildSeamTable(surface), params, speedTimesDt, Fp32Storage{static_cast<float>(params.threshold)});
 }
 
 void dryFixed(std::vector<uint32_t>& wet, std::vector<uint32_t>& stains, uint32_t fraction32) {
@@ -213,15 +213,21 @@ void dryReference(std::vector<double>& wet, std::vector<double>& stains, double 
 }
 
 void advanceReference(std::vector<double>& amounts, const BloodSurface& surface, const BloodParams& params, double dt) {
-    advance(params, dt, [&](double s) { stepReference(amounts, surface, params, s); });
+    const BloodSeamTable seams = buildSeamTable(surface);
+    const ReferenceStorage storage{params.threshold};
+    advance(params, dt, [&](double s) { step(amounts, surface, seams, params, s, storage); });
 }
 
 void advanceFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params, double dt) {
-    advance(params, dt, [&](double s) { stepFixed(amounts, surface, params, static_cast<float>(s)); });
+    const BloodSeamTable seams = buildSeamTable(surface);
+    const FixedStorage storage{thresholdSteps(params.threshold)};
+    advance(params, dt, [&](double s) { step(amounts, surface, seams, params, static_cast<float>(s), storage); });
 }
 
 void advanceFp32(std::vector<float>& amounts, const BloodSurface& surface, const BloodParams& params, double dt) {
-    advance(params, dt, [&](double s) { stepFp32(amounts, surface, params, static_cast<float>(s)); });
+    const BloodSeamTable seams = buildSeamTable(surface);
+    const Fp32Storage storage{static_cast<float>(params.threshold)};
+    advance(params, dt, [&](double s) { step(amounts, surface, seams, params, static_cast<float>(s), storage); });
 }
 
 } // namespace sw::sims

@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from make_blood_wall import grid  # noqa: E402
+from make_blood_wall import flat_mesh, grid  # noqa: E402
 from make_courtyard import Builder, height_to_normal, panel_height, png, solid_grey, turn_minus_z_onto  # noqa: E402
 
 WIDTH, DEPTH = 1.2, 1.0            # the crate's footprint (x, z), its front at z = FRONT_Z
@@ -35,13 +35,7 @@ def polygon(b, name, points, normal, material):
     indices = []
     for i in range(1, len(points) - 1):
         indices += [0, i, i + 1]
-    primitive = {"attributes": {"POSITION": b.accessor(points, "VEC3", 3, 34962, True),
-                                "NORMAL": b.accessor([normal] * len(points), "VEC3", 3, 34962),
-                                "TANGENT": b.accessor([tangent + (1.0,)] * len(points), "VEC4", 4, 34962),
-                                "TEXCOORD_0": b.accessor(uv0, "VEC2", 2, 34962)},
-                 "indices": b.accessor(indices, "SCALAR", 1, 34963), "material": material}
-    b.gltf["meshes"].append({"name": name, "primitives": [primitive]})
-    return len(b.gltf["meshes"]) - 1
+    return flat_mesh(b, name, points, [normal] * len(points), [tangent + (1.0,)] * len(points), uv0, indices, material)
 
 
 def build():

@@ -23,6 +23,19 @@ WALL_WIDTH, WALL_HEIGHT, FLOOR_DEPTH = 4.0, 3.0, 1.0
 ATLAS_METRES = 4.0  # the atlas spans 4 m on each side: the wall's 3 m, then the floor's 1 m
 
 
+def flat_mesh(b, name, positions, normals, tangents, uv0, indices, material, uv1=None):
+    """A one-primitive mesh from its vertex lists (TEXCOORD_1 when given); returns its index."""
+    attributes = {"POSITION": b.accessor(positions, "VEC3", 3, 34962, True),
+                  "NORMAL": b.accessor(normals, "VEC3", 3, 34962),
+                  "TANGENT": b.accessor(tangents, "VEC4", 4, 34962),
+                  "TEXCOORD_0": b.accessor(uv0, "VEC2", 2, 34962)}
+    if uv1 is not None:
+        attributes["TEXCOORD_1"] = b.accessor(uv1, "VEC2", 2, 34962)
+    primitive = {"attributes": attributes, "indices": b.accessor(indices, "SCALAR", 1, 34963), "material": material}
+    b.gltf["meshes"].append({"name": name, "primitives": [primitive]})
+    return len(b.gltf["meshes"]) - 1
+
+
 def grid(b, name, corner, along_u, along_v, normal, tangent, uv0_scale, atlas_origin, cells, material):
     """A flat grid: corner + s * along_u + t * along_v for s, t in [0, 1]; TEXCOORD_1 is the
     atlas position, metres / ATLAS_METRES from atlas_origin along the same axes."""
@@ -42,14 +55,7 @@ def grid(b, name, corner, along_u, along_v, normal, tangent, uv0_scale, atlas_or
         for i in range(nu):
             a = j * (nu + 1) + i
             indices += [a, a + nu + 1, a + 1, a + 1, a + nu + 1, a + nu + 2]
-    primitive = {"attributes": {"POSITION": b.accessor(positions, "VEC3", 3, 34962, True),
-                                "NORMAL": b.accessor(normals, "VEC3", 3, 34962),
-                                "TANGENT": b.accessor(tangents, "VEC4", 4, 34962),
-                                "TEXCOORD_0": b.accessor(uv0, "VEC2", 2, 34962),
-                                "TEXCOORD_1": b.accessor(uv1, "VEC2", 2, 34962)},
-                 "indices": b.accessor(indices, "SCALAR", 1, 34963), "material": material}
-    b.gltf["meshes"].append({"name": name, "primitives": [primitive]})
-    return len(b.gltf["meshes"]) - 1
+    return flat_mesh(b, name, positions, normals, tangents, uv0, indices, material, uv1)
 
 
 def build():
