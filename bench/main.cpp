@@ -1,12 +1,15 @@
-// swbench: the simulations' benchmarks. `swbench blood|particles|sort [--json] [--quick] [--validation]`
+// swbench: the simulations' benchmarks, and the rasteriser's cost per full-screen pass.
+// `swbench blood|particles|sort|raster [--json] [--quick] [--validation]`
 // prints one line per setting (a JSON object with --json). Times are the device's own
 // timestamps; errors are against the double-precision CPU reference (blood) or the
 // analytic path (particles); the sort's rows say whether its result came out ordered.
 #include "blood_bench.hpp"
 #include "particle_bench.hpp"
+#include "raster_bench.hpp"
 #include "sort_bench.hpp"
 
 #include "context.hpp"
+#include "shader_library.hpp"
 
 #include <cstdio>
 #include <exception>
@@ -16,7 +19,7 @@ namespace {
 
 int usage() {
     std::fprintf(stderr,
-                 "usage: swbench blood|particles|sort [--json] [--quick] [--validation]\n"
+                 "usage: swbench blood|particles|sort|raster [--json] [--quick] [--validation]\n"
                  "  --json        one JSON object per line, one line per setting\n"
                  "  --quick       a few small settings (CI smoke test)\n"
                  "  --validation  Vulkan validation on; any message makes the exit status 1\n");
@@ -28,7 +31,7 @@ int usage() {
 int main(int argc, char** argv) {
     if (argc < 2) return usage();
     const std::string sim = argv[1];
-    if (sim != "blood" && sim != "particles" && sim != "sort") return usage();
+    if (sim != "blood" && sim != "particles" && sim != "sort" && sim != "raster") return usage();
     bool json = false, quick = false, validation = false;
     for (int i = 2; i < argc; ++i) {
         const std::string arg = argv[i];
@@ -52,6 +55,17 @@ int main(int argc, char** argv) {
                 const auto result = sw::bench::runBloodSetting(context, setting);
                 const std::string line =
                     json ? sw::bench::bloodJson(setting, result) : sw::bench::bloodTableRow(setting, result);
+                std::printf("%s\n", line.c_str());
+                std::fflush(stdout);
+            }
+        } else if (sim == "raster") {
+            sw::render::ShaderLibrary shaders(context.device(), sw::render::sourceRoot() / "shaders",
+                                              sw::shader::SpirvCache::defaultDirectory());
+            if (!json) std::printf("%s\n", sw::bench::rasterTableHeader().c_str());
+            for (const auto& setting : sw::bench::rasterSettings(quick)) {
+                const auto result = sw::bench::runRasterSetting(context, shaders, setting);
+                const std::string line =
+                    json ? sw::bench::rasterJson(setting, result) : sw::bench::rasterTableRow(setting, result);
                 std::printf("%s\n", line.c_str());
                 std::fflush(stdout);
             }

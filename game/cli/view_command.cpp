@@ -75,6 +75,14 @@ void writeSummary(const ViewOptions& options, const std::string& tier, const vk:
     std::fprintf(file, "  \"gpu_ms\": {");
     for (size_t i = 0; i < result.passTimes.size(); ++i)
         std::fprintf(file, "%s\"%s\": %.3f", i ? ", " : "", result.passTimes[i].name.c_str(), result.passTimes[i].milliseconds);
+    // Fragments shaded per pass where the device counts them: over the target's pixels, its overdraw.
+    std::fprintf(file, "},\n  \"fragments\": {");
+    bool first = true;
+    for (const vk::PassTime& pass : result.passTimes) {
+        if (pass.fragments < 0) continue;
+        std::fprintf(file, "%s\"%s\": %lld", first ? "" : ", ", pass.name.c_str(), static_cast<long long>(pass.fragments));
+        first = false;
+    }
     std::fprintf(file, "},\n  \"screenshot\": \"%s\",\n  \"validation_messages\": %d\n}\n",
                  jsonEscape(options.screenshot).c_str(),
                  context.validationMessages());

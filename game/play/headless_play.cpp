@@ -17,34 +17,6 @@
 #include <stdexcept>
 
 namespace sw::game {
-namespace {
-
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
-    return values[values.size() / 2];
-}
-
-// Medians over the frames: of the whole frame, and of each pass by name (a pass that
-// runs only on some frames, like a re-rendered shadow map, over the frames it ran).
-void summarizeGpuTimes(const std::vector<std::vector<vk::PassTime>>& frames, PlayResult& result) {
-    std::vector<double> totals;
-    std::vector<std::pair<std::string, std::vector<double>>> passes;
-    for (const auto& frame : frames) {
-        double total = 0.0;
-        for (const vk::PassTime& pass : frame) {
-            total += pass.milliseconds;
-            auto it = std::find_if(passes.begin(), passes.end(), [&](const auto& p) { return p.first == pass.name; });
-            if (it == passes.end()) it = passes.insert(passes.end(), {pass.name, {}});
-            it->second.push_back(pass.milliseconds);
-        }
-        totals.push_back(total);
-    }
-    result.gpuMsPerFrame = median(totals);
-    for (auto& [name, times] : passes) result.gpuMsPerPass.emplace_back(name, median(times));
-}
-
-} // namespace
 
 PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, const Replay& replay,
                         const PlayOptions& options) {
@@ -102,7 +74,9 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
         frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
     presenter.waitIdle();
-    summarizeGpuTimes(presenter.ring().history(), result);
+    const vk::FrameSummary gpu = vk::summarizeFrames(presenter.ring().history());
+    result.gpuMsPerFrame = gpu.milliseconds;
+    result.gpuPasses = gpu.passes;
     result.particlesEmitted = effects.emitted();
     result.particleFrames = effects.framesSimulated();
     result.bloodFrames = blood.framesSimulated();
@@ -135,8 +109,14 @@ void writePlaySummary(const std::filesystem::path& file, const PlayOptions& opti
     summary["ms_per_frame"] = result.msPerFrame;
     summary["gpu_ms_per_frame"] = result.gpuMsPerFrame;
     nlohmann::json passes = nlohmann::json::object();
-    for (const auto& [name, ms] : result.gpuMsPerPass) passes[name] = ms;
+    nlohmann::json fragments = nlohmann::json::object();
+    for (const vk::PassSummary& pass : result.gpuPasses) {
+        passes[pass.name] = pass.milliseconds;
+        if (pass.fragments >= 0) fragments[pass.name] = pass.fragments;
+    }
     summary["gpu_ms_per_pass"] = passes;
+    // Fragments shaded per pass (median), where the device counts them: over width x height, the overdraw.
+    summary["fragments_per_pass"] = fragments;
     summary["particles_emitted"] = result.particlesEmitted;
     summary["particle_frames"] = result.particleFrames;
     summary["blood_frames"] = result.bloodFrames;

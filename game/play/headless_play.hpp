@@ -3,6 +3,7 @@
 // is simulated, frames are rendered at a fixed rate, screenshots taken every N frames,
 // and a summary written (the game's `--headless` mode and the bundled demo).
 #include "context.hpp"
+#include "pass_summary.hpp"
 #include "shader_library.hpp"
 #include "sim/replay_file.hpp"
 
@@ -31,7 +32,7 @@ struct PlayResult {
     int deaths = 0;
     double msPerFrame = 0.0; // median wall time of a frame (simulation + rendering)
     double gpuMsPerFrame = 0.0; // median GPU time of a frame, from timestamps
-    std::vector<std::pair<std::string, double>> gpuMsPerPass; // median per pass, in frame order
+    std::vector<vk::PassSummary> gpuPasses; // median time and fragments per pass, in frame order
     std::vector<std::string> screenshots;
     uint64_t particlesEmitted = 0;
     uint64_t particleFrames = 0; // frames whose particle simulation ran (the rest had nothing alive)

@@ -15,6 +15,12 @@ FullScreenTriangle::FullScreenTriangle(vk::Context& context) : device_(context.d
     context.uploader().flush();
 }
 
+void FullScreenTriangle::bind(VkCommandBuffer cmd) const {
+    const VkBuffer vertices = vertices_.get();
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
+}
+
 void FullScreenTriangle::draw(VkCommandBuffer cmd, const vk::GpuImage& target, VkPipeline pipeline, VkPipelineLayout layout,
                               VkDescriptorSet set, std::span<const std::byte> push) const {
     const VkExtent2D extent = target.extent();
@@ -37,9 +43,7 @@ void FullScreenTriangle::draw(VkCommandBuffer cmd, const vk::GpuImage& target, V
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
     vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        static_cast<uint32_t>(push.size()), push.data());
-    const VkBuffer vertices = vertices_.get();
-    const VkDeviceSize offset = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
+    bind(cmd);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     device_.fn().cmdEndRendering(cmd);
 }

@@ -16,6 +16,9 @@ public:
     static VkVertexInputBindingDescription binding() { return {0, 2 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}; }
     static VkVertexInputAttributeDescription attribute() { return {0, 0, VK_FORMAT_R32G32_SFLOAT, 0}; }
 
+    // Binds the triangle's vertices, for a pass that begins its own rendering (vkCmdDraw 3).
+    void bind(VkCommandBuffer cmd) const;
+
     void draw(VkCommandBuffer cmd, const vk::GpuImage& target, VkPipeline pipeline, VkPipelineLayout layout,
               VkDescriptorSet set, std::span<const std::byte> push) const;
 

@@ -132,6 +132,7 @@ Device::Device(const Instance& instance, const DeviceOptions& options) : instanc
     available.pNext = &storage16;
     vkGetPhysicalDeviceFeatures2(physical_, &available);
     storage16Bit_ = storage16.storageBuffer16BitAccess == VK_TRUE;
+    pipelineStatistics_ = available.features.pipelineStatisticsQuery == VK_TRUE;
     storage16 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES};
     storage16.storageBuffer16BitAccess = storage16Bit_ ? VK_TRUE : VK_FALSE;
     storage16.pNext = &dynamicRendering;
@@ -142,6 +143,7 @@ Device::Device(const Instance& instance, const DeviceOptions& options) : instanc
     features12.pNext = &storage16;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &features12;
+    features.features.pipelineStatisticsQuery = pipelineStatistics_ ? VK_TRUE : VK_FALSE;
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queues[2]{};

@@ -46,6 +46,8 @@ public:
     bool hasDedicatedCompute() const { return compute_.family != graphics_.family; }
     // storageBuffer16BitAccess, enabled when the device has it.
     bool supportsStorage16Bit() const { return storage16Bit_; }
+    // Pipeline statistics queries: the GPU timer counts each pass's fragment shader invocations.
+    bool supportsPipelineStatistics() const { return pipelineStatistics_; }
     VkInstance instance() const { return instance_; }
 
     bool supportsFormat(VkFormat format, VkFormatFeatureFlags features, bool optimalTiling = true) const;
@@ -63,6 +65,7 @@ private:
     VkDevice device_ = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties_{};
     bool storage16Bit_ = false;
+    bool pipelineStatistics_ = false;
     VkPhysicalDeviceMemoryProperties memory_{};
     Queue graphics_, compute_;
     DeviceFunctions fn_;

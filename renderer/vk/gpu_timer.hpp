@@ -1,6 +1,7 @@
 #pragma once
 // Timestamp queries around every pass, one pool per frame in flight, read back once
-// that frame's fence has signalled.
+// that frame's fence has signalled; where the device has pipeline statistics, also the
+// fragments each pass shaded (its overdraw, against the pixels of the target).
 #include "device.hpp"
 
 #include <string>
@@ -11,6 +12,7 @@ namespace sw::vk {
 struct PassTime {
     std::string name;
     double milliseconds = 0.0;
+    int64_t fragments = -1; // fragment shader invocations; -1 where the device cannot count them
 };
 
 class GpuTimer {
@@ -26,6 +28,7 @@ public:
 private:
     const Device& device_;
     QueryPool pool_;
+    QueryPool statistics_; // null without pipelineStatisticsQuery
     uint32_t maxPasses_;
     std::vector<std::string> names_;
     bool open_ = false;

@@ -161,6 +161,10 @@ assert s["blood_units"] > 0 and 0 < s["blood_frames"] < s["frames"], s
 # Between fights the field sleeps, and dries only every few seconds.
 assert 0 < s["blood_drying_passes"] < (s["frames"] - s["blood_frames"]) / 10, s
 assert set(s["gpu_ms_per_pass"]) >= {"lit", "shadow", "overlay", "simulate"}, s
+# lavapipe counts fragments: the level fills the frame, so the lit pass shades every pixel
+# at least once (ps1.1 several times).
+f = s["fragments_per_pass"]
+assert f["lit"] >= s["width"] * s["height"], f
 PY
     hashes="$hashes $(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['state_hash'])" "$work/play-$tier.json")"
   done

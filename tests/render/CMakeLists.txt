@@ -6,3 +6,10 @@ target_compile_definitions(sw_render_tests PRIVATE
   SW_SHARED_DIR="${SW_SHARED_ROOT}"
   SW_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 sw_discover_tests(sw_render_tests render)
+
+# swbench raster's quick run with validation on: every probe prints a JSON line, and a
+# full-screen triangle shades each pixel about once (docs/performance.md, "The floor").
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME render.swbench_raster_quick_json
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/raster_check_swbench_json.py $<TARGET_FILE:swbench>)
+set_tests_properties(render.swbench_raster_quick_json PROPERTIES ENVIRONMENT "${SW_TEST_ENV}" TIMEOUT 120)

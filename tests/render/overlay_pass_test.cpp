@@ -23,6 +23,8 @@ constexpr uint32_t kSize = 96;
 
 struct Rendered {
     Rgba8Image plain, overlaid;
+    int64_t overlayFragments = -1; // the overlay pass's, in its last frame
+    bool countsFragments = false;  // the device has pipeline statistics
     int validationMessages = 0;
 };
 
@@ -54,7 +56,12 @@ Rendered render(sw::tiers::Tier tier, const OverlayList& list) {
     const HeadlessResult result = renderHeadless(context, renderer, 3);
     out.overlaid = result.image;
     bool timed = false;
-    for (const auto& time : result.passTimes) timed = timed || time.name == "overlay";
+    for (const auto& time : result.passTimes)
+        if (time.name == "overlay") {
+            timed = true;
+            out.overlayFragments = time.fragments;
+        }
+    out.countsFragments = context.device().supportsPipelineStatistics();
     EXPECT_TRUE(timed) << "the overlay pass has its own GPU timing";
     out.validationMessages = context.validationMessages();
     return out;
@@ -103,6 +110,21 @@ TEST_P(OverlayPassTest, QuadsCoverExactlyTheirPixels) {
             ASSERT_EQ(std::vector<uint8_t>(pixel(r.overlaid, x, y), pixel(r.overlaid, x, y) + 4),
                       std::vector<uint8_t>(pixel(r.plain, x, y), pixel(r.plain, x, y) + 4))
                 << x << "," << y;
+}
+
+// The GPU timer also counts each pass's fragments: two opaque 16x16 quads cover 512
+// pixels, and only the overlay pass's are counted there. Vulkan lets a device count
+// more invocations than covered pixels: lavapipe counts whole 4x4 blocks per triangle,
+// so the four blocks each quad's diagonal crosses count twice (128 more).
+TEST_P(OverlayPassTest, FragmentsShadedAreCountedPerPass) {
+    OverlayList list;
+    list.rect(8, 8, 16, 16, {1.0f, 0.0f, 0.0f, 1.0f});
+    list.rect(40, 40, 16, 16, {0.0f, 1.0f, 0.0f, 1.0f});
+    const Rendered r = render(GetParam(), list);
+    EXPECT_EQ(r.validationMessages, 0);
+    if (!r.countsFragments) GTEST_SKIP() << "the device has no pipeline statistics queries";
+    EXPECT_GE(r.overlayFragments, 2 * 16 * 16);
+    EXPECT_LE(r.overlayFragments, 2 * 16 * 16 + 2 * 4 * 16);
 }
 
 INSTANTIATE_TEST_SUITE_P(Tiers, OverlayPassTest,

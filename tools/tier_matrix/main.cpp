@@ -10,6 +10,7 @@
 #include "context.hpp"
 #include "headless.hpp"
 #include "image_compare.hpp"
+#include "pass_summary.hpp"
 #include "shader_library.hpp"
 
 #include "sw/tiers/tier.hpp"
@@ -28,12 +29,6 @@ using namespace sw;
 
 namespace {
 
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const size_t mid = values.size() / 2;
-    return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
-}
 
 // Frames a blood scene runs (at 60 Hz): its spray lands, runs down and begins to dry.
 constexpr uint32_t kBloodFrames = 150;
@@ -43,6 +38,7 @@ constexpr uint32_t kSmokeFrames = 150;
 struct CellResult {
     double gpuMs = 0.0; // median over the steady frames of the sum of passes
     std::map<std::string, double> passMs; // median per pass over the frames it ran in
+    std::map<std::string, int64_t> passFragments; // median fragments shaded per pass, where counted
     bool goldenMatches = true;
     std::string goldenMessage;
 };
@@ -51,18 +47,12 @@ struct CellResult {
 // steady state is every later frame.
 CellResult measure(const render::HeadlessResult& result) {
     CellResult cell;
-    std::map<std::string, std::vector<double>> perPass;
-    std::vector<double> perFrame;
-    for (size_t f = 0; f < result.frameTimes.size(); ++f) {
-        double frameMs = 0.0;
-        for (const auto& pass : result.frameTimes[f]) {
-            perPass[pass.name].push_back(pass.milliseconds);
-            frameMs += pass.milliseconds;
-        }
-        if (f > 0 || result.frameTimes.size() == 1) perFrame.push_back(frameMs);
+    const vk::FrameSummary summary = vk::summarizeFrames(result.frameTimes, 1);
+    cell.gpuMs = summary.milliseconds;
+    for (const vk::PassSummary& pass : summary.passes) {
+        cell.passMs[pass.name] = pass.milliseconds;
+        if (pass.fragments >= 0) cell.passFragments[pass.name] = pass.fragments;
     }
-    cell.gpuMs = median(perFrame);
-    for (const auto& [name, times] : perPass) cell.passMs[name] = median(times);
     return cell;
 }
 
@@ -142,6 +132,7 @@ int main(int argc, char** argv) {
                 auto& entry = summary["scenes"][scene.name][tierName];
                 entry["gpu_ms"] = cell.gpuMs;
                 entry["passes"] = cell.passMs;
+                if (!cell.passFragments.empty()) entry["fragments"] = cell.passFragments;
                 entry["cpu_ms_per_frame"] = result.cpuMsPerFrame;
                 entry["image"] = image.string();
                 if (!goldens.empty()) {
