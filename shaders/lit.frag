@@ -8,7 +8,8 @@
 // Optional material features (HAS_BASE_COLOR_MAP, HAS_NORMAL_MAP, HAS_EMISSIVE_MAP,
 // ALPHA_MASK) compile in only for the materials that have them. POINT_LIGHTS (ps2.0 and
 // ps3.0) is how many point lights reach the draw: compiled in, never a uniform branch
-// (renderer/render/variant_key.hpp says why).
+// (renderer/render/variant_key.hpp says why). SPOT_LIGHTS (ps3.0): some of them are
+// spots, so the loop applies their cones; without it the loop skips the cone's cost.
 #include "include/bindings.glsl"
 #include "include/features.glsl"
 
@@ -181,10 +182,15 @@ void main() {
         PointLight light = lights.pointLights[i];
         vec3 toLight = light.positionRange.xyz - inWorldPosition;
         float distance2 = max(dot(toLight, toLight), 1e-4);
-        vec3 l = toLight * inversesqrt(distance2);
+        float inverseDistance = inversesqrt(distance2);
+        vec3 l = toLight * inverseDistance;
+        // pointAttenuation, its division by distance^2 taken from the inverse square root.
+        float ratio2 = distance2 * light.coneScale.y;
+        float attenuation = clamp(1.0 - ratio2 * ratio2, 0.0, 1.0) * (inverseDistance * inverseDistance);
+#ifdef SPOT_LIGHTS
         // The cone without a branch: a point light's cone (cos -2, scale 1) passes everything.
-        float attenuation = pointAttenuation(distance2, light.coneScale.y) *
-                            clamp((dot(-l, light.directionCone.xyz) - light.directionCone.w) * light.coneScale.x, 0.0, 1.0);
+        attenuation *= clamp((dot(-l, light.directionCone.xyz) - light.directionCone.w) * light.coneScale.x, 0.0, 1.0);
+#endif
         color += blinnPhong(n, v, l, light.colorIntensity.rgb * light.colorIntensity.w * attenuation, base.rgb);
     }
 #endif

@@ -3,6 +3,7 @@
 #include "sampler.hpp"
 
 #include "animation_sampling.hpp"
+#include "draw_chunks.hpp"
 #include "check.hpp"
 #include "mipmaps.hpp"
 #include "shared_types.h"
@@ -68,10 +69,20 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
     for (size_t m = 0; m < scene.meshes.size(); ++m)
         for (const auto& primitive : scene.meshes[m].primitives) {
             if (primitive.indices.empty()) continue;
-            meshRanges[m].push_back({static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(primitive.indices.size()),
-                                     static_cast<int32_t>(vertices.size()), primitive.material, primitive.bounds, &primitive});
+            const auto firstIndex = static_cast<uint32_t>(indices.size());
+            const auto vertexOffset = static_cast<int32_t>(vertices.size());
+            if (primitive.skinned()) { // skinned per draw: one draw per primitive
+                meshRanges[m].push_back({firstIndex, static_cast<uint32_t>(primitive.indices.size()), vertexOffset,
+                                         primitive.material, primitive.bounds, &primitive});
+                indices.insert(indices.end(), primitive.indices.begin(), primitive.indices.end());
+            } else {
+                std::vector<uint32_t> chunked = primitive.indices;
+                for (const IndexChunk& chunk : chunkTriangles(primitive.vertices, chunked))
+                    meshRanges[m].push_back({firstIndex + chunk.firstIndex, chunk.indexCount, vertexOffset,
+                                             primitive.material, chunk.bounds, &primitive});
+                indices.insert(indices.end(), chunked.begin(), chunked.end());
+            }
             vertices.insert(vertices.end(), primitive.vertices.begin(), primitive.vertices.end());
-            indices.insert(indices.end(), primitive.indices.begin(), primitive.indices.end());
         }
 
     const uint32_t defaultMaterial = static_cast<uint32_t>(scene.materials.size());

@@ -1,7 +1,8 @@
 #pragma once
 // A loaded scene on the GPU: one vertex and one index buffer for all meshes, textures
 // with mip chains, samplers, material uniforms and their descriptor sets, and the
-// flat list of draws (one per primitive instance) with world bounds for culling.
+// flat list of draws (one per primitive instance, or per grid cell of a large static
+// primitive: draw_chunks.hpp) with world bounds for culling.
 #include "layouts.hpp"
 #include "resources.hpp"
 #include "scene.hpp"

@@ -19,6 +19,15 @@ uint32_t lightMaskFor(const gpu::LightUniforms& frame, const scene::Bounds& box)
     return mask;
 }
 
+uint32_t spotLightsMask(const gpu::LightUniforms& frame) {
+    uint32_t mask = 0;
+    const auto count = static_cast<uint32_t>(frame.lightCount.x);
+    // A point light's cone cosine is -2 (view.cpp): below any real cone's.
+    for (uint32_t i = 0; i < count; ++i)
+        if (frame.pointLights[i].directionCone.w > -1.5f) mask |= 1u << i;
+    return mask;
+}
+
 uint32_t allLightsMask(const gpu::LightUniforms& frame) {
     return (1u << static_cast<uint32_t>(frame.lightCount.x)) - 1u;
 }

@@ -22,6 +22,9 @@ float lightReach(const gpu::PointLight& light);
 // Bit i set: point light i of `frame` reaches some point of `box`.
 uint32_t lightMaskFor(const gpu::LightUniforms& frame, const scene::Bounds& box);
 
+// Bit i set: point light i of `frame` is a spot (its cone passes less than everything).
+uint32_t spotLightsMask(const gpu::LightUniforms& frame);
+
 // The mask of every light the frame holds: the block identical to `frame`.
 uint32_t allLightsMask(const gpu::LightUniforms& frame);
 

@@ -58,8 +58,10 @@ vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const Pipe
 VkPipeline ScenePipelines::lit(LitVariant variant) {
     // The ramp shader lights with the sun alone.
     variant.pointLights = (variant.features & kRampShading) ? 0 : std::min(variant.pointLights, pointLightSlots(tier_));
+    // Only ps3.0 applies cones: elsewhere a draw lit by spots shares its point-lit pipeline.
+    variant.spotLights = variant.spotLights && variant.pointLights > 0 && tier_ == tiers::Tier::PS30;
     if (const auto it = lit_.find(variant); it != lit_.end()) return it->second.get();
-    const VariantKey key{tier_, variant.features, variant.pointLights};
+    const VariantKey key{tier_, variant.features, variant.pointLights, variant.spotLights};
     const bool ramp = (variant.features & kRampShading) != 0;
     const VkShaderModule vertex = shaders_.get({ramp ? "ramp.vert" : "lit.vert", shader::Stage::Vertex,
                                                 key.defines(shader::Stage::Vertex), tier_})
@@ -69,7 +71,7 @@ VkPipeline ScenePipelines::lit(LitVariant variant) {
                                         .module.get();
     const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
                              (variant.doubleSided ? " double-sided" : "") + ", " + std::to_string(variant.pointLights) +
-                             " point lights";
+                             " point lights" + (variant.spotLights ? " with spots" : "");
     const auto [it, inserted] =
         lit_.emplace(variant, build(context_, layouts_,
                                     {vertex, fragment, key.litVertexAttributes(),

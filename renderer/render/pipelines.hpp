@@ -27,9 +27,11 @@ struct LitVariant {
     uint32_t features = 0;
     bool doubleSided = false;
     uint32_t pointLights = 0; // per-pixel point lights of the lit pass (pointLightSlots)
+    bool spotLights = false;  // some of them are spots (VariantKey::spotLights)
     bool operator<(const LitVariant& o) const {
         if (features != o.features) return features < o.features;
-        return doubleSided != o.doubleSided ? doubleSided < o.doubleSided : pointLights < o.pointLights;
+        if (doubleSided != o.doubleSided) return doubleSided < o.doubleSided;
+        return pointLights != o.pointLights ? pointLights < o.pointLights : spotLights < o.spotLights;
     }
 };
 

@@ -409,11 +409,12 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     // The lights that reach each visible draw, for the lit pass and ps1.1's light passes.
     std::vector<uint32_t> drawLightMasks(visible.size());
     for (size_t i = 0; i < visible.size(); ++i) drawLightMasks[i] = lightMaskFor(lighting.lights, visible[i]->worldBounds);
+    const uint32_t spots = spotLightsMask(lighting.lights);
     for (size_t i = 0; i < visible.size(); ++i) {
         const Draw* draw = visible[i];
         const uint32_t lights = drawLightMasks[i];
         const auto lightCount = static_cast<uint32_t>(std::popcount(lights));
-        const VkPipeline pipeline = pipelines_.lit({draw->features, draw->doubleSided, lightCount});
+        const VkPipeline pipeline = pipelines_.lit({draw->features, draw->doubleSided, lightCount, (lights & spots) != 0});
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;

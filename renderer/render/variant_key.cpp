@@ -36,6 +36,9 @@ std::vector<shader::Define> VariantKey::defines(shader::Stage stage) const {
     const bool stageSeesLights = stage == shader::Stage::Fragment || tier == tiers::Tier::PS20;
     if (stageSeesLights && pointLightSlots(tier) > 0 && !(features & kRampShading))
         result.push_back({"POINT_LIGHTS", std::to_string(std::min(pointLights, pointLightSlots(tier)))});
+    if (spotLights && tier == tiers::Tier::PS30 && stage == shader::Stage::Fragment && pointLights > 0 &&
+        !(features & kRampShading))
+        result.push_back({"SPOT_LIGHTS", "1"});
     return result;
 }
 

@@ -53,6 +53,9 @@ struct VariantKey {
     tiers::Tier tier = tiers::Tier::PS30;
     uint32_t features = 0;
     uint32_t pointLights = 0; // POINT_LIGHTS, clamped to pointLightSlots(tier); ps3.0's vertex stage ignores it
+    // SPOT_LIGHTS: some of those lights are spots. Only ps3.0's fragment stage applies
+    // cones (ps2.0 lights a spot as a point), so every other stage drops the bit.
+    bool spotLights = false;
 
     // The features `stage` sees at this tier; the rest are dropped from its key.
     uint32_t featuresFor(shader::Stage stage) const;
@@ -61,7 +64,8 @@ struct VariantKey {
     uint32_t litVertexAttributes() const;
     bool operator<(const VariantKey& other) const {
         if (tier != other.tier) return tier < other.tier;
-        return features != other.features ? features < other.features : pointLights < other.pointLights;
+        if (features != other.features) return features < other.features;
+        return pointLights != other.pointLights ? pointLights < other.pointLights : spotLights < other.spotLights;
     }
 };
 

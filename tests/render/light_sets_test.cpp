@@ -75,6 +75,26 @@ TEST(LightSets, TheLitVariantCompilesTheLightCountInClampedToTheTier) {
     EXPECT_TRUE(ps20VertexSeesIt) << "ps2.0's vertex stage passes the per-pixel light's half vector";
 }
 
+// Cones cost ps3.0's loop a dot product and a clamp per light: they compile in only for
+// draws that a spot reaches, and only where a stage applies them.
+TEST(LightSets, SpotConesCompileInOnlyForDrawsASpotReachesAtPs30) {
+    gpu::LightUniforms frame = threeLights();
+    for (uint32_t i = 0; i < 3; ++i) frame.pointLights[i].directionCone = glm::vec4(0, 0, 0, -2.0f); // points
+    EXPECT_EQ(spotLightsMask(frame), 0u);
+    frame.pointLights[1].directionCone = glm::vec4(0, -1, 0, 0.9f); // a spot, cos(outer) 0.9
+    EXPECT_EQ(spotLightsMask(frame), 0b010u);
+    auto hasSpotDefine = [](VariantKey key, sw::shader::Stage stage) {
+        for (const auto& define : key.defines(stage))
+            if (define.name == "SPOT_LIGHTS") return true;
+        return false;
+    };
+    EXPECT_TRUE(hasSpotDefine({Tier::PS30, 0, 2, true}, sw::shader::Stage::Fragment));
+    EXPECT_FALSE(hasSpotDefine({Tier::PS30, 0, 2, false}, sw::shader::Stage::Fragment));
+    EXPECT_FALSE(hasSpotDefine({Tier::PS30, 0, 2, true}, sw::shader::Stage::Vertex));
+    EXPECT_FALSE(hasSpotDefine({Tier::PS20, 0, 1, true}, sw::shader::Stage::Fragment)) << "ps2.0 lights spots as points";
+    EXPECT_FALSE(hasSpotDefine({Tier::PS30, 0, 0, true}, sw::shader::Stage::Fragment)) << "no loop, no cones";
+}
+
 TEST(ScreenRect, CoversTheProjectedBoxAndClampsToTheTarget) {
     const glm::mat4 viewProjection = glm::orthoRH_ZO(-10.0f, 10.0f, -10.0f, 10.0f, -10.0f, 10.0f);
     const PixelRect centre = screenRect(viewProjection, {{-5, -5, -1}, {5, 5, 1}}, 200, 100);
