@@ -31,7 +31,9 @@ std::vector<IndexChunk> chunkTriangles(std::span<const scene::Vertex> vertices, 
         const glm::vec3 centroid =
             (vertices[indices[t]].position + vertices[indices[t + 1]].position + vertices[indices[t + 2]].position) / 3.0f;
         const glm::vec3 cell = glm::floor((centroid - whole.min) / cellSize);
-        auto& triangles = cells[{static_cast<int>(cell.x), static_cast<int>(cell.y), static_cast<int>(cell.z)}];
+        // In range by construction; a NaN position (or an absurd extent) lands in cell 0.
+        const auto index = [](float c) { return c >= 0.0f && c < 1.0e6f ? static_cast<int>(c) : 0; };
+        auto& triangles = cells[{index(cell.x), index(cell.y), index(cell.z)}];
         triangles.insert(triangles.end(), indices.begin() + static_cast<std::ptrdiff_t>(t),
                          indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
     }

@@ -1,6 +1,7 @@
 #pragma once
 // Large static primitives become several draws: their triangles grouped by the cell of a
-// grid, in the primitive's own space, that holds each triangle's centroid. A draw's
+// grid, in the primitive's own space (its units, so a scaled node's cells scale with it),
+// that holds each triangle's centroid. A draw's
 // bounds then fit what it covers, so frustum culling and the lights that reach a draw
 // (light_sets.hpp) are decided per cell, not per room: on the level, 8 m cells take the
 // point lights a lit pixel evaluates from 3.6 to 2.3 on average.

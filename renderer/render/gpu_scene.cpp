@@ -63,7 +63,7 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
         int32_t vertexOffset;
         int material;
         scene::Bounds bounds;
-        const scene::Primitive* primitive;
+        const scene::Primitive* primitive; // its bounds are the surface's
     };
     std::vector<std::vector<Range>> meshRanges(scene.meshes.size());
     for (size_t m = 0; m < scene.meshes.size(); ++m)
@@ -103,10 +103,14 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
             draw.world = node.world;
             draw.localBounds = range.bounds;
             draw.worldBounds = scene::transformBounds(range.bounds, node.world);
+            draw.surfaceLocalBounds = range.primitive->bounds;
+            draw.surfaceWorldBounds = scene::transformBounds(range.primitive->bounds, node.world);
             if (draw.features & kVertexSway) {
                 draw.swayAmplitude = scene.materials[static_cast<size_t>(range.material)].swayAmplitude;
-                draw.worldBounds.min -= glm::vec3(draw.swayAmplitude);
-                draw.worldBounds.max += glm::vec3(draw.swayAmplitude);
+                for (scene::Bounds* bounds : {&draw.worldBounds, &draw.surfaceWorldBounds}) {
+                    bounds->min -= glm::vec3(draw.swayAmplitude);
+                    bounds->max += glm::vec3(draw.swayAmplitude);
+                }
             }
             if (node.skin >= 0 && range.primitive->skinned()) {
                 draw.skinnedNode = static_cast<int>(nodeIndex);
@@ -188,7 +192,7 @@ void GpuScene::prepareFrame(uint32_t slot) {
             bounds.min = glm::min(bounds.min, v.position);
             bounds.max = glm::max(bounds.max, v.position);
         }
-        draw.localBounds = draw.worldBounds = bounds;
+        draw.localBounds = draw.worldBounds = draw.surfaceLocalBounds = draw.surfaceWorldBounds = bounds;
     }
     buffer.flush(context_.device());
     slotPoseVersion_[slot] = poseVersion_;
@@ -211,6 +215,7 @@ void GpuScene::setNodeWorld(int node, const glm::mat4& world) {
         markDynamic(draws_[index]);
         draws_[index].world = world;
         draws_[index].worldBounds = scene::transformBounds(draws_[index].localBounds, world);
+        draws_[index].surfaceWorldBounds = scene::transformBounds(draws_[index].surfaceLocalBounds, world);
     }
 }
 

@@ -21,6 +21,10 @@ struct Draw {
     glm::mat4 world{1.0f};
     scene::Bounds localBounds;
     scene::Bounds worldBounds;
+    // Of the whole primitive the draw is a cell of (draw_chunks.hpp), where a choice must
+    // not change from cell to cell: the light ps2.0 lights per pixel.
+    scene::Bounds surfaceLocalBounds;
+    scene::Bounds surfaceWorldBounds;
     bool doubleSided = false;
     uint32_t features = 0; // the material's variant features (variant_key.hpp)
     bool bloodReceiver = false; // the blood film pass draws it again (blood_film_pass.hpp)

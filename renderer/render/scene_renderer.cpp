@@ -407,8 +407,13 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
     };
     const std::vector<const Draw*> visible = visibleFrontToBack(uniforms.viewProjection, view.position);
     // The lights that reach each visible draw, for the lit pass and ps1.1's light passes.
+    // ps2.0 lights the first of them per pixel and the rest per vertex: it takes the
+    // lights of the draw's whole surface, so that choice does not change between the
+    // cells of one wall. Elsewhere a light a cell's mask leaves out adds nothing there.
     std::vector<uint32_t> drawLightMasks(visible.size());
-    for (size_t i = 0; i < visible.size(); ++i) drawLightMasks[i] = lightMaskFor(lighting.lights, visible[i]->worldBounds);
+    for (size_t i = 0; i < visible.size(); ++i)
+        drawLightMasks[i] = lightMaskFor(lighting.lights, options_.tier == tiers::Tier::PS20 ? visible[i]->surfaceWorldBounds
+                                                                                          : visible[i]->worldBounds);
     const uint32_t spots = spotLightsMask(lighting.lights);
     for (size_t i = 0; i < visible.size(); ++i) {
         const Draw* draw = visible[i];

@@ -1,7 +1,9 @@
 // Large static primitives split into draws per grid cell (draw_chunks.hpp): every
-// triangle kept exactly once, each chunk's bounds holding its triangles, and a small
-// primitive left whole.
+// triangle kept exactly once, each chunk's bounds holding its triangles, a small
+// primitive left whole, and on the level each cell inside the surface it is part of.
 #include "draw_chunks.hpp"
+#include "gpu_scene.hpp"
+#include "test_gpu.hpp"
 
 #include <gtest/gtest.h>
 
@@ -69,4 +71,31 @@ TEST(DrawChunks, APrimitiveWithinOneCellStaysOneDraw) {
     EXPECT_EQ(chunks[0].indexCount, original.size());
     std::vector<uint32_t> none;
     EXPECT_TRUE(chunkTriangles(vertices, none, 8.0f).empty());
+}
+
+TEST(DrawChunks, TheLevelsRoomsAreDrawnPerCellInsideTheirSurfaces) {
+    sw::render::test::TestGpu gpu;
+    const sw::scene::Scene scene = sw::scene::loadGltf(std::string(SW_SOURCE_DIR) + "/assets/levels/prison_ship.gltf");
+    const SceneLayouts layouts(gpu.context.device());
+    const GpuScene gpuScene(gpu.context, layouts, scene, 2);
+    size_t instances = 0, indices = 0;
+    for (const auto& node : scene.nodes) {
+        if (node.mesh < 0) continue;
+        for (const auto& primitive : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
+            instances += 1;
+            indices += primitive.indices.size();
+        }
+    }
+    size_t drawn = 0;
+    for (const Draw& draw : gpuScene.draws()) {
+        drawn += draw.indexCount;
+        EXPECT_TRUE(glm::all(glm::greaterThanEqual(draw.worldBounds.min, draw.surfaceWorldBounds.min - 1e-4f)) &&
+                    glm::all(glm::lessThanEqual(draw.worldBounds.max, draw.surfaceWorldBounds.max + 1e-4f)))
+            << "a cell lies inside its surface";
+        const glm::vec3 extent = draw.localBounds.max - draw.localBounds.min;
+        EXPECT_LE(std::max({extent.x, extent.y, extent.z}), 2.0f * kDrawChunkSize) << "a cell and what sticks out of it";
+    }
+    EXPECT_EQ(drawn, indices) << "every triangle of every instance drawn once";
+    EXPECT_GT(gpuScene.draws().size(), 3 * instances) << "the 33 m rooms come in cells";
+    EXPECT_EQ(gpu.context.validationMessages(), 0);
 }

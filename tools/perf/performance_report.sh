@@ -35,8 +35,8 @@ PY
 ps11_floor=$(python3 - "$out/raster.jsonl" <<'PY'
 import json, sys
 rows = {r["probe"]: r["ms_per_pass"] for r in (json.loads(line) for line in open(sys.argv[1]) if line.strip())}
-read = (rows["texture-4"] - rows["constant"]) / 4
-print(f"{3 * rows['constant']:.1f} ms, and with ten texture reads at {read:.1f} ms each about {3 * rows['constant'] + 10 * read:.0f} ms")
+read = (rows["texture-4"] - rows["texture-1"]) / 3
+print(f"{3 * rows['constant']:.1f} ms; with its ten reads at a colour texture's {read:.1f} ms (its shadow taps cost less)\nabout {3 * rows['constant'] + 10 * read:.0f} ms")
 PY
 )
 device=$(XDG_RUNTIME_DIR=$XDG_RUNTIME_DIR "$build/game/sweetwater" view "$root/assets/scenes/courtyard.gltf" --headless \
@@ -100,11 +100,13 @@ eightfold with trilinear filtering, as on the level's walls.
 | probe | ms per pass | ns per pixel | timestamps, ms per pass |
 |---|---|---|---|
 $raster
+
 What this means for the goals, on this device: any pass over the whole frame costs the
 floor, and each texture read a few ms more. ps1.1 lights the level in three passes that
 read ten textures between them (base, highlight and point-light pass), so three floors
-alone come to $ps11_floor: no ps1.1 frame of this level can come near 14 ms on lavapipe
-while it lights in passes, which issue 4 asks of it. ps3.0 pays one floor, its texture
+alone come to $ps11_floor. No ps1.1 frame of this level can come near
+14 ms on lavapipe while it lights in passes, as issue 4 asks of it, nor cost less than
+ps2.0's single pass. ps3.0 pays one floor, its texture
 reads (a shadow filter of up to nine taps among them: lavapipe runs both sides of a
 branch, so the early out saves nothing here) and up to four point lights per pixel.
 
