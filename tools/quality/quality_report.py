@@ -50,7 +50,9 @@ def main(matrix_out, docs_dir, command):
                     images_dir / f"{scene}-{tier}-flip.png")
                 Image.fromarray((test * 255).astype(np.uint8)).save(images_dir / f"{scene}-{tier}.png")
             passes = ", ".join(f"{name} {ms:.2f}" for name, ms in sorted(cell["passes"].items()))
-            rows.append((scene, tier, float(mean), p95, value_psnr, cell["gpu_ms"], passes))
+            lit = cell.get("fragments", {}).get("lit")
+            shaded = f"{lit / (summary['width'] * summary['height']):.2f}" if lit is not None else "-"
+            rows.append((scene, tier, float(mean), p95, value_psnr, cell["gpu_ms"], shaded, passes))
             points.append((scene, tier, cell["gpu_ms"], float(mean)))
 
     plot = None
@@ -84,17 +86,19 @@ def main(matrix_out, docs_dir, command):
         "(GPU time: median of the frames after the first; the first compiles pipelines and renders",
         "the shadow map, which later frames reuse). On a CPU device the split between passes is",
         "indicative only: lavapipe's timestamps mark when a pass is handed to its rasteriser",
-        "threads (docs/performance.md, \"The floor\"); the frame totals hold.",
+        "threads (docs/performance.md, \"The floor\"); the frame totals hold. Lit fragments per pixel",
+        "(a pipeline statistics query, where the device has them) counts what the lit pass shaded:",
+        "its overdraw, and at ps1.1 its several passes.",
         "",
         f"Error of each tier against {REFERENCE}: FLIP (NVIDIA flip-evaluator, LDR, 67 pixels per degree)",
         "mean and 95th percentile, 0 = identical; PSNR in dB over sRGB values.",
         "",
-        "| scene | tier | FLIP mean | FLIP p95 | PSNR dB | GPU ms/frame | passes (ms) |",
-        "|---|---|---|---|---|---|---|",
+        "| scene | tier | FLIP mean | FLIP p95 | PSNR dB | GPU ms/frame | lit fragments per pixel | passes (ms) |",
+        "|---|---|---|---|---|---|---|---|",
     ]
-    for scene, tier, mean, p95, value_psnr, gpu, passes in rows:
+    for scene, tier, mean, p95, value_psnr, gpu, shaded, passes in rows:
         shown_psnr = "inf" if math.isinf(value_psnr) else f"{value_psnr:.1f}"
-        lines.append(f"| {scene} | {tier} | {mean:.4f} | {p95:.4f} | {shown_psnr} | {gpu:.3f} | {passes} |")
+        lines.append(f"| {scene} | {tier} | {mean:.4f} | {p95:.4f} | {shown_psnr} | {gpu:.3f} | {shaded} | {passes} |")
     lines += ["", "## Images", ""]
     for scene in sorted(summary["scenes"]):
         lines.append(f"### {scene}")
@@ -109,7 +113,7 @@ def main(matrix_out, docs_dir, command):
         lines += ["## Time against error", "", "![](quality/time-vs-error.png)", ""]
     (docs_dir / "quality.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {docs_dir / 'quality.md'}")
-    for scene, tier, mean, p95, value_psnr, gpu, _ in rows:
+    for scene, tier, mean, p95, value_psnr, gpu, _, _ in rows:
         print(f"{scene:14s} {tier:6s} FLIP mean {mean:.4f} p95 {p95:.4f} PSNR {value_psnr:6.1f} dB  gpu {gpu:.3f} ms")
 
 
