@@ -100,18 +100,11 @@ void GpuScene::uploadGeometry(const scene::Scene& scene) {
             draw.doubleSided = range.material >= 0 && scene.materials[static_cast<size_t>(range.material)].doubleSided;
             draw.features = materialFeatures(scene, range.material);
             draw.bloodReceiver = range.material >= 0 && scene.materials[static_cast<size_t>(range.material)].bloodReceiver;
-            draw.world = node.world;
             draw.localBounds = range.bounds;
-            draw.worldBounds = scene::transformBounds(range.bounds, node.world);
             draw.surfaceLocalBounds = range.primitive->bounds;
-            draw.surfaceWorldBounds = scene::transformBounds(range.primitive->bounds, node.world);
-            if (draw.features & kVertexSway) {
+            if (draw.features & kVertexSway)
                 draw.swayAmplitude = scene.materials[static_cast<size_t>(range.material)].swayAmplitude;
-                for (scene::Bounds* bounds : {&draw.worldBounds, &draw.surfaceWorldBounds}) {
-                    bounds->min -= glm::vec3(draw.swayAmplitude);
-                    bounds->max += glm::vec3(draw.swayAmplitude);
-                }
-            }
+            placeDraw(draw, node.world);
             if (node.skin >= 0 && range.primitive->skinned()) {
                 draw.skinnedNode = static_cast<int>(nodeIndex);
                 draw.source = range.primitive;
@@ -209,13 +202,22 @@ void GpuScene::markDynamic(Draw& draw) {
     ++staticVersion_;
 }
 
+void GpuScene::placeDraw(Draw& draw, const glm::mat4& world) {
+    draw.world = world;
+    draw.worldBounds = scene::transformBounds(draw.localBounds, world);
+    draw.surfaceWorldBounds = scene::transformBounds(draw.surfaceLocalBounds, world);
+    // Swaying vertices reach this far past the mesh, wherever the node is.
+    for (scene::Bounds* bounds : {&draw.worldBounds, &draw.surfaceWorldBounds}) {
+        bounds->min -= glm::vec3(draw.swayAmplitude);
+        bounds->max += glm::vec3(draw.swayAmplitude);
+    }
+}
+
 void GpuScene::setNodeWorld(int node, const glm::mat4& world) {
     for (size_t index : nodeDraws_.at(static_cast<size_t>(node))) {
         if (draws_[index].skinnedVertexOffset >= 0) continue; // posed by its joints, in world space
         markDynamic(draws_[index]);
-        draws_[index].world = world;
-        draws_[index].worldBounds = scene::transformBounds(draws_[index].localBounds, world);
-        draws_[index].surfaceWorldBounds = scene::transformBounds(draws_[index].surfaceLocalBounds, world);
+        placeDraw(draws_[index], world);
     }
 }
 

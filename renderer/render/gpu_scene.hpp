@@ -87,6 +87,8 @@ private:
     size_t swayingDraws_ = 0;
     uint64_t staticVersion_ = 1;
     void markDynamic(Draw& draw);
+    // The draw's matrix and its world bounds (its sway included) for `world`.
+    void placeDraw(Draw& draw, const glm::mat4& world);
     std::vector<Draw> draws_;
     std::vector<std::vector<size_t>> nodeDraws_; // per scene node, its draws
     scene::Bounds bounds_;

@@ -99,3 +99,20 @@ TEST(DrawChunks, TheLevelsRoomsAreDrawnPerCellInsideTheirSurfaces) {
     EXPECT_GT(gpuScene.draws().size(), 3 * instances) << "the 33 m rooms come in cells";
     EXPECT_EQ(gpu.context.validationMessages(), 0);
 }
+
+// A node moved in place keeps its draws' bounds, the swing of swaying vertices included.
+TEST(DrawChunks, MovingANodeKeepsItsSwayingDrawsBounds) {
+    sw::render::test::TestGpu gpu;
+    const sw::scene::Scene scene = sw::scene::loadGltf(std::string(SW_SOURCE_DIR) + "/assets/scenes/sway_banners.gltf");
+    const SceneLayouts layouts(gpu.context.device());
+    GpuScene gpuScene(gpu.context, layouts, scene, 2);
+    const std::vector<Draw> before = gpuScene.draws();
+    ASSERT_TRUE(std::any_of(before.begin(), before.end(), [](const Draw& d) { return d.swayAmplitude > 0.0f; }));
+    for (size_t node = 0; node < scene.nodes.size(); ++node)
+        if (scene.nodes[node].mesh >= 0) gpuScene.setNodeWorld(static_cast<int>(node), scene.nodes[node].world);
+    for (size_t i = 0; i < before.size(); ++i) {
+        const Draw& after = gpuScene.draws()[i];
+        EXPECT_NEAR(glm::distance(after.worldBounds.min, before[i].worldBounds.min), 0.0f, 1e-5f) << "draw " << i;
+        EXPECT_NEAR(glm::distance(after.worldBounds.max, before[i].worldBounds.max), 0.0f, 1e-5f) << "draw " << i;
+    }
+}
