@@ -75,16 +75,6 @@ vk::GpuImage makeTexture(vk::Context& context, bool srgb) {
     return image;
 }
 
-vk::Sampler makeShadowSampler(const vk::Device& device) {
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    const bool linear = device.supportsFormat(VK_FORMAT_D32_SFLOAT, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
-    info.magFilter = info.minFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
-    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    info.compareEnable = VK_TRUE;
-    info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    return vk::createSampler(device, info, "raster probe shadow sampler");
-}
-
 VkRenderingAttachmentInfo clearedAttachment(VkImageView view, VkImageLayout layout, VkClearValue clear) {
     VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     attachment.imageView = view;
@@ -110,12 +100,6 @@ void beginRendering(const vk::Device& device, VkCommandBuffer cmd, VkExtent2D ex
     vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-const vk::ImageState kColourWritten{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-const vk::ImageState kDepthWritten{VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
 const vk::ImageState kSampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 
@@ -159,7 +143,7 @@ RasterResult runRasterSetting(vk::Context& context, render::ShaderLibrary& shade
     const vk::GpuImage texture = makeTexture(context, probe.srgbTexture);
     const vk::Sampler textureSampler =
         render::createSampler(device, scene::Sampler{}, static_cast<float>(texture.desc().mipLevels), "raster probe sampler");
-    const vk::Sampler shadowSampler = makeShadowSampler(device);
+    const vk::Sampler shadowSampler = vk::createShadowCompareSampler(device, shadowDesc.format, "raster probe shadow sampler");
 
     const VkDescriptorSetLayoutBinding bindings[] = {
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -203,8 +187,10 @@ RasterResult runRasterSetting(vk::Context& context, render::ShaderLibrary& shade
         clearedAttachment(depth.view(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, far);
     const auto recordPasses = [&](VkCommandBuffer cmd, uint32_t count, bool timed) {
         for (uint32_t pass = 0; pass < count; ++pass) {
-            vk::imageBarrier(device, cmd, colour.get(), VK_IMAGE_ASPECT_COLOR_BIT, kColourWritten, kColourWritten);
-            vk::imageBarrier(device, cmd, depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, kDepthWritten, kDepthWritten);
+            vk::imageBarrier(device, cmd, colour.get(), VK_IMAGE_ASPECT_COLOR_BIT, vk::kColorAttachmentBlended,
+                             vk::kColorAttachmentBlended);
+            vk::imageBarrier(device, cmd, depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, vk::kDepthAttachmentTested,
+                             vk::kDepthAttachmentTested);
             if (timed) timer.begin(cmd, probe.name);
             beginRendering(device, cmd, extent, &colourAttachment, &depthAttachment);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.get());
@@ -218,16 +204,16 @@ RasterResult runRasterSetting(vk::Context& context, render::ShaderLibrary& shade
     };
     // Set-up and one untimed pass: a CPU device compiles the pipeline's code at its first draw.
     commands.run([&](VkCommandBuffer cmd) {
-        vk::imageBarrier(device, cmd, shadow.get(), VK_IMAGE_ASPECT_DEPTH_BIT, {}, kDepthWritten);
+        vk::imageBarrier(device, cmd, shadow.get(), VK_IMAGE_ASPECT_DEPTH_BIT, {}, vk::kDepthAttachmentTested);
         VkClearValue half{};
         half.depthStencil = {0.5f, 0};
         const VkRenderingAttachmentInfo shadowAttachment =
             clearedAttachment(shadow.view(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, half);
         beginRendering(device, cmd, {kShadowSize, kShadowSize}, nullptr, &shadowAttachment);
         device.fn().cmdEndRendering(cmd);
-        vk::imageBarrier(device, cmd, shadow.get(), VK_IMAGE_ASPECT_DEPTH_BIT, kDepthWritten, kSampled);
-        vk::imageBarrier(device, cmd, colour.get(), VK_IMAGE_ASPECT_COLOR_BIT, {}, kColourWritten);
-        vk::imageBarrier(device, cmd, depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, {}, kDepthWritten);
+        vk::imageBarrier(device, cmd, shadow.get(), VK_IMAGE_ASPECT_DEPTH_BIT, vk::kDepthAttachmentTested, kSampled);
+        vk::imageBarrier(device, cmd, colour.get(), VK_IMAGE_ASPECT_COLOR_BIT, {}, vk::kColorAttachmentBlended);
+        vk::imageBarrier(device, cmd, depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT, {}, vk::kDepthAttachmentTested);
         recordPasses(cmd, 1, false);
     });
     // Timed by the clock from submission to the fence. lavapipe's timestamps do not bracket

@@ -22,10 +22,6 @@ namespace {
 constexpr vk::ImageState kDepthWritten{VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                                        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                                        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
-// A colour target a later pass blends over: its writes before the next pass's reads and writes.
-constexpr vk::ImageState kColorBlendedOver{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                           VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
 // Reads only: what follows need wait for them but has nothing to make visible.
 constexpr vk::ImageState kDepthReadOnly{VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
                                         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
@@ -66,15 +62,7 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
     if (options.glow && tierHasGlow(options.tier))
         glowPass_ = std::make_unique<GlowPass>(context, shaders, options.tier, formats_.color);
     createTargets();
-    const bool linearCompare = device.supportsFormat(formats_.shadow, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = info.minFilter = linearCompare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
-    info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
-    info.compareEnable = VK_TRUE;
-    info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    shadowSampler_ = vk::createSampler(device, info, "shadow compare sampler");
+    shadowSampler_ = vk::createShadowCompareSampler(device, formats_.shadow, "shadow compare sampler");
     normalizationCube_ = createNormalizationCube(context, 32);
     lightVolume_ = createLightVolume(context);
     falloffRamp_ = createFalloffRamp(context);
@@ -270,7 +258,7 @@ void SceneRenderer::recordOverlayPass(VkCommandBuffer cmd, uint32_t slotIndex) {
     const auto& device = context_.device();
     vk::DebugLabel label(device, cmd, "overlay pass");
     // The lit pass's colour writes before the overlay blends over them.
-    vk::imageBarrier(device, cmd, colorTarget().get(), VK_IMAGE_ASPECT_COLOR_BIT, kColorBlendedOver, kColorBlendedOver);
+    vk::imageBarrier(device, cmd, colorTarget().get(), VK_IMAGE_ASPECT_COLOR_BIT, vk::kColorAttachmentBlended, vk::kColorAttachmentBlended);
     beginTargetPass(cmd, colorTarget().view(), VK_ATTACHMENT_LOAD_OP_LOAD, nullptr);
     hooks_.overlay(cmd, slotIndex, {options_.width, options_.height});
     device.fn().cmdEndRendering(cmd);
@@ -378,10 +366,7 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
                       VK_ACCESS_2_NONE},
                      {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
-    const vk::ImageState depthAttachment{VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                                         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
+    const vk::ImageState& depthAttachment = vk::kDepthAttachmentTested;
     vk::imageBarrier(device, cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
                      {VK_IMAGE_LAYOUT_UNDEFINED, depthAttachment.stage | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
@@ -485,7 +470,7 @@ void SceneRenderer::recordLitPass(VkCommandBuffer cmd, const FrameLighting& ligh
 void SceneRenderer::recordTransparentPass(VkCommandBuffer cmd, const View& view) {
     const auto& device = context_.device();
     vk::DebugLabel label(device, cmd, "transparent pass");
-    vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, kColorBlendedOver, kColorBlendedOver);
+    vk::imageBarrier(device, cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, vk::kColorAttachmentBlended, vk::kColorAttachmentBlended);
     vk::imageBarrier(device, cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, kDepthWritten,
                      {VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, kDepthReadOnly.stage,
                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});

@@ -9,9 +9,6 @@
 namespace sw::render {
 namespace {
 
-const vk::ImageState kAttachment{VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                 VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
 const vk::ImageState kSampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 const vk::ImageState kCopySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
@@ -96,9 +93,9 @@ void SceneRenderer::recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUnifor
     // The previous frame sampled the map in its lit pass: wait for that before overwriting it.
     const vk::ImageState previousUse{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE};
     if (!gpuScene_.hasDynamicDraws()) {
-        vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, previousUse, kAttachment);
+        vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, previousUse, vk::kDepthAttachmentTested);
         recordCasters(cmd, shadowMap_, true, Casters::All, uniforms, frameSet);
-        vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, kAttachment, kSampled);
+        vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, vk::kDepthAttachmentTested, kSampled);
         return;
     }
     if (staticShadowVersion_ != gpuScene_.staticVersion()) {
@@ -109,9 +106,9 @@ void SceneRenderer::recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUnifor
         }
         // Its last use was a copy into the working map, in an earlier frame.
         vk::imageBarrier(device, cmd, staticShadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
-                         {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE}, kAttachment);
+                         {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE}, vk::kDepthAttachmentTested);
         recordCasters(cmd, staticShadowMap_, true, Casters::Static, uniforms, frameSet);
-        vk::imageBarrier(device, cmd, staticShadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, kAttachment, kCopySource);
+        vk::imageBarrier(device, cmd, staticShadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, vk::kDepthAttachmentTested, kCopySource);
         staticShadowVersion_ = gpuScene_.staticVersion();
     } else {
         stats_.staticShadowsReused = true;
@@ -148,9 +145,9 @@ void SceneRenderer::recordShadowPass(VkCommandBuffer cmd, const gpu::FrameUnifor
                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, static_cast<uint32_t>(regions.size()), regions.data());
     copiedShadowVersion_ = staticShadowVersion_;
     lastDynamicTiles_ = std::move(tiles);
-    vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, kCopyTarget, kAttachment);
+    vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, kCopyTarget, vk::kDepthAttachmentTested);
     recordCasters(cmd, shadowMap_, false, Casters::Dynamic, uniforms, frameSet);
-    vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, kAttachment, kSampled);
+    vk::imageBarrier(device, cmd, shadowMap_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, vk::kDepthAttachmentTested, kSampled);
 }
 
 } // namespace sw::render

@@ -10,6 +10,17 @@ struct ImageState {
     VkAccessFlags2 access = VK_ACCESS_2_NONE;
 };
 
+// States that several passes share. A colour attachment drawn and blended over: its
+// reads and writes come before the next pass's.
+inline constexpr ImageState kColorAttachmentBlended{
+    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+// A depth attachment tested and written.
+inline constexpr ImageState kDepthAttachmentTested{
+    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
+
 void imageBarrier(const Device& device, VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                   const ImageState& from, const ImageState& to, uint32_t baseMip = 0,
                   uint32_t mipCount = VK_REMAINING_MIP_LEVELS);

@@ -1,21 +1,21 @@
 #!/usr/bin/env python3
 """Runs `swbench raster --json --quick --validation` and checks every line it prints."""
 import json
-import subprocess
 import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from swbench_quick import quick_json_lines  # noqa: E402
 
 KEYS = {"probe", "width", "height", "ms_per_pass", "timestamp_ms_per_pass", "ns_per_pixel", "fragments"}
 PROBES = {"constant", "constant-added", "texture-1", "texture-1-unorm", "texture-4", "shadow-compare-1", "point-light-1"}
 
 
 def main() -> int:
-    run = subprocess.run([sys.argv[1], "raster", "--json", "--quick", "--validation"],
-                         capture_output=True, text=True, timeout=110)
-    if run.returncode != 0:
-        print(run.stdout, run.stderr, sep="\n")
-        print(f"swbench exited with {run.returncode}")
+    lines = quick_json_lines(sys.argv[1], "raster")
+    if lines is None:
         return 1
-    rows = [json.loads(line) for line in run.stdout.splitlines() if line.strip()]
+    rows = [json.loads(line) for line in lines]
     if {row.get("probe") for row in rows} != PROBES:
         print(f"probes {sorted(row.get('probe') for row in rows)} differ from {sorted(PROBES)}")
         return 1

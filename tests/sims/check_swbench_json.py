@@ -2,23 +2,19 @@
 """Runs `swbench blood --json --quick --validation` and checks every line it prints."""
 import json
 import math
-import subprocess
 import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from swbench_quick import quick_json_lines  # noqa: E402
 
 KEYS = {"grid", "precision", "dt", "steps", "wet_fraction", "threshold", "ms_per_step",
         "mass_drift_rel", "min_value", "l1_vs_reference"}
 
 
 def main() -> int:
-    run = subprocess.run([sys.argv[1], "blood", "--json", "--quick", "--validation"],
-                         capture_output=True, text=True, timeout=110)
-    if run.returncode != 0:
-        print(run.stdout, run.stderr, sep="\n")
-        print(f"swbench exited with {run.returncode}")
-        return 1
-    lines = [line for line in run.stdout.splitlines() if line.strip()]
-    if not lines:
-        print("swbench printed nothing")
+    lines = quick_json_lines(sys.argv[1], "blood")
+    if lines is None:
         return 1
     precisions = set()
     for line in lines:

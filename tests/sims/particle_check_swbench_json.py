@@ -2,8 +2,11 @@
 """Runs `swbench particles --json --quick --validation` and checks every line it prints."""
 import json
 import math
-import subprocess
 import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from swbench_quick import quick_json_lines  # noqa: E402
 
 KEYS = {"count", "emitters", "steps", "ms_per_step", "analytic_error_mm", "drag_rel_spread",
         "bandwidth_fraction", "copy_gb_per_s"}
@@ -19,14 +22,9 @@ def fail(message: str) -> int:
 
 
 def main() -> int:
-    run = subprocess.run([sys.argv[1], "particles", "--json", "--quick", "--validation"],
-                         capture_output=True, text=True, timeout=110)
-    if run.returncode != 0:
-        print(run.stdout, run.stderr, sep="\n")
-        return fail(f"swbench exited with {run.returncode}")
-    lines = [line for line in run.stdout.splitlines() if line.strip()]
-    if not lines:
-        return fail("swbench printed nothing")
+    lines = quick_json_lines(sys.argv[1], "particles")
+    if lines is None:
+        return 1
     scenes = 0
     for line in lines:
         row = json.loads(line)

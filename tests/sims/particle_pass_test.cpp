@@ -47,8 +47,7 @@ std::vector<uint8_t> render(vk::Context& context, GpuParticles& pool, tiers::Tie
     vk::OneShotCommands commands(device);
     commands.run([&](VkCommandBuffer cmd) {
         pass.recordPrepare(cmd, camera);
-        const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                        VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+        const vk::ImageState& attachment = vk::kColorAttachmentBlended;
         vk::imageBarrier(device, cmd, colour.get(), VK_IMAGE_ASPECT_COLOR_BIT, {}, attachment);
         const vk::ImageState cleared{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
                                      VK_ACCESS_2_TRANSFER_WRITE_BIT};

@@ -1,23 +1,20 @@
 #!/usr/bin/env python3
 """Runs `swbench sort --json --quick --validation` and checks every line it prints."""
 import json
-import subprocess
 import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from swbench_quick import quick_json_lines  # noqa: E402
 
 KEYS = {"capacity", "alive", "ms_per_sort", "dispatches", "dispatches_run", "ordered"}
 
 
 def main() -> int:
-    run = subprocess.run([sys.argv[1], "sort", "--json", "--quick", "--validation"],
-                         capture_output=True, text=True, timeout=110)
-    if run.returncode != 0:
-        print(run.stdout, run.stderr, sep="\n")
-        print(f"swbench exited with {run.returncode}")
+    lines = quick_json_lines(sys.argv[1], "sort")
+    if lines is None:
         return 1
-    rows = [json.loads(line) for line in run.stdout.splitlines() if line.strip()]
-    if not rows:
-        print("swbench printed nothing")
-        return 1
+    rows = [json.loads(line) for line in lines]
     for row in rows:
         problems = []
         if set(row) != KEYS:

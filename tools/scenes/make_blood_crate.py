@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from make_blood_wall import flat_mesh, grid  # noqa: E402
+from make_blood_wall import flat_mesh, grid, sun_and_camera  # noqa: E402
 from make_courtyard import Builder, height_to_normal, panel_height, png, solid_grey, turn_minus_z_onto  # noqa: E402
 
 WIDTH, DEPTH = 1.2, 1.0            # the crate's footprint (x, z), its front at z = FRONT_Z
@@ -75,15 +75,8 @@ def build():
     b.node({"name": "ground", "mesh": ground_mesh, "translation": [0, -0.1, 0.5]})
     b.node({"name": "blood source", "translation": [0.2, 2.2, 1.4],
             "rotation": list(turn_minus_z_onto((-0.2, -1.2, -1.4))), "extras": {"blood_source": True}})
-    sun = turn_minus_z_onto((0.35, -0.7, -0.62))
-    b.node({"name": "sun", "rotation": list(sun), "extensions": {"KHR_lights_punctual": {"light": 0}}})
-    pitch = math.atan2(1.3, 2.4)  # down from the eye at (0, 2.0, 2.6) towards the crate's middle
-    b.node({"name": "camera", "camera": 0, "translation": [0, 2.0, 2.6],
-            "rotation": [math.sin(-pitch / 2), 0, 0, math.cos(-pitch / 2)]})
-    b.gltf["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1, "zfar": 40}}]
-    b.gltf["extensionsUsed"] = ["KHR_lights_punctual"]
-    b.gltf["extensions"] = {"KHR_lights_punctual": {"lights": [
-        {"name": "sun", "type": "directional", "color": [1.0, 0.97, 0.92], "intensity": 1.5}]}}
+    # Pitched down from the eye at (0, 2.0, 2.6) towards the crate's middle.
+    sun_and_camera(b, [0, 2.0, 2.6], math.atan2(1.3, 2.4))
     return b.finish()
 
 

@@ -36,6 +36,19 @@ def flat_mesh(b, name, positions, normals, tangents, uv0, indices, material, uv1
     return len(b.gltf["meshes"]) - 1
 
 
+def sun_and_camera(b, camera_translation, camera_pitch):
+    """What both blood scenes end with: the sun from above the camera's left shoulder (its
+    node's -Z turned onto the light's direction) and a perspective camera pitched down."""
+    sun = turn_minus_z_onto((0.35, -0.7, -0.62))
+    b.node({"name": "sun", "rotation": list(sun), "extensions": {"KHR_lights_punctual": {"light": 0}}})
+    b.node({"name": "camera", "camera": 0, "translation": camera_translation,
+            "rotation": [math.sin(-camera_pitch / 2), 0, 0, math.cos(-camera_pitch / 2)]})
+    b.gltf["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1, "zfar": 40}}]
+    b.gltf["extensionsUsed"] = ["KHR_lights_punctual"]
+    b.gltf["extensions"] = {"KHR_lights_punctual": {"lights": [
+        {"name": "sun", "type": "directional", "color": [1.0, 0.97, 0.92], "intensity": 1.5}]}}
+
+
 def grid(b, name, corner, along_u, along_v, normal, tangent, uv0_scale, atlas_origin, cells, material):
     """A flat grid: corner + s * along_u + t * along_v for s, t in [0, 1]; TEXCOORD_1 is the
     atlas position, metres / ATLAS_METRES from atlas_origin along the same axes."""
@@ -81,15 +94,7 @@ def build():
     b.node({"name": "floor", "mesh": floor_mesh, "translation": [0, 0.002, 0]})
     b.node({"name": "ground", "mesh": ground_mesh, "translation": [0, -0.1, 2.0]})
     b.node({"name": "blood source", "translation": [0.3, 2.3, 1.7], "extras": {"blood_source": True}})
-    # The sun from above the camera's left shoulder: its node's -Z turned onto `shine`.
-    sun = turn_minus_z_onto((0.35, -0.7, -0.62))
-    b.node({"name": "sun", "rotation": list(sun), "extensions": {"KHR_lights_punctual": {"light": 0}}})
-    b.node({"name": "camera", "camera": 0, "translation": [0, 1.7, 5.2],
-            "rotation": [math.sin(-0.05), 0, 0, math.cos(-0.05)]})
-    b.gltf["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1, "zfar": 40}}]
-    b.gltf["extensionsUsed"] = ["KHR_lights_punctual"]
-    b.gltf["extensions"] = {"KHR_lights_punctual": {"lights": [
-        {"name": "sun", "type": "directional", "color": [1.0, 0.97, 0.92], "intensity": 1.5}]}}
+    sun_and_camera(b, [0, 1.7, 5.2], 0.1)
     return b.finish()
 
 
