@@ -16,7 +16,7 @@ double copyBytesPerSecond(vk::Context& context, uint64_t bytes) {
     vk::GpuBuffer source(device, context.allocator(), bytes, usage, vk::MemoryUse::DeviceLocal, "copy bandwidth source");
     vk::GpuBuffer target(device, context.allocator(), bytes, usage, vk::MemoryUse::DeviceLocal, "copy bandwidth target");
     vk::OneShotCommands commands(device);
-    vk::GpuTimer timer(device, kCopies, "copy bandwidth timer");
+    vk::GpuTimer timer(device, "copy bandwidth timer");
     commands.run([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, source.get(), 0, VK_WHOLE_SIZE, 0x3f800000u);
         vk::computeChainBarrier(device, cmd);

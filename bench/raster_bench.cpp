@@ -175,7 +175,7 @@ RasterResult runRasterSetting(vk::Context& context, render::ShaderLibrary& shade
     desc.name = probe.name;
     const vk::Pipeline pipeline = vk::createGraphicsPipeline(context, desc);
 
-    vk::GpuTimer timer(device, setting.passes, "raster probe timer");
+    vk::GpuTimer timer(device, "raster probe timer");
     vk::OneShotCommands commands(device);
     VkClearValue background{};
     background.color = {{0.02f, 0.024f, 0.03f, 1.0f}};

@@ -57,7 +57,7 @@ SortResult runSortSetting(vk::Context& context, const SortSetting& setting) {
     sims::GpuParticles pool(context, setting.capacity);
     fill(pool, setting.alive);
     render::ParticleSort sort(context, pool);
-    vk::GpuTimer timer(device, 1, "sort bench");
+    vk::GpuTimer timer(device, "sort bench");
     std::vector<double> times;
     const std::array<float, 3> eye{0, 0, 0}, forward{0, 0, 1};
     for (uint32_t run = 0; run < kTimedSorts; ++run) {

@@ -1,5 +1,6 @@
 add_subdirectory(compiler)
 add_subdirectory(scene)
 add_subdirectory(vk)
+add_subdirectory(graph)
 add_subdirectory(render)
 add_subdirectory(sims)

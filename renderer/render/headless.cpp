@@ -12,7 +12,7 @@ HeadlessPresenter::HeadlessPresenter(vk::Context& context, VkExtent2D extent)
     : context_(context), extent_(extent),
       readback_(context.device(), context.allocator(), VkDeviceSize{extent.width} * extent.height * 4,
                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::HostReadback, "readback"),
-      ring_(context.device(), 2, 8) {}
+      ring_(context.device(), 2) {}
 
 HeadlessPresenter::~HeadlessPresenter() {
     try {

@@ -62,7 +62,7 @@ WindowedResult runWindowLoop(const WindowSystem& windows, Window& window, vk::Co
     const auto& device = context.device();
     vk::Swapchain swapchain(device, window.surface(), window.framebufferSize(), options.vsync);
     renderer.resize(swapchain.extent().width, swapchain.extent().height);
-    vk::FrameRing ring(device, 2, 8);
+    vk::FrameRing ring(device, 2);
     WindowedResult result;
     uint32_t resizesDone = 0;
     bool recreate = false;

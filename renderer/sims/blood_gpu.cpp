@@ -475,7 +475,7 @@ BloodRun GpuBlood::advance(double dt, const BloodParams& params, uint32_t frames
     // Whole frames per submission, about kSubstepsPerSubmission substeps each.
     const uint32_t framesPerSubmission = std::max(1u, kSubstepsPerSubmission / std::max(plan.count, 1u));
     vk::OneShotCommands commands(device);
-    vk::GpuTimer timer(device, 1, "blood timer");
+    vk::GpuTimer timer(device, "blood timer");
     uint32_t done = 0;
     bool first = true;
     while (first || done < totalFrames) {

@@ -163,7 +163,7 @@ ParticleRun GpuParticles::advance(uint32_t steps, float dt, const EmitterSchedul
     ParticleRun run;
     const auto& device = context_.device();
     vk::OneShotCommands commands(device);
-    vk::GpuTimer timer(device, 1, "particle timer");
+    vk::GpuTimer timer(device, "particle timer");
     uint32_t done = 0;
     while (done < steps) {
         const uint32_t count = std::min(ParticleLimits::stepsPerSubmission, steps - done);

@@ -4,7 +4,7 @@
 
 namespace sw::vk {
 
-FrameRing::FrameRing(const Device& device, uint32_t framesInFlight, uint32_t maxPasses) : device_(device) {
+FrameRing::FrameRing(const Device& device, uint32_t framesInFlight) : device_(device) {
     slots_.resize(framesInFlight);
     for (uint32_t i = 0; i < framesInFlight; ++i) {
         const std::string suffix = " " + std::to_string(i);
@@ -15,7 +15,7 @@ FrameRing::FrameRing(const Device& device, uint32_t framesInFlight, uint32_t max
         slot.inFlight = createFence(device, true, "frame fence" + suffix);
         slot.imageAvailable = createSemaphore(device, "image available" + suffix);
         slot.renderFinished = createSemaphore(device, "render finished" + suffix);
-        slot.timer = std::make_unique<GpuTimer>(device, maxPasses, "frame timestamps" + suffix);
+        slot.timer = std::make_unique<GpuTimer>(device, "frame timestamps" + suffix);
     }
     current_ = framesInFlight - 1;
 }

@@ -22,7 +22,7 @@ struct FrameSlot {
 
 class FrameRing {
 public:
-    FrameRing(const Device& device, uint32_t framesInFlight, uint32_t maxPasses);
+    FrameRing(const Device& device, uint32_t framesInFlight);
 
     // Waits for the slot's previous use, reads its timings, resets it, begins recording.
     FrameSlot& begin();

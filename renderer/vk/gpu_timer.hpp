@@ -1,7 +1,8 @@
 #pragma once
-// Timestamp queries around every pass, one pool per frame in flight, read back once
-// that frame's fence has signalled; where the device has pipeline statistics, also the
-// fragments each pass shaded (its overdraw, against the pixels of the target).
+// Timestamp queries around every pass, read back once that frame's fence has signalled;
+// where the device has pipeline statistics, also the fragments each pass shaded (its
+// overdraw, against the pixels of the target). There is no limit on the passes: queries
+// come in blocks, and a frame that needs one more block gets it while it records.
 #include "device.hpp"
 
 #include <string>
@@ -17,19 +18,27 @@ struct PassTime {
 
 class GpuTimer {
 public:
-    GpuTimer(const Device& device, uint32_t maxPasses, const std::string& name);
+    static constexpr uint32_t kPassesPerBlock = 16;
 
-    void reset(VkCommandBuffer cmd); // at the start of the frame's commands
+    GpuTimer(const Device& device, const std::string& name);
+
+    void reset(VkCommandBuffer cmd); // at the start of the frame's commands, outside any rendering
+    // Outside any rendering: a new block's queries are reset where it is first needed.
     void begin(VkCommandBuffer cmd, const std::string& pass);
     void end(VkCommandBuffer cmd);
     // Call after the frame's fence: the times of the passes recorded in that frame.
     std::vector<PassTime> read();
+    size_t blocks() const { return blocks_.size(); }
 
 private:
+    struct Block {
+        QueryPool timestamps;
+        QueryPool statistics; // null without pipelineStatisticsQuery
+    };
+    void addBlock();
     const Device& device_;
-    QueryPool pool_;
-    QueryPool statistics_; // null without pipelineStatisticsQuery
-    uint32_t maxPasses_;
+    std::string name_;
+    std::vector<Block> blocks_;
     std::vector<std::string> names_;
     bool open_ = false;
     double periodMs_;

@@ -46,7 +46,8 @@ GpuBuffer::GpuBuffer(const Device& device, Allocator& allocator, VkDeviceSize si
 
 GpuBuffer::GpuBuffer(GpuBuffer&& other) noexcept
     : buffer_(std::move(other.buffer_)), allocation_(std::exchange(other.allocation_, {})),
-      allocator_(std::exchange(other.allocator_, nullptr)), size_(std::exchange(other.size_, 0)) {}
+      allocator_(std::exchange(other.allocator_, nullptr)), size_(std::exchange(other.size_, 0)),
+      history_(std::exchange(other.history_, {})) {}
 
 GpuBuffer& GpuBuffer::operator=(GpuBuffer&& other) noexcept {
     if (this != &other) {
@@ -56,6 +57,7 @@ GpuBuffer& GpuBuffer::operator=(GpuBuffer&& other) noexcept {
         allocation_ = std::exchange(other.allocation_, {});
         allocator_ = std::exchange(other.allocator_, nullptr);
         size_ = std::exchange(other.size_, 0);
+        history_ = std::exchange(other.history_, {});
     }
     return *this;
 }
@@ -119,7 +121,7 @@ GpuImage::GpuImage(const Device& device, Allocator& allocator, const ImageDesc& 
 
 GpuImage::GpuImage(GpuImage&& other) noexcept
     : image_(std::move(other.image_)), view_(std::move(other.view_)), allocation_(std::exchange(other.allocation_, {})),
-      allocator_(std::exchange(other.allocator_, nullptr)), desc_(other.desc_) {}
+      allocator_(std::exchange(other.allocator_, nullptr)), desc_(other.desc_), history_(std::exchange(other.history_, {})) {}
 
 GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
     if (this != &other) {
@@ -129,6 +131,7 @@ GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
         allocation_ = std::exchange(other.allocation_, {});
         allocator_ = std::exchange(other.allocator_, nullptr);
         desc_ = other.desc_;
+        history_ = std::exchange(other.history_, {});
     }
     return *this;
 }

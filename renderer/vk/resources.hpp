@@ -1,6 +1,7 @@
 #pragma once
 // Buffers and images that own their memory through the block allocator.
 #include "memory.hpp"
+#include "resource_history.hpp"
 
 #include <string>
 
@@ -25,12 +26,15 @@ public:
     // Host-visible memory may be non-coherent on real GPUs.
     void flush(const Device& device) const;
     void invalidate(const Device& device) const;
+    // Its synchronisation state as the frame graph last left it (resource_history.hpp).
+    ResourceHistory& history() { return history_; }
 
 private:
     Buffer buffer_;
     Allocation allocation_;
     Allocator* allocator_ = nullptr;
     VkDeviceSize size_ = 0;
+    ResourceHistory history_;
 };
 
 struct ImageDesc {
@@ -57,6 +61,8 @@ public:
     VkImageView view() const { return view_.get(); }
     const ImageDesc& desc() const { return desc_; }
     VkExtent2D extent() const { return {desc_.width, desc_.height}; }
+    // Its layout and last use as the frame graph (or whoever set it up) last left it.
+    ResourceHistory& history() { return history_; }
 
 private:
     void release();
@@ -65,6 +71,7 @@ private:
     Allocation allocation_;
     Allocator* allocator_ = nullptr;
     ImageDesc desc_;
+    ResourceHistory history_;
 };
 
 } // namespace sw::vk

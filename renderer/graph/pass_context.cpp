@@ -1,0 +1,22 @@
+#include "pass_context.hpp"
+
+#include "graph_error.hpp"
+#include "graph_plan.hpp"
+
+namespace sw::graph {
+
+PassContext::PassContext(VkCommandBuffer cmd, uint32_t frameSlot, const GraphDecl& decl, const PlannedPass& pass)
+    : cmd_(cmd), frameSlot_(frameSlot), decl_(decl), pass_(pass), area_(pass.area) {}
+
+const ResourceDecl& PassContext::resource(uint32_t index) const {
+    if (index >= decl_.resources.size()) throw GraphError("a pass asked for a resource this graph does not have");
+    return decl_.resources[index];
+}
+
+VkImageLayout PassContext::layout(ImageRef ref) const {
+    for (const auto& [resource, layout] : pass_.layouts)
+        if (resource == ref.resource) return layout;
+    throw GraphError("pass '" + decl_.passes[pass_.pass].name + "' did not declare '" + resource(ref.resource).name + "'");
+}
+
+} // namespace sw::graph
