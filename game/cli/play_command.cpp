@@ -39,8 +39,9 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
     app.add_option("--toggle-vsync", options.toggleVsync,
                    "in a window, test aid: at step N flip vsync as the pause menu would")
         ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
-    app.add_flag("--edges", options.edges, "darken the edges: a post effect through render-to-texture, per tier");
-    app.add_flag("--glow", options.glow, "make what is bright glow: a post effect through render-to-texture (ps2.0 and ps3.0)");
+    addPostEffectOptions(app, options.post);
+    app.add_flag("--frame-graph", options.frameGraph,
+                 "print the last frame's passes in the order they ran: what each reads and writes, its barriers, and the passes culled");
     app.add_flag("!--no-sound", options.sound, "in a window: no sound (it is also silent without an audio device)");
     app.add_option("--settings", options.settingsFile,
                    "settings file (default: $XDG_CONFIG_HOME/sweetwater/settings.json)");
@@ -50,8 +51,7 @@ namespace {
 
 PlayOptions playOptions(const PlayCommandOptions& options) {
     PlayOptions play;
-    play.edges = options.edges;
-    play.glow = options.glow;
+    play.post = chosenPostEffects(options.post);
     play.width = options.width;
     play.height = options.height;
     if (!options.screenshotEvery.empty()) {
@@ -126,8 +126,7 @@ int runPlay(const PlayCommandOptions& options) {
         windowed.switchTierTo = switchTier.second;
         windowed.settings = settings;
         windowed.sound = options.sound;
-        windowed.edges = options.edges;
-        windowed.glow = options.glow;
+        windowed.post = chosenPostEffects(options.post);
         windowed.toggleVsyncAtStep = options.toggleVsync;
         windowed.settingsFile = settingsFile;
         const PlayResult result = playWindowed(windows, context, shaders, windowed);
@@ -152,6 +151,7 @@ int runPlay(const PlayCommandOptions& options) {
         base.height = play.height;
         play.tier = chooseTier(options.tiers, context, shaders, level.scene, base);
     }
+    noteUnavailablePostEffects(play.post, play.tier);
     const PlayResult result = playHeadless(context, shaders, replay, play);
     std::printf("sweetwater: %s at %s: %s after %llu steps, %llu frames, %.2f ms/frame, state %016llx\n",
                 options.replay.empty() ? "bundled demo" : options.replay.c_str(),
@@ -164,6 +164,7 @@ int runPlay(const PlayCommandOptions& options) {
     }
     if (!result.screenshots.empty())
         std::printf("  wrote %zu screenshots to %s\n", result.screenshots.size(), play.screenshotDir.c_str());
+    if (options.frameGraph) std::printf("%s", result.frameGraph.c_str());
     return reportValidation(context);
 }
 

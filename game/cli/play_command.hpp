@@ -2,6 +2,7 @@
 // `sweetwater [--tier T] ...`: the game. In a window it is played with keyboard and
 // mouse; with --headless, or when there is no display, it plays a replay (the bundled
 // demo by default) and can write screenshots and a summary.
+#include "post_effect_options.hpp"
 #include "tier_selection.hpp"
 
 #include <CLI/CLI.hpp>
@@ -25,8 +26,8 @@ struct PlayCommandOptions {
     uint32_t stepsPerFrame = 0;  // in a window: fixed steps per frame instead of the clock (a test aid)
     std::string windowScreenshot; // in a window: write the last frame as the window shows it
     std::string switchTier;       // in a window, test aid: "N:TIER"
-    bool edges = false;           // the edge post effect
-    bool glow = false;            // the glow post effect
+    PostEffectFlags post;
+    bool frameGraph = false;      // print a frame's graph
     uint64_t toggleVsync = 0;     // in a window, test aid: the step at which vsync flips
     std::string settingsFile;     // default: the XDG config location
     bool sound = true;

@@ -29,8 +29,9 @@ void addViewCommand(CLI::App& app, ViewOptions& options) {
     view->add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
     view->add_option("--resize-cycles", options.resizeCycles, "test aid: resize the window N times while rendering");
     addTierOptions(*view, options.tiers);
-    view->add_flag("--edges", options.edges, "darken the edges: a post effect through render-to-texture, per tier");
-    view->add_flag("--glow", options.glow, "make what is bright glow: a post effect through render-to-texture (ps2.0 and ps3.0)");
+    addPostEffectOptions(*view, options.post);
+    view->add_flag("--frame-graph", options.frameGraph,
+                   "print the last frame's passes in the order they ran: what each reads and writes, its barriers, and the passes culled");
     view->add_option("--effect", options.effect, "run this particle effect (assets/effects/*.json) above the model; reloaded on change");
     view->add_flag("--blood", options.blood,
                    "throw blood spray at the model's blood receivers (extras.blood): the blood field runs, dries and is drawn per tier; "
@@ -98,11 +99,8 @@ render::RendererOptions chooseRendererOptions(const ViewOptions& options, vk::Co
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
     rendererOptions.tier = chooseTier(options.tiers, context, shaders, scene, rendererOptions);
-    rendererOptions.edges = options.edges;
-    rendererOptions.glow = options.glow;
-    if (options.glow && !render::tierHasGlow(rendererOptions.tier))
-        std::printf("note: %s has no glow (ps2.0 and up); rendering without it\n",
-                    std::string(tiers::tierName(rendererOptions.tier)).c_str());
+    rendererOptions.post = chosenPostEffects(options.post);
+    noteUnavailablePostEffects(rendererOptions.post, rendererOptions.tier);
     return rendererOptions;
 }
 
@@ -150,7 +148,8 @@ int runView(const ViewOptions& options) {
         const auto effect = startEffect(options, context, shaders, renderer, scene);
         const auto blood = startBlood(options, context, shaders, renderer, scene);
         const auto result = render::runWindowLoop(windows, window, context, renderer,
-                                                  {options.frames, options.vsync, options.resizeCycles});
+                                                  {options.frames, options.vsync, options.resizeCycles,
+                                                   rendererOptions.framesInFlight});
         std::printf("%s: presented %u frame(s), recreated the swapchain %u time(s)\n", options.file.c_str(),
                     result.framesPresented, result.swapchainRecreations);
         return reportValidation(context);
@@ -178,7 +177,8 @@ int runView(const ViewOptions& options) {
         std::printf("  blood: %u drops thrown; on the receivers %.3f units wet, %.3f dried; film over %u draw(s)\n",
                     blood->emittedTotal(), totals.wet, totals.stain, result.statistics.bloodFilmDraws);
     }
-    for (const auto& pass : result.passTimes) std::printf("  gpu %-8s %.3f ms\n", pass.name.c_str(), pass.milliseconds);
+    for (const auto& pass : result.passTimes) std::printf("  gpu %-16s %.3f ms\n", pass.name.c_str(), pass.milliseconds);
+    if (options.frameGraph) std::printf("%s", result.frameGraph.c_str());
     if (!options.screenshot.empty()) std::printf("  wrote %s\n", options.screenshot.c_str());
     if (!options.summary.empty()) {
         writeSummary(options, std::string(tiers::tierName(rendererOptions.tier)), context, result);

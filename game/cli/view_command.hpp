@@ -1,5 +1,6 @@
 #pragma once
 // `sweetwater view FILE`: render any glTF model, in a window or headless to a PNG.
+#include "post_effect_options.hpp"
 #include "tier_selection.hpp"
 
 #include <CLI/CLI.hpp>
@@ -23,8 +24,8 @@ struct ViewOptions {
     std::string summary; // JSON summary of a headless run
     TierOptions tiers;
     std::string effect; // a particle effect file to run at the model's centre
-    bool edges = false; // the edge post effect
-    bool glow = false;  // the glow post effect
+    PostEffectFlags post;
+    bool frameGraph = false; // print the last frame's graph
     bool blood = false; // blood spray into the blood field on the receivers
 };
 

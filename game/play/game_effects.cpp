@@ -41,46 +41,36 @@ std::vector<sims::gpu::ParticleBox> levelBoxes(const Level& level) {
 
 GameEffects::GameEffects(vk::Context& context, render::ShaderLibrary& shaders, render::SceneRenderer& renderer,
                          const World& world, LevelBlood* blood)
-    : renderer_(renderer), particles_(context, kParticleCapacity),
-      pass_(context, shaders, renderer.tier(), renderer.formats().color, renderer.formats().depth, particles_),
+    : renderer_(renderer),
+      particles_(context, shaders, renderer.tier(), renderer.formats(), kParticleCapacity, renderer.framesInFlight()),
       muzzleFlash_(loadEffect("muzzle_flash")), sparks_(loadEffect("sparks")), bloodSpray_(loadEffect("blood_spray")),
       bloodSplatter_(loadEffect("blood_splatter")), blood_(blood && blood->hasField() ? blood : nullptr) {
     auto boxes = levelBoxes(world.level());
     if (blood_) {
-        blood_->attach(renderer, shaders);
+        blood_->setFramesInFlight(renderer.framesInFlight());
         for (const auto& box : blood_->receiverBoxes())
             if (boxes.size() < sims::ParticleLimits::maxBoxes) boxes.push_back(box);
     }
-    particles_.setBoxes(boxes);
+    particles_.pool().setBoxes(boxes);
     for (const auto* effect : {&muzzleFlash_, &sparks_, &bloodSpray_, &bloodSplatter_})
         longestLifetime_ = std::max(longestLifetime_, effect->lifetime[1]);
-    renderer.hooks().beforePasses = [this](VkCommandBuffer cmd, const render::View& view) {
-        // Idle when idle: no emitters and every particle past its lifetime means no dispatch.
-        const bool stepParticles = !pending_.empty() || quietSeconds_ <= longestLifetime_;
-        if (stepParticles) {
-            quietSeconds_ = pending_.empty() ? quietSeconds_ + frameSeconds_ : 0.0f;
-            particles_.recordStep(cmd, std::move(pending_), std::max(frameSeconds_, 1e-4f));
-            pending_.clear();
-            pass_.recordPrepare(cmd, render::particleCameraFor(view));
-            ++framesSimulated_;
-        }
-        // A frame with nothing alive has no transparent pass to pay for (ps3.0 reads depth in one).
-        particlesDrawn_ = stepParticles;
-        renderer_.hooks().transparentReadsDepth = particlesDrawn_ && pass_.readsSceneDepth();
-        if (!blood_) return;
-        std::optional<sims::BloodDepositSource> landed;
-        if (stepParticles) landed = particles_.depositSource(0);
-        if (blood_->record(cmd, landed, std::max(frameSeconds_, 1e-4f)) && landed) particles_.recordClearDeposits(cmd);
-    };
-    renderer.hooks().transparent = [this](VkCommandBuffer cmd, const render::View& view, const render::SceneDepth& depth) {
-        if (particlesDrawn_) pass_.recordDraw(cmd, render::particleCameraFor(view), depth);
-    };
+    renderer.addContributor(this);
 }
 
-GameEffects::~GameEffects() {
-    renderer_.hooks().beforePasses = nullptr;
-    renderer_.hooks().transparent = nullptr;
-    renderer_.hooks().transparentReadsDepth = false;
+GameEffects::~GameEffects() { renderer_.removeContributor(this); }
+
+void GameEffects::beforeScene(render::FrameState& frame) {
+    // Idle when idle: no emitters and every particle past its lifetime means no dispatch,
+    // and no billboards to draw (ps3.0 would pay a pass reading depth for them).
+    const bool stepParticles = !pending_.empty() || quietSeconds_ <= longestLifetime_;
+    const float seconds = std::max(frameSeconds_, 1e-4f);
+    if (stepParticles) {
+        quietSeconds_ = pending_.empty() ? quietSeconds_ + frameSeconds_ : 0.0f;
+        particles_.declare(frame, std::move(pending_), seconds);
+        pending_.clear();
+        ++framesSimulated_;
+    }
+    if (blood_) blood_->declare(frame, stepParticles ? &particles_ : nullptr, seconds);
 }
 
 void GameEffects::emit(const sims::ParticleEffect& effect, glm::vec2 position, glm::vec2 direction, float scale) {

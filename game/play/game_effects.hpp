@@ -5,21 +5,21 @@
 // also throws a splatter at the hull behind it, whose drops land in the level's blood
 // field (level_blood.hpp). When nothing is alive and nothing was asked for, the particle
 // simulation records no work at all.
-#include "particle_effect.hpp"
-#include "particle_pass.hpp"
-#include "particle_pool.hpp"
+#include "frame_contributor.hpp"
 #include "level_blood.hpp"
+#include "particle_effect.hpp"
+#include "particle_system.hpp"
 #include "scene_renderer.hpp"
 #include "sim/world.hpp"
 
 namespace sw::game {
 
-class GameEffects {
+class GameEffects : public render::FrameContributor {
 public:
     // `blood` (may be null, or have no field) outlives this object.
     GameEffects(vk::Context& context, render::ShaderLibrary& shaders, render::SceneRenderer& renderer, const World& world,
                 LevelBlood* blood);
-    ~GameEffects();
+    ~GameEffects() override;
     GameEffects(const GameEffects&) = delete;
     GameEffects& operator=(const GameEffects&) = delete;
 
@@ -30,14 +30,15 @@ public:
 
     uint64_t emitted() const { return emitted_; }
     uint64_t framesSimulated() const { return framesSimulated_; }
+    // The particles' step and draw, and the blood field's pass, when there is work.
+    void beforeScene(render::FrameState& frame) override;
 
 private:
     void emit(const sims::ParticleEffect& effect, glm::vec2 position, glm::vec2 direction, float scale);
     void splatter(glm::vec2 position, glm::vec2 direction, float scale);
 
     render::SceneRenderer& renderer_;
-    sims::GpuParticles particles_;
-    render::ParticlePass pass_;
+    render::ParticleSystem particles_;
     sims::ParticleEffect muzzleFlash_, sparks_, bloodSpray_, bloodSplatter_;
     LevelBlood* blood_;
     std::vector<sims::gpu::ParticleEmitter> pending_;
@@ -46,7 +47,6 @@ private:
     float longestLifetime_ = 0.0f;
     uint32_t seed_ = 1;
     uint64_t emitted_ = 0, framesSimulated_ = 0;
-    bool particlesDrawn_ = false; // this frame's step ran, so its billboards are drawn
 };
 
 } // namespace sw::game

@@ -28,18 +28,14 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
     rendererOptions.tier = options.tier;
-    rendererOptions.edges = options.edges;
-    rendererOptions.glow = options.glow;
-    if (options.glow && !render::tierHasGlow(options.tier))
-        std::printf("note: %s has no glow (ps2.0 and up); playing without it\n",
-                    std::string(tiers::tierName(options.tier)).c_str());
+    rendererOptions.post = options.post;
     render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
     HudLayer hud(context, shaders, renderer);
     CharacterPresenter characters(rigs, level.player, level.enemies);
     LevelBlood blood(context, level.scene);
     GameEffects effects(context, shaders, renderer, world, &blood);
 
-    render::HeadlessPresenter presenter(context, renderer.colorTarget().extent());
+    render::HeadlessPresenter presenter(context, renderer.outputExtent(), rendererOptions.framesInFlight);
     PlayResult result;
     std::vector<double> frameMs;
     size_t input = 0;
@@ -74,6 +70,7 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
         frameMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
     presenter.waitIdle();
+    result.frameGraph = presenter.graph().describe();
     const vk::FrameSummary gpu = vk::summarizeFrames(presenter.ring().history());
     result.gpuMsPerFrame = gpu.milliseconds;
     result.gpuPasses = gpu.passes;

@@ -4,6 +4,7 @@
 // and a summary written (the game's `--headless` mode and the bundled demo).
 #include "context.hpp"
 #include "pass_summary.hpp"
+#include "post_effect.hpp"
 #include "shader_library.hpp"
 #include "sim/replay_file.hpp"
 
@@ -20,8 +21,7 @@ struct PlayOptions {
     uint32_t screenshotEvery = 0;     // 0: none
     std::filesystem::path screenshotDir;
     uint64_t timeoutSteps = 60 * 60 * 10; // ten minutes of game time
-    bool edges = false;               // the edge post effect (--edges)
-    bool glow = false;  // the glow post effect (--glow; ps2.0 and ps3.0)
+    std::vector<render::PostEffectChoice> post; // --edges, --glow, ...
 };
 
 struct PlayResult {
@@ -39,6 +39,7 @@ struct PlayResult {
     uint64_t bloodFrames = 0;    // frames whose blood field ran (the rest had nothing that could move)
     uint64_t bloodDryingPasses = 0; // while it slept: drying alone, every few seconds until nothing is wet
     double bloodUnits = 0.0;     // blood on the level's hull at the end, wet and dried
+    std::string frameGraph;      // the last frame as the graph ran it (graph::describeFrame)
 };
 
 PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, const Replay& replay,

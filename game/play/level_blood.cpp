@@ -1,5 +1,7 @@
 #include "level_blood.hpp"
 
+#include "blood_field_pass.hpp"
+
 #include <glm/common.hpp>
 
 #include <algorithm>
@@ -17,12 +19,8 @@ LevelBlood::LevelBlood(vk::Context& context, const scene::Scene& levelScene) {
     params_.dryRate = kLevelBloodSettings.dryRate;
 }
 
-void LevelBlood::attach(render::SceneRenderer& renderer, render::ShaderLibrary& shaders) {
-    if (!blood_) return;
-    renderer_ = &renderer;
-    framesInFlight_ = std::min(renderer.framesInFlight(), sims::GpuBlood::kActivitySlots);
-    renderer.setBloodField(shaders, blood_->displayImage());
-    renderer.setBloodRegions(regions_); // none yet: no film is drawn
+void LevelBlood::setFramesInFlight(uint32_t framesInFlight) {
+    framesInFlight_ = std::clamp(framesInFlight, 1u, sims::GpuBlood::kActivitySlots);
 }
 
 void LevelBlood::noteSplatter(glm::vec3 position) {
@@ -40,17 +38,16 @@ void LevelBlood::noteSplatter(glm::vec3 position) {
         }
     }
     regions_.push_back(reach);
-    if (renderer_) renderer_->setBloodRegions(regions_);
     awakeFor_ = kLevelBloodSettings.awakeSeconds;
     asleepFor_ = 0.0f;
     mayBeWet_ = true;
     ++splatters_;
 }
 
-bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepositSource>& landed, float seconds) {
-    if (!blood_) return false;
-    // This slot's last readback is from framesInFlight_ recorded frames ago: the frame ring
-    // waited for that frame's fence before this one is recorded into its slot.
+void LevelBlood::declare(render::FrameState& frame, render::ParticleSystem* particles, float seconds) {
+    if (!blood_) return;
+    // This slot's last readback is from framesInFlight_ declared frames ago: the frame ring
+    // waited for that frame's fence before this one is declared into its slot.
     const uint32_t slot = frame_ % framesInFlight_;
     SlotRecord& slotRecord = slots_[slot];
     if (slotRecord.pending) {
@@ -62,27 +59,47 @@ bool LevelBlood::record(VkCommandBuffer cmd, const std::optional<sims::BloodDepo
         if (slotRecord.driedAsleep && slotRecord.splatters == splatters_ && activity.wetTiles == 0) mayBeWet_ = false;
     }
     const bool awake = awakeFor_ > 0.0f;
+    bool runs = awake;
+    if (!awake && mayBeWet_) {
+        asleepFor_ += seconds;
+        if (asleepFor_ >= kLevelBloodSettings.sleepingDryingSeconds) {
+            runs = sims::dryFraction32(params_.dryRate, asleepFor_) != 0;
+            if (!runs) mayBeWet_ = false; // drying is off: nothing will ever change while it sleeps
+        }
+    }
+    if (!runs) {
+        render::showBloodField(frame, *blood_);
+        frame.bloodFilm->regions = &regions_;
+        return;
+    }
+    graph::PassBuilder pass = render::declareBloodFieldPass(frame, *blood_);
+    frame.bloodFilm->regions = &regions_;
+    std::optional<sims::BloodDepositSource> landed;
+    if (awake && particles) landed = particles->takeDeposits(pass);
+    const double dryingSeconds = asleepFor_;
+    pass.record([this, awake, landed, particles, seconds, dryingSeconds, slot](graph::PassContext& context) {
+        const VkCommandBuffer cmd = context.cmd();
+        if (awake) {
+            if (landed) {
+                blood_->recordDeposits(cmd, *landed, params_);
+                particles->pool().recordClearDeposits(cmd);
+            }
+            blood_->recordFrame(cmd, seconds, params_);
+        } else {
+            blood_->recordDryingFrame(cmd, dryingSeconds, params_);
+        }
+        blood_->recordDisplayCopy(cmd);
+        blood_->recordActivity(cmd, slot);
+    });
     if (awake) {
         awakeFor_ -= seconds;
-        if (landed) blood_->recordDeposits(cmd, *landed, params_);
-        blood_->recordFrame(cmd, seconds, params_);
         ++framesSimulated_;
     } else {
-        if (!mayBeWet_) return false;
-        asleepFor_ += seconds;
-        if (asleepFor_ < kLevelBloodSettings.sleepingDryingSeconds) return false;
-        if (!blood_->recordDryingFrame(cmd, asleepFor_, params_)) {
-            mayBeWet_ = false; // drying is off: nothing will ever change while it sleeps
-            return false;
-        }
         asleepFor_ = 0.0f;
         ++dryingPasses_;
     }
-    blood_->recordDisplayCopy(cmd);
-    blood_->recordActivity(cmd, slot);
     slotRecord = {true, !awake, splatters_};
     ++frame_;
-    return awake;
 }
 
 double LevelBlood::unitsOnTheLevel() {

@@ -7,9 +7,10 @@
 // is moving. Asleep, the film keeps showing the last display, and every few seconds one
 // pass dries the field for the whole time slept, until the readback says nothing is wet;
 // after that it records no work at all.
-// The film is drawn only around where splatter was thrown (SceneRenderer::setBloodRegions).
+// The film is drawn only around where splatter was thrown (BloodFilmInput::regions).
 #include "blood_atlas.hpp"
-#include "scene_renderer.hpp"
+#include "frame_state.hpp"
+#include "particle_system.hpp"
 
 #include "blood_gpu.hpp"
 
@@ -42,13 +43,13 @@ public:
     bool hasField() const { return blood_ != nullptr; }
     // The receivers' collision boxes (surface 0) for the particles that deposit.
     const std::vector<sims::gpu::ParticleBox>& receiverBoxes() const { return atlas_.boxes; }
-    // A renderer (a new one after a tier switch) draws the film from now on.
-    void attach(render::SceneRenderer& renderer, render::ShaderLibrary& shaders);
+    // Renderers run `framesInFlight` frames at once: a readback is safe that many frames later.
+    void setFramesInFlight(uint32_t framesInFlight);
     void noteSplatter(glm::vec3 position);
-    // In the frame's command buffer, after the particle step (landed: its deposit list,
-    // or none when the particles did not step). Returns whether it took the deposits in
-    // (awake), so the caller may clear them.
-    bool record(VkCommandBuffer cmd, const std::optional<sims::BloodDepositSource>& landed, float seconds);
+    // In a frame, after the particles declared their step (`particles`, or null when they
+    // did not step): the field's pass when it is awake (taking the step's deposits) or
+    // drying asleep, and the film's input either way.
+    void declare(render::FrameState& frame, render::ParticleSystem* particles, float seconds);
 
     uint64_t framesSimulated() const { return framesSimulated_; } // awake frames: flow and drying
     uint64_t dryingPasses() const { return dryingPasses_; }       // asleep: drying alone
@@ -58,7 +59,6 @@ private:
     render::BloodAtlas atlas_;
     std::unique_ptr<sims::GpuBlood> blood_;
     sims::BloodParams params_;
-    render::SceneRenderer* renderer_ = nullptr;
     std::vector<scene::Bounds> regions_; // disjoint: a splatter that overlaps one grows it
     float awakeFor_ = 0.0f;
     float asleepFor_ = 0.0f;    // since the last drying pass, while asleep

@@ -7,10 +7,11 @@
 #include "input_mapping.hpp"
 #include "level_scene.hpp"
 #include "sim/fixed_step.hpp"
-#include "windowed.hpp"
+#include "window_presenter.hpp"
 
 #include <GLFW/glfw3.h>
 
+#include <chrono>
 #include <cstdio>
 #include <memory>
 
@@ -45,6 +46,9 @@ private:
     std::array<bool, 6> held_{};
 };
 
+// What the loop does with a frame once the game is updated.
+enum class FrameRequest { Render, RenderAndCapture, Skip, Stop };
+
 Volumes volumesOf(const Settings& settings) {
     return {settings.audio.master, settings.audio.music, settings.audio.effects};
 }
@@ -62,8 +66,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     render::RendererOptions rendererOptions;
     rendererOptions.width = options.width;
     rendererOptions.height = options.height;
-    rendererOptions.edges = options.edges;
-    rendererOptions.glow = options.glow;
+    rendererOptions.post = options.post;
     CharacterPresenter characters(rigs, level.player, level.enemies);
     LevelBlood blood(context, level.scene); // outlives the renderers: a tier switch keeps the blood
 
@@ -105,13 +108,10 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     MenuKeys menuKeys;
     const KeyDown keyDown = [&](int key) { return window.keyDown(key); };
 
-    render::WindowedOptions loop;
-    loop.vsync = options.vsync;
-    loop.onCapture = [&](const render::Rgba8Image& image) {
-        render::writePng(options.screenshot, image);
-        captured = true;
-    };
-    loop.beforeFrame = [&](double seconds) {
+    render::WindowPresenter presenter(context, window, options.vsync, rendererOptions.framesInFlight);
+    // Updates the game for one frame: input, the menu, the steps it owes, the HUD; says
+    // what to do with the frame. A tier or vsync change is taken before the next frame.
+    const auto update = [&](double seconds) {
         const render::GamepadSnapshot pad = windows.gamepad();
         const bool pauseHeldNow = pauseHeld(menu.settings(), keyDown, pad);
         if (pauseHeldNow && !pauseWasHeld) paused = !paused;
@@ -124,7 +124,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
                 const VideoSettings& video = menu.settings().video;
                 audio.setVolumes(volumesOf(menu.settings()));
                 if (video.width != menuSize.width || video.height != menuSize.height)
-                    window.requestSize(video.width, video.height); // the loop follows the window
+                    window.requestSize(video.width, video.height); // the presenter follows the window
                 menuSize = {video.width, video.height};
                 switchTier = video.tier != menuTier;
                 menuTier = video.tier;
@@ -144,7 +144,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
             newSwapchain = true;
             menuVsync = !menuVsync;
         }
-        if (quit || switchTier || newSwapchain) return render::FrameRequest::Stop;
+        if (quit || switchTier || newSwapchain) return FrameRequest::Skip;
         // Paused: the clock does not run, so resuming does not replay the paused time.
         const StepPlan plan = paused ? StepPlan{0, clock.alpha()}
                               : options.stepsPerFrame ? StepPlan{static_cast<int>(options.stepsPerFrame), 1.0f}
@@ -168,33 +168,54 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
         shown.effects->beginFrame(static_cast<float>(steps) * kStepSeconds);
         shown.hud->compose(world, paused ? &menu : nullptr);
         const bool running = stepsLeft() && world.status() != WorldStatus::Complete;
-        if (running) return render::FrameRequest::Render;
+        if (running) return FrameRequest::Render;
         // The last frame: shown (and captured when asked) once, then the loop ends.
-        if (!options.screenshot.empty() && !captured) return render::FrameRequest::RenderAndCapture;
-        return wasRunning ? render::FrameRequest::Render : render::FrameRequest::Stop;
+        if (!options.screenshot.empty() && !captured) return FrameRequest::RenderAndCapture;
+        return wasRunning ? FrameRequest::Render : FrameRequest::Stop;
     };
+    auto last = std::chrono::steady_clock::now();
     for (;;) {
-        render::runWindowLoop(windows, window, context, *shown.renderer, loop);
-        if (!(switchTier || newSwapchain) || window.shouldClose()) break;
-        if (newSwapchain) { // the next loop's swapchain presents with it
-            loop.vsync = menuVsync;
+        windows.poll();
+        if (window.shouldClose() || quit) break;
+        if (newSwapchain) { // only the swapchain presents with it
+            presenter.setVsync(menuVsync);
             std::printf("sweetwater: vsync %s\n", menuVsync ? "on" : "off");
+            newSwapchain = false;
         }
-        newSwapchain = false;
-        if (!switchTier) continue;
-        switchTier = false;
-        TierOptions choice = options.tiers;
-        choice.tier = menuTier;
-        try {
-            present(choice);
-        } catch (const std::runtime_error& refused) { // above the hardware profile: stay
-            std::printf("sweetwater: %s; staying at %s\n", refused.what(),
-                        std::string(tiers::tierName(rendererOptions.tier)).c_str());
-            TierOptions current = options.tiers;
-            current.tier = std::string(tiers::tierName(rendererOptions.tier));
-            present(current);
+        if (switchTier) { // a new renderer; the window, swapchain and frames in flight stay
+            switchTier = false;
+            presenter.waitIdle();
+            TierOptions choice = options.tiers;
+            choice.tier = menuTier;
+            try {
+                present(choice);
+            } catch (const std::runtime_error& refused) { // above the hardware profile: stay
+                std::printf("sweetwater: %s; staying at %s\n", refused.what(),
+                            std::string(tiers::tierName(rendererOptions.tier)).c_str());
+                TierOptions current = options.tiers;
+                current.tier = std::string(tiers::tierName(rendererOptions.tier));
+                present(current);
+            }
+        }
+        if (!presenter.ready()) { // minimised
+            windows.waitEvents();
+            continue;
+        }
+        shown.renderer->resize(presenter.extent().width, presenter.extent().height); // the HUD lays out at this size
+        const auto now = std::chrono::steady_clock::now();
+        const double seconds = std::chrono::duration<double>(now - last).count();
+        last = now;
+        const FrameRequest request = update(seconds);
+        if (request == FrameRequest::Stop) break;
+        if (request == FrameRequest::Skip) continue;
+        std::optional<render::Rgba8Image> image;
+        const bool capture = request == FrameRequest::RenderAndCapture;
+        if (presenter.present(*shown.renderer, capture ? &image : nullptr) && image) {
+            render::writePng(options.screenshot, *image);
+            captured = true;
         }
     }
+    presenter.waitIdle();
     if (!options.record.empty()) writeReplay(options.record, recording);
     if (!options.screenshot.empty() && !captured && !quit)
         throw std::runtime_error(options.screenshot.string() + ": the window closed before the screenshot was taken");

@@ -25,8 +25,7 @@ struct WindowedPlayOptions {
     std::string switchTierTo;
     uint64_t toggleVsyncAtStep = 0; // the same for the menu's vsync item (0: never)
     bool sound = true; // false: no OpenAL at all (--no-sound)
-    bool edges = false; // the edge post effect (--edges)
-    bool glow = false;  // the glow post effect (--glow; ps2.0 and ps3.0)
+    std::vector<render::PostEffectChoice> post; // --edges, --glow, ...
     Settings settings;
     std::filesystem::path settingsFile; // where the pause menu saves
 };

@@ -45,6 +45,7 @@ public:
     void hasSideEffects();
     void record(std::function<void(PassContext&)> record);
     uint32_t index() const { return pass_; }
+    GraphBuilder& graph() const { return *graph_; }
 
 private:
     friend class GraphBuilder;

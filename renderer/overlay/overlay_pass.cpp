@@ -84,6 +84,13 @@ OverlayPass::OverlayPass(vk::Context& context, ShaderLibrary& shaders, tiers::Ti
     pipeline_ = vk::createGraphicsPipeline(context, desc);
 }
 
+void OverlayPass::declare(FrameState& frame, const OverlayList& list) {
+    if (list.empty()) return;
+    graph::PassBuilder pass = frame.graph.addPass("overlay", graph::PassKind::Graphics);
+    frame.color = pass.color(frame.color);
+    pass.record([this, list](graph::PassContext& context) { record(context.cmd(), context.frameSlot(), context.area(), list); });
+}
+
 void OverlayPass::record(VkCommandBuffer cmd, uint32_t slotIndex, VkExtent2D target, const OverlayList& list) {
     if (list.empty() || target.width == 0 || target.height == 0) return;
     const vk::GpuBuffer& buffer = instances_.at(slotIndex % instances_.size());

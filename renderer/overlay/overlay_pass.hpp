@@ -1,7 +1,9 @@
 #pragma once
 // Draws an OverlayList over a frame: one instanced draw of screen-space quads, alpha
-// blended (premultiplied), no depth test. Record it inside a dynamic-rendering pass
-// whose formats were given at construction, after everything it should cover.
+// blended (premultiplied), no depth test. declare() adds it to a frame as the pass
+// "overlay" over frame.color; record() draws it inside a dynamic-rendering pass whose
+// formats were given at construction, after everything it should cover.
+#include "frame_state.hpp"
 #include "overlay_list.hpp"
 #include "shader_library.hpp"
 
@@ -19,6 +21,8 @@ public:
     OverlayPass(vk::Context& context, ShaderLibrary& shaders, tiers::Tier tier, VkFormat colorFormat,
                 VkFormat depthFormat, uint32_t framesInFlight);
 
+    // Over frame.color, unless the list is empty; the list is copied as it is now.
+    void declare(FrameState& frame, const OverlayList& list);
     // `slotIndex` names the frame in flight whose buffer this frame may overwrite;
     // quads past kMaxQuads are dropped (and counted).
     void record(VkCommandBuffer cmd, uint32_t slotIndex, VkExtent2D target, const OverlayList& list);

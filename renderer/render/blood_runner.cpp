@@ -1,6 +1,5 @@
 #include "blood_runner.hpp"
 
-#include "effect_runner.hpp"
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -31,32 +30,27 @@ BloodSource findBloodSource(const scene::Scene& scene, const BloodAtlas& atlas) 
 
 BloodRunner::BloodRunner(vk::Context& context, ShaderLibrary& shaders, SceneRenderer& renderer, const scene::Scene& scene,
                          const std::filesystem::path& sprayEffect, double stepSeconds)
-    : atlas_(buildBloodAtlas(scene, kViewBloodSettings.atlasSize, kViewBloodSettings.atlasSize)),
-      particles_(context, kViewBloodSettings.particleCapacity),
-      pass_(context, shaders, renderer.tier(), renderer.formats().color, renderer.formats().depth, particles_),
+    : renderer_(renderer), atlas_(buildBloodAtlas(scene, kViewBloodSettings.atlasSize, kViewBloodSettings.atlasSize)),
+      particles_(context, shaders, renderer.tier(), renderer.formats(), kViewBloodSettings.particleCapacity,
+                 renderer.framesInFlight()),
       spray_(sims::loadParticleEffect(sprayEffect)), stepSeconds_(stepSeconds) {
     if (spray_.depositBlood <= 0.0f)
         throw std::runtime_error(sprayEffect.string() + ": a blood spray needs deposit_blood > 0");
     if (atlas_.boxes.empty())
         throw std::runtime_error(scene.sourcePath + ": --blood needs a blood receiver (a material with extras.blood = true)");
     blood_ = std::make_unique<sims::GpuBlood>(context, atlas_.surface, sims::BloodStorage::Fixed32);
-    particles_.setBoxes(atlas_.boxes);
+    particles_.pool().setBoxes(atlas_.boxes);
     source_ = findBloodSource(scene, atlas_);
     params_.speed = kViewBloodSettings.speed;
     params_.threshold = kViewBloodSettings.threshold;
     params_.gravityX = params_.gravityY = 0.0f; // the atlas holds the gravity along each surface
     params_.dryRate = kViewBloodSettings.dryRate;
-    renderer.setBloodField(shaders, blood_->displayImage());
-    FrameHooks hooks;
-    hooks.beforePasses = [this](VkCommandBuffer cmd, const View& view) { recordCompute(cmd, particleCameraFor(view)); };
-    hooks.transparent = [this](VkCommandBuffer cmd, const View& view, const SceneDepth& depth) {
-        pass_.recordDraw(cmd, particleCameraFor(view), depth);
-    };
-    hooks.transparentReadsDepth = pass_.readsSceneDepth();
-    renderer.setHooks(std::move(hooks));
+    renderer.addContributor(this);
 }
 
-void BloodRunner::recordCompute(VkCommandBuffer cmd, const ParticleCamera& camera) {
+BloodRunner::~BloodRunner() { renderer_.removeContributor(this); }
+
+void BloodRunner::beforeScene(FrameState& frame) {
     const auto burstEvery = static_cast<uint32_t>(std::lround(kViewBloodSettings.burstSeconds / stepSeconds_));
     sims::gpu::ParticleEmitter emitter =
         sims::emitterFor(spray_, {source_.position.x, source_.position.y, source_.position.z}, 1u + step_);
@@ -65,12 +59,16 @@ void BloodRunner::recordCompute(VkCommandBuffer cmd, const ParticleCamera& camer
     emitter.dirZ = source_.direction.z;
     emitter.requested = step_ % std::max(burstEvery, 1u) == 0 ? spray_.burst : 0u;
     emitted_ += emitter.requested;
-    particles_.recordStep(cmd, {emitter}, static_cast<float>(stepSeconds_));
-    blood_->recordDeposits(cmd, particles_.depositSource(0), params_);
-    particles_.recordClearDeposits(cmd);
-    blood_->recordFrame(cmd, stepSeconds_, params_);
-    blood_->recordDisplayCopy(cmd);
-    pass_.recordPrepare(cmd, camera);
+    particles_.declare(frame, {emitter}, static_cast<float>(stepSeconds_));
+    graph::PassBuilder pass = declareBloodFieldPass(frame, *blood_);
+    const sims::BloodDepositSource landed = particles_.takeDeposits(pass);
+    pass.record([this, landed](graph::PassContext& context) {
+        blood_->recordDeposits(context.cmd(), landed, params_);
+        particles_.pool().recordClearDeposits(context.cmd());
+        blood_->recordFrame(context.cmd(), stepSeconds_, params_);
+        blood_->recordDisplayCopy(context.cmd());
+    });
+    frame.bloodFilm->regions = regions_ ? &*regions_ : nullptr;
     ++step_;
 }
 

@@ -5,15 +5,16 @@
 // field (no host round trip), the field's substeps and drying, the display copy; the
 // renderer then draws the film (blood_film_pass.hpp) and the drops.
 #include "blood_atlas.hpp"
-#include "particle_pass.hpp"
+#include "blood_field_pass.hpp"
+#include "particle_system.hpp"
 #include "scene_renderer.hpp"
 
 #include "blood_gpu.hpp"
 #include "particle_effect.hpp"
-#include "particle_pool.hpp"
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 namespace sw::render {
 
@@ -37,24 +38,30 @@ struct BloodSource {
 };
 BloodSource findBloodSource(const scene::Scene& scene, const BloodAtlas& atlas);
 
-class BloodRunner {
+class BloodRunner : public FrameContributor {
 public:
     // Throws std::runtime_error when the scene has no blood receiver.
     BloodRunner(vk::Context& context, ShaderLibrary& shaders, SceneRenderer& renderer, const scene::Scene& scene,
                 const std::filesystem::path& sprayEffect, double stepSeconds);
+    ~BloodRunner() override;
+    BloodRunner(const BloodRunner&) = delete;
+    BloodRunner& operator=(const BloodRunner&) = delete;
 
     uint32_t emittedTotal() const { return emitted_; }
     sims::GpuBlood& field() { return *blood_; }
     const BloodAtlas& atlas() const { return atlas_; }
+    // Where the film is drawn (FrameState's BloodFilmInput): none given, every visible receiver.
+    void setRegions(std::vector<scene::Bounds> regions) { regions_ = std::move(regions); }
+
+    void beforeScene(FrameState& frame) override;
 
 private:
-    void recordCompute(VkCommandBuffer cmd, const ParticleCamera& camera);
-
+    SceneRenderer& renderer_;
     BloodAtlas atlas_;
     std::unique_ptr<sims::GpuBlood> blood_;
-    sims::GpuParticles particles_;
-    ParticlePass pass_;
+    ParticleSystem particles_;
     sims::ParticleEffect spray_;
+    std::optional<std::vector<scene::Bounds>> regions_;
     BloodSource source_;
     sims::BloodParams params_;
     double stepSeconds_;

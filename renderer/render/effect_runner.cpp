@@ -1,30 +1,26 @@
 #include "effect_runner.hpp"
 
 #include <cstdio>
-#include <cstring>
 
 namespace sw::render {
 
 EffectRunner::EffectRunner(vk::Context& context, ShaderLibrary& shaders, SceneRenderer& renderer,
                            const std::filesystem::path& effect, std::array<float, 3> origin, double stepSeconds)
-    : file_(effect), particles_(context, 1u << 16),
-      pass_(context, shaders, renderer.tier(), renderer.formats().color, renderer.formats().depth, particles_),
+    : renderer_(renderer), file_(effect),
+      particles_(context, shaders, renderer.tier(), renderer.formats(), 1u << 16, renderer.framesInFlight()),
       clock_(file_.effect().rate), origin_(origin), stepSeconds_(stepSeconds) {
-    FrameHooks hooks;
-    hooks.beforePasses = [this](VkCommandBuffer cmd, const View& view) {
-                           poll();
-                           sims::gpu::ParticleEmitter emitter = sims::emitterFor(file_.effect(), origin_, 1u + step_);
-                           emitter.requested = clock_.take(stepSeconds_) + (step_ == 0 ? file_.effect().burst : 0u);
-                           emitted_ += emitter.requested;
-                           particles_.recordStep(cmd, {emitter}, static_cast<float>(stepSeconds_));
-                           pass_.recordPrepare(cmd, particleCameraFor(view));
-                           ++step_;
-                       };
-    hooks.transparent = [this](VkCommandBuffer cmd, const View& view, const SceneDepth& depth) {
-        pass_.recordDraw(cmd, particleCameraFor(view), depth);
-    };
-    hooks.transparentReadsDepth = pass_.readsSceneDepth();
-    renderer.setHooks(std::move(hooks));
+    renderer.addContributor(this);
+}
+
+EffectRunner::~EffectRunner() { renderer_.removeContributor(this); }
+
+void EffectRunner::beforeScene(FrameState& frame) {
+    poll();
+    sims::gpu::ParticleEmitter emitter = sims::emitterFor(file_.effect(), origin_, 1u + step_);
+    emitter.requested = clock_.take(stepSeconds_) + (step_ == 0 ? file_.effect().burst : 0u);
+    emitted_ += emitter.requested;
+    particles_.declare(frame, {emitter}, static_cast<float>(stepSeconds_));
+    ++step_;
 }
 
 void EffectRunner::poll() {

@@ -1,6 +1,6 @@
 #pragma once
-// What every post effect shares: a full-screen triangle, and one pass of it that writes
-// every pixel of a target (COLOR_ATTACHMENT_OPTIMAL) with one pipeline and one set.
+// What every post effect shares: a full-screen triangle, drawn with one pipeline and one
+// set inside the rendering the frame graph began over the pass's target.
 #include "context.hpp"
 #include "resources.hpp"
 
@@ -19,8 +19,8 @@ public:
     // Binds the triangle's vertices, for a pass that begins its own rendering (vkCmdDraw 3).
     void bind(VkCommandBuffer cmd) const;
 
-    void draw(VkCommandBuffer cmd, const vk::GpuImage& target, VkPipeline pipeline, VkPipelineLayout layout,
-              VkDescriptorSet set, std::span<const std::byte> push) const;
+    void draw(VkCommandBuffer cmd, VkPipeline pipeline, VkPipelineLayout layout, VkDescriptorSet set,
+              std::span<const std::byte> push) const;
 
 private:
     const vk::Device& device_;

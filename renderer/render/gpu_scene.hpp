@@ -35,6 +35,7 @@ struct Draw {
     int skinnedNode = -1;  // the scene node with the skin
     const scene::Primitive* source = nullptr; // for skinned draws
     bool dynamic = false; // moved or posed since loading: its shadow is not cached with the level's
+    bool visible = true;  // false: hidden by the application (RenderWorld), neither drawn nor casting
 };
 
 class GpuScene {

@@ -1,6 +1,6 @@
 #include "headless.hpp"
 
-#include "barrier.hpp"
+#include "final_copy_pass.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,11 +8,11 @@
 
 namespace sw::render {
 
-HeadlessPresenter::HeadlessPresenter(vk::Context& context, VkExtent2D extent)
+HeadlessPresenter::HeadlessPresenter(vk::Context& context, VkExtent2D extent, uint32_t framesInFlight)
     : context_(context), extent_(extent),
       readback_(context.device(), context.allocator(), VkDeviceSize{extent.width} * extent.height * 4,
                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::HostReadback, "readback"),
-      ring_(context.device(), 2) {}
+      ring_(context.device(), framesInFlight), graph_(context, framesInFlight) {}
 
 HeadlessPresenter::~HeadlessPresenter() {
     try {
@@ -23,29 +23,26 @@ HeadlessPresenter::~HeadlessPresenter() {
 }
 
 std::optional<Rgba8Image> HeadlessPresenter::frame(SceneRenderer& renderer, bool capture) {
-    const auto& device = context_.device();
     vk::FrameSlot& slot = ring_.begin();
-    renderer.record(slot, ring_.index());
+    graph::GraphBuilder& graph = graph_.begin(renderer.outputExtent());
+    const graph::ImageRef color = renderer.declareFrame(graph, ring_.index());
     if (capture) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {extent_.width, extent_.height, 1};
-        vkCmdCopyImageToBuffer(slot.cmd, renderer.colorTarget().get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               readback_.get(), 1, &region);
-        vk::memoryBarrier(device, slot.cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                          VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+        declareReadback(graph, "readback", color, extent_, readback_);
+    } else {
+        graph.exportImage(color, graph::Use::TransferSource); // the frame is drawn though nothing reads it
     }
+    graph_.execute(slot.cmd, ring_.index(), slot.timer.get());
     ring_.submit(slot);
     if (!capture) return std::nullopt;
     ring_.waitAll();
-    readback_.invalidate(device);
+    readback_.invalidate(context_.device());
     Rgba8Image image{extent_.width, extent_.height, std::vector<uint8_t>(readback_.size())};
     std::memcpy(image.pixels.data(), readback_.mapped(), readback_.size());
     return image;
 }
 
 HeadlessResult renderHeadless(vk::Context& context, SceneRenderer& renderer, uint32_t frames) {
-    HeadlessPresenter presenter(context, renderer.colorTarget().extent());
+    HeadlessPresenter presenter(context, renderer.outputExtent(), renderer.framesInFlight());
     std::vector<double> frameMs;
     HeadlessResult result;
     frames = std::max(frames, 1u);
@@ -59,6 +56,7 @@ HeadlessResult renderHeadless(vk::Context& context, SceneRenderer& renderer, uin
     std::nth_element(frameMs.begin(), frameMs.begin() + static_cast<long>(frameMs.size() / 2), frameMs.end());
     result.cpuMsPerFrame = frameMs[frameMs.size() / 2];
     result.statistics = renderer.statistics();
+    result.frameGraph = presenter.graph().describe();
     return result;
 }
 

@@ -69,7 +69,7 @@ vk::Pipeline buildBillboardPipeline(vk::Context& context, VkPipelineLayout layou
 } // namespace
 
 ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::Tier tier, VkFormat colorFormat,
-                           VkFormat depthFormat, const sims::GpuParticles& particles)
+                           VkFormat depthFormat, const sims::GpuParticles& particles, uint32_t framesInFlight)
     : context_(context), particles_(particles) {
     const auto& device = context.device();
     const bool sortedAndSoft = tier == tiers::Tier::PS30;
@@ -103,7 +103,7 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
                                                     VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     drawSet_ = vk::SingleSet(device, std::span(&depthBinding, 1),
                              {VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(BillboardPush)},
-                             "particle scene depth");
+                             "particle scene depth", {}, framesInFlight);
     depthSampler_ = vk::createClampedSampler(device, VK_FILTER_NEAREST, "particle scene depth sampler");
     const VkShaderModule vertex =
         shaders.get({"sims/particle_billboard.vert", shader::Stage::Vertex, {}, tier}).module.get();
@@ -137,7 +137,7 @@ void ParticlePass::recordPrepare(VkCommandBuffer cmd, const ParticleCamera& came
                       VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
 }
 
-void ParticlePass::recordDraw(VkCommandBuffer cmd, const ParticleCamera& camera, const SceneDepth& depth) {
+void ParticlePass::recordDraw(VkCommandBuffer cmd, uint32_t slot, const ParticleCamera& camera, const SampledDepth& depth) {
     BillboardPush push{};
     push.viewProjection = camera.viewProjection;
     push.right = {camera.right[0], camera.right[1], camera.right[2], 0.0f};
@@ -145,18 +145,13 @@ void ParticlePass::recordDraw(VkCommandBuffer cmd, const ParticleCamera& camera,
     push.depthFromNdc = camera.depthFromNdc;
     const VkPipelineLayout layout = drawSet_.pipelineLayout.get();
     if (readsSceneDepth()) {
-        if (!depth.view || depth.generation == 0)
-            throw std::logic_error("soft particles drawn without the scene depth: see SceneRenderer's transparent pass");
-        if (depth.generation != depthGeneration_) {
-            const VkDescriptorImageInfo image{depthSampler_.get(), depth.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL};
-            const VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, drawSet_.set, 0, 0, 1,
-                                             VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &image, nullptr, nullptr};
-            vkUpdateDescriptorSets(context_.device().get(), 1, &write, 0, nullptr);
-            depthGeneration_ = depth.generation;
-        }
+        if (!depth.view)
+            throw std::logic_error("soft particles drawn without the scene depth: see the transparent pass");
+        const VkDescriptorImageInfo image{depthSampler_.get(), depth.view, depth.layout};
+        const VkDescriptorSet set = drawSet_.images(context_.device(), slot, std::span(&image, 1));
         push.softness = {1.0f / static_cast<float>(depth.extent.width), 1.0f / static_cast<float>(depth.extent.height),
                          1.0f / kSoftParticleFadeDistance, 0.0f};
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &drawSet_.set, 0, nullptr);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipeline_.get());
     vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);

@@ -3,15 +3,16 @@
 // Two calls per frame, after the pool's step:
 //   recordPrepare(cmd, camera)  outside any render pass: (ps3.0) sorts the alive list back
 //                               to front, then expands it into instances;
-//   recordDraw(cmd, camera, depth) inside an already-begun dynamic-rendering pass whose
-//                               formats were given at construction, after the opaque geometry.
+//   recordDraw(cmd, slot, camera, depth) inside an already-begun dynamic-rendering pass whose
+//                               formats were given at construction, after the opaque geometry
+//                               (the transparent pass, particle_system.hpp).
 // Blending: colours are premultiplied. ps3.0 blends ONE, ONE_MINUS_SRC_ALPHA in sorted
 // order (additive effects carry alpha 0, so both kinds share one pipeline) and fades each
 // billboard where it nears the scene's depth (soft particles), so it needs the scene depth
 // readable (readsSceneDepth()); ps1.1 and ps2.0 blend ONE, ONE: everything adds, unsorted,
 // and the quad's edge shows where it cuts the scene. Depth is tested, never written.
 #include "particle_sort.hpp"
-#include "scene_depth.hpp"
+#include "frame_state.hpp"
 #include "shader_library.hpp"
 #include "single_set.hpp"
 #include "view.hpp"
@@ -46,7 +47,7 @@ inline constexpr float kSoftParticleFadeDistance = 0.3f;
 class ParticlePass {
 public:
     ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::Tier tier, VkFormat colorFormat,
-                 VkFormat depthFormat, const sims::GpuParticles& particles);
+                 VkFormat depthFormat, const sims::GpuParticles& particles, uint32_t framesInFlight = 1);
     ~ParticlePass();
     ParticlePass(const ParticlePass&) = delete;
     ParticlePass& operator=(const ParticlePass&) = delete;
@@ -54,10 +55,12 @@ public:
     void recordPrepare(VkCommandBuffer cmd, const ParticleCamera& camera);
     // Sets no viewport or scissor: the pass's own (dynamic state) are used. `depth` is the
     // scene depth bound (read-only) to the pass; it must have a view when readsSceneDepth().
-    void recordDraw(VkCommandBuffer cmd, const ParticleCamera& camera, const SceneDepth& depth = {});
+    // `slot` is the frame in flight (its own copy of the depth's descriptor set).
+    void recordDraw(VkCommandBuffer cmd, uint32_t slot, const ParticleCamera& camera, const SampledDepth& depth = {});
     bool readsSceneDepth() const { return sort_ != nullptr; }
     // The billboards in draw order, as the expand wrote them (tests read it back).
     VkBuffer instanceBuffer() const { return instances_.get(); }
+    vk::GpuBuffer& instances() { return instances_; }
 
 private:
     vk::Context& context_;
@@ -68,7 +71,6 @@ private:
     vk::Pipeline expandPipeline_;
     vk::SingleSet drawSet_; // the scene depth (ps3.0) and the push constants
     vk::Sampler depthSampler_;
-    uint64_t depthGeneration_ = 0; // the SceneDepth drawSet_ names; 0: none yet
     vk::Pipeline drawPipeline_;
 };
 

@@ -151,6 +151,7 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
                          {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     });
+    displayImage_.history().layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL; // and nothing pending: the commands finished
     setNormals(surface.normals);
     if (!seams.empty()) {
         upload(seams.texelSlots.data(), 4 * seams.texelSlots.size(), seamSlots_);
@@ -425,18 +426,12 @@ void GpuBlood::recordDeposits(VkCommandBuffer cmd, const BloodDepositSource& sou
 }
 
 void GpuBlood::recordDisplayCopy(VkCommandBuffer cmd) {
-    const auto& device = context_.device();
     recordDisplayUpdate(cmd);
-    const vk::ImageState sampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
-    const vk::ImageState copying{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                                 VK_ACCESS_2_TRANSFER_WRITE_BIT};
-    vk::imageBarrier(device, cmd, displayImage_.get(), VK_IMAGE_ASPECT_COLOR_BIT, sampled, copying);
+    vk::computeChainBarrier(context_.device(), cmd); // the display pass's writes before the copy reads them
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {surface_.width, surface_.height, 1};
     vkCmdCopyBufferToImage(cmd, display_.get(), displayImage_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    vk::imageBarrier(device, cmd, displayImage_.get(), VK_IMAGE_ASPECT_COLOR_BIT, copying, sampled);
 }
 
 void GpuBlood::recordActivity(VkCommandBuffer cmd, uint32_t slot) {

@@ -81,8 +81,9 @@ public:
     // the same as addDeposits would make it, with no host round trip. The caller clears
     // the source's count afterwards (GpuParticles::recordClearDeposits).
     void recordDeposits(VkCommandBuffer cmd, const BloodDepositSource& source, const BloodParams& params);
-    // Brings the display up to date (the tiles that changed since the last copy), copies it
-    // into displayImage() and leaves that readable by fragment shaders.
+    // Brings the display up to date (the tiles that changed since the last copy) and copies
+    // it into displayImage(), which must be in TRANSFER_DST_OPTIMAL: the frame graph puts it
+    // there (a pass that declares it a transfer destination) and back for the film to sample.
     void recordDisplayCopy(VkCommandBuffer cmd);
     // Drying alone, `dt` seconds of it in one pass, with no flow: for a field whose blood
     // has stopped (the flow's substeps would find no tile to move). Drying composes, so one
@@ -101,8 +102,9 @@ public:
     };
     Activity activityAt(uint32_t slot) const;
     // RGBA8 UNORM, the field's size: r the wet film's coverage, g the stain's
-    // (SW_BLOOD_DISPLAY_*); in SHADER_READ_ONLY_OPTIMAL outside recordDisplayCopy.
-    const vk::GpuImage& displayImage() const { return displayImage_; }
+    // (SW_BLOOD_DISPLAY_*); created in SHADER_READ_ONLY_OPTIMAL, its history() says where
+    // the frame graph left it since.
+    vk::GpuImage& displayImage() { return displayImage_; }
 
 private:
     void upload(const void* data, VkDeviceSize bytes, const vk::GpuBuffer& target);

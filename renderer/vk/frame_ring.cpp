@@ -2,9 +2,17 @@
 
 #include "check.hpp"
 
+#include <atomic>
+
 namespace sw::vk {
+namespace {
+std::atomic<uint32_t> ringsConstructed{0};
+} // namespace
+
+uint32_t FrameRing::constructed() { return ringsConstructed.load(); }
 
 FrameRing::FrameRing(const Device& device, uint32_t framesInFlight) : device_(device) {
+    ++ringsConstructed;
     slots_.resize(framesInFlight);
     for (uint32_t i = 0; i < framesInFlight; ++i) {
         const std::string suffix = " " + std::to_string(i);

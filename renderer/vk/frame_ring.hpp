@@ -30,6 +30,8 @@ public:
     void submit(FrameSlot& slot, VkSemaphore wait = VK_NULL_HANDLE,
                 VkPipelineStageFlags2 waitStage = VK_PIPELINE_STAGE_2_NONE, VkSemaphore signal = VK_NULL_HANDLE);
     void waitAll();
+    // Frame rings constructed in this process: tests check a tier switch keeps the window's.
+    static uint32_t constructed();
 
     uint32_t index() const { return current_; }
     uint32_t size() const { return static_cast<uint32_t>(slots_.size()); }

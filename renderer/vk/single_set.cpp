@@ -2,32 +2,42 @@
 
 #include "check.hpp"
 
-#include <vector>
+#include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace sw::vk {
 
 SingleSet::SingleSet(const Device& device, std::span<const VkDescriptorSetLayoutBinding> bindings,
-                     const VkPushConstantRange& push, const char* name, std::span<const VkDescriptorSetLayout> before) {
+                     const VkPushConstantRange& push, const char* name, std::span<const VkDescriptorSetLayout> before,
+                     uint32_t copies) {
+    copies = std::max(copies, 1u);
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.bindingCount = static_cast<uint32_t>(bindings.size());
     setInfo.pBindings = bindings.data();
     VkDescriptorSetLayout layout = VK_NULL_HANDLE;
     check(vkCreateDescriptorSetLayout(device.get(), &setInfo, nullptr, &layout), "vkCreateDescriptorSetLayout");
     setLayout = DescriptorSetLayout(device.get(), layout);
-    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, static_cast<uint32_t>(bindings.size())};
+    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                        static_cast<uint32_t>(std::max<size_t>(bindings.size(), 1)) * copies};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
+    poolInfo.maxSets = copies;
     poolInfo.poolSizeCount = 1;
     poolInfo.pPoolSizes = &poolSize;
     VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
     check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &descriptorPool), "vkCreateDescriptorPool");
     pool = DescriptorPool(device.get(), descriptorPool);
+    const std::vector<VkDescriptorSetLayout> layouts(copies, layout);
     VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     allocate.descriptorPool = descriptorPool;
-    allocate.descriptorSetCount = 1;
-    allocate.pSetLayouts = &layout;
-    check(vkAllocateDescriptorSets(device.get(), &allocate, &set), "vkAllocateDescriptorSets");
-    device.setName(set, name);
+    allocate.descriptorSetCount = copies;
+    allocate.pSetLayouts = layouts.data();
+    copies_.resize(copies);
+    check(vkAllocateDescriptorSets(device.get(), &allocate, copies_.data()), "vkAllocateDescriptorSets");
+    for (uint32_t c = 0; c < copies; ++c)
+        device.setName(copies_[c], copies == 1 ? std::string(name) : std::string(name) + " " + std::to_string(c));
+    set = copies_[0];
+    written_.resize(copies);
     std::vector<VkDescriptorSetLayout> sets(before.begin(), before.end());
     sets.push_back(layout);
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -38,6 +48,24 @@ SingleSet::SingleSet(const Device& device, std::span<const VkDescriptorSetLayout
     VkPipelineLayout pipeline = VK_NULL_HANDLE;
     check(vkCreatePipelineLayout(device.get(), &layoutInfo, nullptr, &pipeline), "vkCreatePipelineLayout");
     pipelineLayout = PipelineLayout(device.get(), pipeline);
+}
+
+VkDescriptorSet SingleSet::images(const Device& device, uint32_t copy, std::span<const VkDescriptorImageInfo> images) {
+    if (copy >= copies_.size()) throw std::out_of_range("SingleSet: copy " + std::to_string(copy) + " of " +
+                                                        std::to_string(copies_.size()));
+    std::vector<VkDescriptorImageInfo>& written = written_[copy];
+    const auto same = [](const VkDescriptorImageInfo& a, const VkDescriptorImageInfo& b) {
+        return a.sampler == b.sampler && a.imageView == b.imageView && a.imageLayout == b.imageLayout;
+    };
+    if (written.size() == images.size() && std::equal(written.begin(), written.end(), images.begin(), same))
+        return copies_[copy];
+    std::vector<VkWriteDescriptorSet> writes(images.size());
+    for (uint32_t i = 0; i < images.size(); ++i)
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, copies_[copy], i, 0, 1,
+                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[i], nullptr, nullptr};
+    vkUpdateDescriptorSets(device.get(), static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
+    written.assign(images.begin(), images.end());
+    return copies_[copy];
 }
 
 } // namespace sw::vk

@@ -1,17 +1,19 @@
 #pragma once
 // A pass that binds one descriptor set it owns (the overlay, a post effect): the set's
-// layout, a pool just big enough for it, the set itself, and a pipeline layout of that
-// set and one push-constant range.
+// layout, a pool just big enough for it, the set itself (one copy per frame in flight
+// where what it names changes from frame to frame), and a pipeline layout of that set
+// and one push-constant range.
 #include "device.hpp"
 
 #include <span>
+#include <vector>
 
 namespace sw::vk {
 
 struct SingleSet {
     DescriptorSetLayout setLayout;
     DescriptorPool pool;
-    VkDescriptorSet set = VK_NULL_HANDLE;
+    VkDescriptorSet set = VK_NULL_HANDLE; // the first copy
     PipelineLayout pipelineLayout;
 
     SingleSet() = default;
@@ -19,7 +21,17 @@ struct SingleSet {
     // pipeline layout puts `before` (sets the pass shares with others, bound by them)
     // ahead of it, so the set's number is before.size().
     SingleSet(const Device& device, std::span<const VkDescriptorSetLayoutBinding> bindings,
-              const VkPushConstantRange& push, const char* name, std::span<const VkDescriptorSetLayout> before = {});
+              const VkPushConstantRange& push, const char* name, std::span<const VkDescriptorSetLayout> before = {},
+              uint32_t copies = 1);
+
+    // Copy `copy` naming `images` at bindings 0, 1, ...: rewritten only when they changed.
+    // A frame in flight's copy is free to rewrite once that frame's fence has signalled,
+    // so images that are re-created (a resize) or differ per frame need no other tracking.
+    VkDescriptorSet images(const Device& device, uint32_t copy, std::span<const VkDescriptorImageInfo> images);
+
+private:
+    std::vector<VkDescriptorSet> copies_;
+    std::vector<std::vector<VkDescriptorImageInfo>> written_;
 };
 
 } // namespace sw::vk

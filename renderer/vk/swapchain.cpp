@@ -4,8 +4,14 @@
 #include "commands.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 namespace sw::vk {
+namespace {
+std::atomic<uint32_t> swapchainsConstructed{0};
+} // namespace
+
+uint32_t Swapchain::constructed() { return swapchainsConstructed.load(); }
 
 Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface, VkExtent2D wanted, bool vsync)
     : device_(device), surface_(surface), vsync_(vsync) {
@@ -14,10 +20,16 @@ Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface, VkExtent2D want
           "vkGetPhysicalDeviceSurfaceSupportKHR");
     if (!supported) throw std::runtime_error("the graphics queue cannot present to this window");
     create(wanted, VK_NULL_HANDLE);
+    ++swapchainsConstructed;
 }
 
 Swapchain::~Swapchain() {
     if (swapchain_) vkDestroySwapchainKHR(device_.get(), swapchain_, nullptr);
+}
+
+void Swapchain::recreate(VkExtent2D wanted, bool vsync) {
+    vsync_ = vsync;
+    recreate(wanted);
 }
 
 void Swapchain::recreate(VkExtent2D wanted) {

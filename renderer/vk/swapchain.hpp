@@ -16,8 +16,14 @@ public:
     Swapchain(const Swapchain&) = delete;
     Swapchain& operator=(const Swapchain&) = delete;
 
-    // Rebuilds for a new size; the caller has waited for the device to be idle.
+    // Rebuilds for a new size, or another present mode; the caller has waited for the
+    // device to be idle.
     void recreate(VkExtent2D wanted);
+    void recreate(VkExtent2D wanted, bool vsync);
+    bool vsync() const { return vsync_; }
+    // Swapchains constructed in this process (a recreation is not a new one): tests check
+    // that a tier or post-effect switch keeps the window's.
+    static uint32_t constructed();
 
     // On NeedsRecreate, imageIndex is not valid and nothing was acquired.
     PresentStatus acquire(VkSemaphore signalled, uint32_t& imageIndex);

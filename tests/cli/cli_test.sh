@@ -92,19 +92,26 @@ PY
 effect)
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --effect "$source_root/assets/effects/sparks.json" \
     --frames 30 --headless --width 160 --height 90 >"$work/out" 2>"$work/err" || fail "--effect exited $?: $(cat "$work/err")"
-  grep -q "gpu simulate" "$work/out" || fail "no simulation pass in the frame: $(cat "$work/out")"
-  # ps3.0 sorts its alpha-blended smoke and fades it into the scene in a pass that reads
-  # depth, before the edges read that depth too; ps2.0 adds it in the lit pass.
+  grep -q "gpu particles" "$work/out" || fail "no particle pass in the frame: $(cat "$work/out")"
+  # ps3.0 sorts its alpha-blended smoke and fades it into the scene in the transparent pass,
+  # which samples the depth it tests against, before the edges read that depth too; ps2.0
+  # adds it there, testing depth only.
   for tier in ps2.0 ps3.0; do
     "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --effect "$source_root/assets/effects/smoke.json" \
       --edges --tier "$tier" --frames 40 --headless --width 160 --height 90 --validation --summary "$work/smoke-$tier.json" \
-      >"$work/out" 2>"$work/err" || fail "smoke at $tier exited $?: $(cat "$work/err")"
+      --frame-graph >"$work/graph-$tier" 2>"$work/err" || fail "smoke at $tier exited $?: $(cat "$work/err")"
   done
+  for tier in ps2.0 ps3.0; do
+    sed -n '/\. transparent (graphics)/,/^  [0-9]*\. /p' "$work/graph-$tier" >"$work/transparent-$tier"
+    grep -q "reads   scene depth: read-only depth" "$work/transparent-$tier" || fail "no read-only depth at $tier: $(cat "$work/graph-$tier")"
+  done
+  grep -q "reads   scene depth: sampled" "$work/transparent-ps3.0" || fail "ps3.0 does not sample depth: $(cat "$work/graph-ps3.0")"
+  if grep -q "reads   scene depth: sampled" "$work/transparent-ps2.0"; then fail "ps2.0 samples depth: $(cat "$work/graph-ps2.0")"; fi
   python3 - "$work" <<'PY' || fail "summaries: $(cat "$work"/smoke-*.json)"
 import json, sys
 ps20 = json.load(open(f"{sys.argv[1]}/smoke-ps2.0.json"))
 ps30 = json.load(open(f"{sys.argv[1]}/smoke-ps3.0.json"))
-assert "transparent" in ps30["gpu_ms"] and "transparent" not in ps20["gpu_ms"], (ps20, ps30)
+assert "transparent" in ps30["gpu_ms"] and "transparent" in ps20["gpu_ms"], (ps20, ps30)
 assert ps20["validation_messages"] == 0 and ps30["validation_messages"] == 0, (ps20, ps30)
 PY
   printf '{"name": "broken", "rate": -5}' >"$work/broken.json"
@@ -114,13 +121,13 @@ glow)
   # Both post effects at once; at ps1.1 the glow is absent and the run says so.
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --glow --edges --tier ps3.0 --frames 3 --headless \
     --width 160 --height 90 --validation --summary "$work/glow.json" >"$work/out" 2>"$work/err" || fail "--glow exited $?: $(cat "$work/err")"
-  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert 'post' in s['gpu_ms'] and s['validation_messages'] == 0, s" \
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert {'edges', 'glow combine'} <= set(s['gpu_ms']) and s['validation_messages'] == 0, s" \
     "$work/glow.json" || fail "summary: $(cat "$work/glow.json")"
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --glow --tier ps1.1 --frames 2 --headless --width 160 \
     --height 90 --summary "$work/glow11.json" >"$work/out" 2>"$work/err" || fail "--glow at ps1.1 exited $?: $(cat "$work/err")"
   grep -q "ps1.1 has no glow" "$work/out" || fail "no note about ps1.1: $(cat "$work/out")"
-  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert 'post' not in s['gpu_ms'], s" "$work/glow11.json" \
-    || fail "ps1.1 ran a post pass: $(cat "$work/glow11.json")"
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert not any(p.startswith('glow') for p in s['gpu_ms']), s" "$work/glow11.json" \
+    || fail "ps1.1 ran a glow pass: $(cat "$work/glow11.json")"
   echo "ok: glow and edges chain; ps1.1 has none and says so" ;;
 blood)
   # Spray into the blood field on the wall's receivers; the summary counts the film's draws.
@@ -160,7 +167,7 @@ assert s["particles_emitted"] > 0 and 0 < s["particle_frames"] < s["frames"], s
 assert s["blood_units"] > 0 and 0 < s["blood_frames"] < s["frames"], s
 # Between fights the field sleeps, and dries only every few seconds.
 assert 0 < s["blood_drying_passes"] < (s["frames"] - s["blood_frames"]) / 10, s
-assert set(s["gpu_ms_per_pass"]) >= {"lit", "shadow", "overlay", "simulate"}, s
+assert set(s["gpu_ms_per_pass"]) >= {"lit", "shadow", "shadow restore", "overlay", "particles", "blood field"}, s
 # lavapipe counts fragments: the level fills the frame, so the lit pass shades every pixel
 # at least once (ps1.1 several times).
 f = s["fragments_per_pass"]
@@ -176,7 +183,7 @@ PY
   python3 - "$work/play-edges.json" $hashes <<'PY' || fail "summary with --edges: $(cat "$work/play-edges.json")"
 import json, sys
 s = json.load(open(sys.argv[1]))
-assert "post" in s["gpu_ms_per_pass"] and s["validation_messages"] == 0, s
+assert "edges" in s["gpu_ms_per_pass"] and s["validation_messages"] == 0, s
 assert s["state_hash"] == sys.argv[2], (s["state_hash"], sys.argv[2])
 PY
   echo "ok: demo complete at every tier, state hash$hashes"

@@ -95,13 +95,13 @@ TEST(BloodFilmRegion, OnlyReceiversInTheRegionGetTheFilm) {
     sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, scene, options);
     sw::render::BloodRunner blood(gpu.context, gpu.shaders, renderer, scene, kBurst, 1.0 / 60);
     EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 1).statistics.bloodFilmDraws, 4u) << "no region: every receiver";
-    renderer.setBloodRegions({{{-1.0f, 2.0f, -0.5f}, {1.0f, 2.5f, 0.5f}}}); // on the wall, above the floor strip
+    blood.setRegions({{{-1.0f, 2.0f, -0.5f}, {1.0f, 2.5f, 0.5f}}}); // on the wall, above the floor strip
     EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 1).statistics.bloodFilmDraws, 2u) << "the wall only";
-    renderer.setBloodRegions({{{-1.0f, 2.0f, -0.5f}, {1.0f, 2.5f, 0.5f}}, {{-1.0f, -0.2f, 0.5f}, {1.0f, 0.2f, 0.9f}}});
+    blood.setRegions({{{-1.0f, 2.0f, -0.5f}, {1.0f, 2.5f, 0.5f}}, {{-1.0f, -0.2f, 0.5f}, {1.0f, 0.2f, 0.9f}}});
     EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 1).statistics.bloodFilmDraws, 4u) << "two regions: both";
-    renderer.setBloodRegions({{{20.0f, 20.0f, 20.0f}, {21.0f, 21.0f, 21.0f}}});
+    blood.setRegions({{{20.0f, 20.0f, 20.0f}, {21.0f, 21.0f, 21.0f}}});
     EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 1).statistics.bloodFilmDraws, 0u) << "nowhere near";
-    renderer.setBloodRegions({});
+    blood.setRegions({});
     EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 1).statistics.bloodFilmDraws, 0u) << "no region: no film";
     EXPECT_EQ(gpu.context.validationMessages(), 0);
 }

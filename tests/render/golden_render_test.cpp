@@ -64,7 +64,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenRender, ::testing::ValuesIn(cases()),
 } // namespace
 
 // The edge post effect at every tier on the courtyard: each tier's own edge finder, its
-// golden, no validation message, and a "post" pass in the timings only when it is on.
+// golden, no validation message, and its pass in the frame only when it is on.
 class EdgeRender : public ::testing::TestWithParam<sw::tiers::Tier> {};
 
 TEST_P(EdgeRender, EachTierDarkensItsEdgesAndMatchesItsGolden) {
@@ -78,13 +78,13 @@ TEST_P(EdgeRender, EachTierDarkensItsEdgesAndMatchesItsGolden) {
     rendererOptions.tier = GetParam();
     const auto hasPostPass = [](const sw::render::HeadlessResult& result) {
         for (const auto& pass : result.passTimes)
-            if (pass.name == "post") return true;
+            if (pass.name == "edges") return true;
         return false;
     };
     sw::render::SceneRenderer plain(context, shaders, scene, rendererOptions);
     const auto without = sw::render::renderHeadless(context, plain, 2);
     EXPECT_FALSE(hasPostPass(without)) << "off, the effect costs nothing";
-    rendererOptions.edges = true;
+    rendererOptions.post = {{"edges", ""}};
     sw::render::SceneRenderer edged(context, shaders, scene, rendererOptions);
     const auto with = sw::render::renderHeadless(context, edged, 3);
     EXPECT_TRUE(hasPostPass(with));
@@ -120,11 +120,11 @@ TEST_P(GlowRender, BrightPartsBloomAbovePs11AndMatchTheGolden) {
     options.tier = GetParam();
     sw::render::SceneRenderer plain(gpu.context, gpu.shaders, scene, options);
     const auto without = sw::render::renderHeadless(gpu.context, plain, 2);
-    options.glow = true;
+    options.post = {{"glow", ""}};
     sw::render::SceneRenderer glowing(gpu.context, gpu.shaders, scene, options);
     const auto with = sw::render::renderHeadless(gpu.context, glowing, 3);
     EXPECT_EQ(gpu.context.validationMessages(), 0);
-    if (!sw::render::tierHasGlow(GetParam())) {
+    if (!sw::render::findPostEffect("glow")->availableAt(GetParam())) {
         EXPECT_EQ(with.statistics.postPasses, 0u) << "ps1.1 has no glow: nothing of it runs";
         EXPECT_EQ(with.image.pixels, without.image.pixels);
         return;
@@ -153,7 +153,7 @@ TEST(PostEffects, EdgesThenGlowChainWithoutHazards) {
     sw::render::RendererOptions options;
     options.width = 160;
     options.height = 120;
-    options.edges = options.glow = true;
+    options.post = {{"glow", ""}, {"edges", ""}}; // applied in the table's order: edges first
     sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, scene, options);
     const auto result = sw::render::renderHeadless(gpu.context, renderer, 4);
     EXPECT_EQ(result.statistics.postPasses, 2u);

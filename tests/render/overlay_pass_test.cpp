@@ -5,6 +5,7 @@
 #include "tier_param.hpp"
 #include "headless.hpp"
 #include "overlay_font.hpp"
+#include "frame_contributor.hpp"
 #include "overlay_pass.hpp"
 #include "shader_library.hpp"
 
@@ -51,9 +52,17 @@ Rendered render(sw::tiers::Tier tier, const OverlayList& list) {
     SceneRenderer renderer(context, shaders, scene, rendererOptions);
     Rendered out;
     out.plain = renderHeadless(context, renderer, 2).image;
-    OverlayPass pass(context, shaders, tier, renderer.formats().color, VK_FORMAT_UNDEFINED, renderer.framesInFlight());
-    renderer.hooks().overlay = [&](VkCommandBuffer cmd, uint32_t slot, VkExtent2D target) { pass.record(cmd, slot, target, list); };
+    struct Overlay : FrameContributor {
+        OverlayPass pass;
+        const OverlayList& list;
+        Overlay(sw::vk::Context& context, ShaderLibrary& shaders, const SceneRenderer& renderer, const OverlayList& quads)
+            : pass(context, shaders, renderer.tier(), renderer.formats().color, VK_FORMAT_UNDEFINED, renderer.framesInFlight()),
+              list(quads) {}
+        void afterPost(FrameState& frame) override { pass.declare(frame, list); }
+    } overlay(context, shaders, renderer, list);
+    renderer.addContributor(&overlay);
     const HeadlessResult result = renderHeadless(context, renderer, 3);
+    renderer.removeContributor(&overlay);
     out.overlaid = result.image;
     bool timed = false;
     for (const auto& time : result.passTimes)

@@ -31,7 +31,7 @@ TEST(ShadowCache, MovingCasterLeavesNoTrail) {
     rendererOptions.height = 240;
 
     sw::render::SceneRenderer moving(context, shaders, scene, rendererOptions);
-    sw::render::HeadlessPresenter presenter(context, moving.colorTarget().extent());
+    sw::render::HeadlessPresenter presenter(context, moving.outputExtent());
     std::optional<sw::render::Rgba8Image> last;
     uint32_t partialFrames = 0;
     for (int frame = 0; frame <= 12; ++frame) {

@@ -81,7 +81,8 @@ std::vector<uint8_t> render(vk::Context& context, GpuParticles& pool, tiers::Tie
         const VkRect2D scissor{{0, 0}, {kSize, kSize}};
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
-        pass.recordDraw(cmd, camera, readOnlyDepth ? render::SceneDepth{depth.view(), {kSize, kSize}, 1} : render::SceneDepth{});
+        pass.recordDraw(cmd, 0, camera,
+                        readOnlyDepth ? render::SampledDepth{depth.view(), depthLayout, {kSize, kSize}} : render::SampledDepth{});
         device.fn().cmdEndRendering(cmd);
         vk::imageBarrier(device, cmd, colour.get(), VK_IMAGE_ASPECT_COLOR_BIT, attachment,
                          {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT});

@@ -96,8 +96,7 @@ int main(int argc, char** argv) {
                 options.width = width;
                 options.height = height;
                 options.tier = tier;
-                options.edges = scene.edges;
-                options.glow = scene.glow;
+                options.post = scene.post;
                 render::SceneRenderer renderer(context, shaders, loaded, options);
                 // A blood scene runs its spray long enough for drops to land, run and dry.
                 std::unique_ptr<render::BloodRunner> blood;

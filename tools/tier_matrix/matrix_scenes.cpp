@@ -5,6 +5,16 @@
 #include <stdexcept>
 
 namespace sw::matrix {
+namespace {
+
+std::string postEffectNames() {
+    std::string names;
+    for (const render::PostEffectKind& kind : render::postEffectKinds())
+        names += (names.empty() ? "" : ", ") + std::string(kind.name) + (kind.argument.empty() ? "" : "=FILE");
+    return names;
+}
+
+} // namespace
 
 std::vector<MatrixScene> readSceneList(const std::filesystem::path& listFile) {
     std::ifstream in(listFile);
@@ -17,17 +27,22 @@ std::vector<MatrixScene> readSceneList(const std::filesystem::path& listFile) {
         std::string name, path;
         if (!(words >> name)) continue;
         const std::string where = listFile.string() + ":" + std::to_string(number);
-        if (!(words >> path)) throw std::runtime_error(where + ": expected 'NAME PATH [blood] [smoke] [edges] [glow]'");
+        if (!(words >> path)) throw std::runtime_error(where + ": expected 'NAME PATH [blood] [smoke] [POST EFFECT ...]'");
         MatrixScene scene{name, (listFile.parent_path() / path).lexically_normal()};
         for (std::string option; words >> option;) {
-            bool* flag = option == "blood"   ? &scene.blood
-                         : option == "smoke" ? &scene.smoke
-                         : option == "edges" ? &scene.edges
-                         : option == "glow"  ? &scene.glow
-                                             : nullptr;
-            if (!flag)
-                throw std::runtime_error(where + ": unknown option '" + option + "' (expected blood, smoke, edges or glow)");
-            *flag = true;
+            if (option == "blood" || option == "smoke") {
+                (option == "blood" ? scene.blood : scene.smoke) = true;
+                continue;
+            }
+            const size_t equals = option.find('=');
+            const std::string effect = option.substr(0, equals);
+            const render::PostEffectKind* kind = render::findPostEffect(effect);
+            const bool wantsFile = kind && !kind->argument.empty();
+            if (!kind || wantsFile != (equals != std::string::npos))
+                throw std::runtime_error(where + ": unknown option '" + option +
+                                         "' (expected blood, smoke, or a post effect: " + postEffectNames() + ")");
+            const std::string file = wantsFile ? (listFile.parent_path() / option.substr(equals + 1)).lexically_normal().string() : "";
+            scene.post.push_back({effect, file});
         }
         if (name.find_first_of("/\\.") != std::string::npos)
             throw std::runtime_error(listFile.string() + ":" + std::to_string(number) + ": scene name '" + name +

@@ -3,8 +3,11 @@
 // line, PATH relative to the list file's folder, optionally followed by options: "blood"
 // (the scene's blood receivers get spray and a running field, blood_runner.hpp), "smoke"
 // (assets/effects/smoke.json rising from the floor under the scene's centre: additive at
-// ps1.1 and ps2.0, sorted and soft at ps3.0), "edges" and "glow" (the
-// post effects); '#' starts a comment.
+// ps1.1 and ps2.0, sorted and soft at ps3.0), and the name of any post effect
+// (post_effect.hpp: "edges", "glow", or NAME=FILE for one that takes a file, the file
+// relative to the list's folder); '#' starts a comment.
+#include "post_effect.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,8 +19,7 @@ struct MatrixScene {
     std::filesystem::path file;
     bool blood = false;
     bool smoke = false;
-    bool edges = false;
-    bool glow = false;
+    std::vector<render::PostEffectChoice> post;
 };
 
 // Throws std::runtime_error naming the list file and line for a malformed entry.

@@ -8,10 +8,8 @@
 //         wide with the spacing) at ps3.0;
 //   combine: the frame plus the blurred glow times its strength.
 // ps1.1 has none: its 8 slots and 4 interpolated reads do not make a blur worth having.
-// Off (the default), none of it exists.
 #include "fullscreen.hpp"
-#include "resources.hpp"
-#include "shader_library.hpp"
+#include "post_effect.hpp"
 #include "single_set.hpp"
 
 #include <array>
@@ -28,21 +26,16 @@ inline constexpr GlowSettings kGlowSettings{};
 
 bool tierHasGlow(tiers::Tier tier);
 
-class GlowPass {
+class GlowPass : public PostEffect {
 public:
-    GlowPass(vk::Context& context, ShaderLibrary& shaders, tiers::Tier tier, VkFormat colorFormat);
-
-    // The image it reads (sampled: the lit target or the edge effect's output) and the
-    // frame's size; call again after a resize.
-    void setSource(const vk::GpuImage& source, uint32_t width, uint32_t height);
-    // Transitions the source from its colour-attachment writes to shader reads, and
-    // writes output() (COLOR_ATTACHMENT_OPTIMAL afterwards).
-    void record(VkCommandBuffer cmd, const vk::GpuImage& source);
-    const vk::GpuImage& output() const { return output_; }
+    explicit GlowPass(const PostEffectSetup& setup);
+    void declare(FrameState& frame) override;
 
 private:
     enum Step { Bright, BlurAcross, BlurDown, Combine, kSteps };
-    void step(VkCommandBuffer cmd, Step which, const vk::GpuImage& target, float stepX, float stepY);
+    // One full-screen step into `target` (cleared of nothing: every pixel is written).
+    graph::ImageRef step(FrameState& frame, Step which, std::span<const graph::ImageRef> sources, graph::ImageRef target,
+                         glm::vec2 texelStep);
 
     vk::Context& context_;
     VkFormat colorFormat_;
@@ -50,7 +43,6 @@ private:
     vk::Sampler sampler_;
     std::array<vk::SingleSet, kSteps> sets_;
     std::array<vk::Pipeline, kSteps> pipelines_;
-    vk::GpuImage half_, halfBlurred_, output_; // half_ holds the bright pass, then the finished blur
 };
 
 } // namespace sw::render

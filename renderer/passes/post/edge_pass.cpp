@@ -1,0 +1,63 @@
+#include "edge_pass.hpp"
+
+#include "graphics_pipeline.hpp"
+#include "sampler.hpp"
+
+#include <span>
+
+namespace sw::render {
+namespace {
+
+struct EdgePush {
+    float texel[4];  // 1/width, 1/height
+    float params[4]; // kEdgeStrengths: colour, depth, -, colour threshold x colour
+};
+
+} // namespace
+
+EdgePass::EdgePass(const PostEffectSetup& setup)
+    : context_(setup.context), colorFormat_(setup.colorFormat), triangle_(setup.context) {
+    const auto& device = context_.device();
+    // Nearest: the taps sit on texel centres.
+    sampler_ = vk::createClampedSampler(device, VK_FILTER_NEAREST, "edge pass sampler");
+    const VkDescriptorSetLayoutBinding bindings[] = {
+        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},  // scene colour
+        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}; // scene depth
+    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(EdgePush)};
+    set_ = vk::SingleSet(device, bindings, range, "edge pass set", {}, setup.framesInFlight);
+
+    const VkVertexInputBindingDescription binding = FullScreenTriangle::binding();
+    const VkVertexInputAttributeDescription attribute = FullScreenTriangle::attribute();
+    vk::GraphicsPipelineDesc desc;
+    desc.layout = set_.pipelineLayout.get();
+    desc.vertex = setup.shaders.get({"post_edges.vert", shader::Stage::Vertex, {}, setup.tier}).module.get();
+    desc.fragment = setup.shaders.get({"post_edges.frag", shader::Stage::Fragment, {}, setup.tier}).module.get();
+    desc.bindings = {&binding, 1};
+    desc.attributes = {&attribute, 1};
+    desc.cull = VK_CULL_MODE_NONE;
+    desc.depthTest = desc.depthWrite = false;
+    desc.color = colorFormat_;
+    desc.name = "edge post effect";
+    pipeline_ = vk::createGraphicsPipeline(context_, desc);
+}
+
+void EdgePass::declare(FrameState& frame) {
+    graph::PassBuilder pass = frame.graph.addPass("edges", graph::PassKind::Graphics);
+    const graph::ImageRef color = frame.color, depth = frame.depth;
+    pass.sample(color);
+    pass.sample(depth);
+    frame.color = pass.color(frame.graph.createImage("edges colour", {colorFormat_}), graph::Load::Discard);
+    frame.stats.postPasses++;
+    pass.record([this, color, depth](graph::PassContext& context) {
+        const VkDescriptorImageInfo images[] = {{sampler_.get(), context.view(color), context.layout(color)},
+                                                {sampler_.get(), context.view(depth), context.layout(depth)}};
+        const VkDescriptorSet set = set_.images(context_.device(), context.frameSlot(), images);
+        const EdgePush push{{1.0f / static_cast<float>(context.area().width), 1.0f / static_cast<float>(context.area().height),
+                             0.0f, 0.0f},
+                            {kEdgeStrengths.colour, kEdgeStrengths.depth, 0.0f,
+                             kEdgeStrengths.colourThreshold * kEdgeStrengths.colour}};
+        triangle_.draw(context.cmd(), pipeline_.get(), set_.pipelineLayout.get(), set, std::as_bytes(std::span(&push, 1)));
+    });
+}
+
+} // namespace sw::render

@@ -1,0 +1,40 @@
+#pragma once
+// The edge post effect, through render-to-texture: the scene's colour (and at ps3.0 its
+// depth) is read as textures and the frame is written again with its edges darkened.
+// Each tier finds edges as its budget allows:
+//   ps1.1: a Roberts cross of 4 colour taps (the offsets come from the vertex: a ps1.1
+//          pixel reads textures at interpolants only);
+//   ps2.0: Sobel on luminance, 8 taps at computed offsets;
+//   ps3.0: the same, and depth edges: the depth's Laplacian relative to 1/z, which is
+//          zero on any plane and large at silhouettes and creases.
+#include "fullscreen.hpp"
+#include "post_effect.hpp"
+#include "single_set.hpp"
+
+namespace sw::render {
+
+// The one table of the effect's strengths.
+struct EdgeStrengths {
+    // Colour edges: (squared difference - threshold) * strength, the difference of two
+    // neighbouring colours at ps1.1, the luminance gradient / 4 (Sobel) at ps2.0+.
+    float colour = 8.0f;
+    float colourThreshold = 0.02f; // below it texture detail stays untouched
+    float depth = 40.0f;           // ps3.0: the relative depth Laplacian, times this
+};
+inline constexpr EdgeStrengths kEdgeStrengths{};
+
+class EdgePass : public PostEffect {
+public:
+    explicit EdgePass(const PostEffectSetup& setup);
+    void declare(FrameState& frame) override;
+
+private:
+    vk::Context& context_;
+    VkFormat colorFormat_;
+    FullScreenTriangle triangle_;
+    vk::Sampler sampler_;
+    vk::SingleSet set_;
+    vk::Pipeline pipeline_;
+};
+
+} // namespace sw::render

@@ -1,0 +1,87 @@
+#include "glow_pass.hpp"
+
+#include "graphics_pipeline.hpp"
+#include "sampler.hpp"
+
+#include <vector>
+
+namespace sw::render {
+namespace {
+
+struct GlowPush {
+    float step[4];   // xy: the uv distance between blur taps
+    float params[4]; // x threshold, y strength
+};
+
+constexpr const char* kFragments[] = {"post_glow_bright.frag", "post_glow_blur.frag", "post_glow_blur.frag",
+                                      "post_glow_combine.frag"};
+constexpr const char* kNames[] = {"glow bright", "glow blur across", "glow blur down", "glow combine"};
+
+} // namespace
+
+bool tierHasGlow(tiers::Tier tier) { return tier != tiers::Tier::PS11; }
+
+GlowPass::GlowPass(const PostEffectSetup& setup)
+    : context_(setup.context), colorFormat_(setup.colorFormat), triangle_(setup.context) {
+    const auto& device = context_.device();
+    sampler_ = vk::createClampedSampler(device, VK_FILTER_LINEAR, "glow sampler"); // bilinear: the downsample averages
+    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(GlowPush)};
+    const VkDescriptorSetLayoutBinding two[] = {
+        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+    const VkShaderModule vertex = setup.shaders.get({"post_fullscreen.vert", shader::Stage::Vertex, {}, setup.tier}).module.get();
+    const VkVertexInputBindingDescription binding = FullScreenTriangle::binding();
+    const VkVertexInputAttributeDescription attribute = FullScreenTriangle::attribute();
+    for (int s = 0; s < kSteps; ++s) {
+        // The combine pass reads the frame and the glow; the others one image.
+        sets_[s] = vk::SingleSet(device, {two, s == Combine ? 2u : 1u}, range, kNames[s], {}, setup.framesInFlight);
+        vk::GraphicsPipelineDesc desc;
+        desc.layout = sets_[s].pipelineLayout.get();
+        desc.vertex = vertex;
+        desc.fragment = setup.shaders.get({kFragments[s], shader::Stage::Fragment, {}, setup.tier}).module.get();
+        desc.bindings = {&binding, 1};
+        desc.attributes = {&attribute, 1};
+        desc.cull = VK_CULL_MODE_NONE;
+        desc.depthTest = desc.depthWrite = false;
+        desc.color = colorFormat_;
+        desc.name = kNames[s];
+        pipelines_[s] = vk::createGraphicsPipeline(context_, desc);
+    }
+}
+
+graph::ImageRef GlowPass::step(FrameState& frame, Step which, std::span<const graph::ImageRef> sources,
+                               graph::ImageRef target, glm::vec2 texelStep) {
+    graph::PassBuilder pass = frame.graph.addPass(kNames[which], graph::PassKind::Graphics);
+    for (const graph::ImageRef& source : sources) pass.sample(source);
+    const graph::ImageRef written = pass.color(target, graph::Load::Discard);
+    pass.record([this, which, inputs = std::vector<graph::ImageRef>(sources.begin(), sources.end()),
+                 texelStep](graph::PassContext& context) {
+        std::vector<VkDescriptorImageInfo> images;
+        for (const graph::ImageRef& input : inputs)
+            images.push_back({sampler_.get(), context.view(input), context.layout(input)});
+        const VkDescriptorSet set = sets_[which].images(context_.device(), context.frameSlot(), images);
+        const GlowPush push{{texelStep.x, texelStep.y, 0.0f, 0.0f}, {kGlowSettings.threshold, kGlowSettings.strength, 0.0f, 0.0f}};
+        triangle_.draw(context.cmd(), pipelines_[which].get(), sets_[which].pipelineLayout.get(), set,
+                       std::as_bytes(std::span(&push, 1)));
+    });
+    return written;
+}
+
+void GlowPass::declare(FrameState& frame) {
+    graph::GraphBuilder& graph = frame.graph;
+    const graph::ImageInfo halfSize{colorFormat_, 0.5f};
+    graph::ImageRef half = graph.createImage("glow half", halfSize);
+    graph::ImageRef blurred = graph.createImage("glow blurred across", halfSize);
+    const VkExtent2D extent = graph.extentOf(halfSize);
+    const glm::vec2 texel(kGlowSettings.spacing / static_cast<float>(extent.width),
+                          kGlowSettings.spacing / static_cast<float>(extent.height));
+    const graph::ImageRef scene = frame.color;
+    half = step(frame, Bright, std::span(&scene, 1), half, {0.0f, 0.0f});
+    blurred = step(frame, BlurAcross, std::span(&half, 1), blurred, {texel.x, 0.0f});
+    half = step(frame, BlurDown, std::span(&blurred, 1), half, {0.0f, texel.y});
+    const graph::ImageRef combined[] = {scene, half};
+    frame.color = step(frame, Combine, combined, graph.createImage("glow colour", {colorFormat_}), {0.0f, 0.0f});
+    frame.stats.postPasses++;
+}
+
+} // namespace sw::render

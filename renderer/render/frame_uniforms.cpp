@@ -1,0 +1,93 @@
+#include "frame_uniforms.hpp"
+
+#include "check.hpp"
+#include "falloff_ramp.hpp"
+#include "gpu_scene.hpp"
+#include "light_sets.hpp"
+#include "light_volume.hpp"
+#include "normalization_cube.hpp"
+#include "sampler.hpp"
+
+#include <cstring>
+
+namespace sw::render {
+
+FrameUniformRing::FrameUniformRing(vk::Context& context, const SceneLayouts& layouts, const vk::GpuImage& shadowMap,
+                                   VkFormat shadowFormat, uint32_t framesInFlight)
+    : context_(context) {
+    const auto& device = context.device();
+    shadowSampler_ = vk::createShadowCompareSampler(device, shadowFormat, "shadow compare sampler");
+    normalizationCube_ = createNormalizationCube(context, 32);
+    lightVolume_ = createLightVolume(context);
+    falloffRamp_ = createFalloffRamp(context);
+    lookupSampler_ = createSampler(device, scene::Sampler{scene::Filter::Linear, scene::Filter::Linear, scene::Filter::Nearest,
+                                                          false, scene::Wrap::ClampToEdge, scene::Wrap::ClampToEdge},
+                                   0.0f, "cube map and light volume sampler");
+    const uint32_t count = framesInFlight;
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
+                                          {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, count},
+                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 4}};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = count;
+    poolInfo.poolSizeCount = 3;
+    poolInfo.pPoolSizes = sizes;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    vk::check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
+    pool_ = vk::DescriptorPool(device.get(), pool);
+    std::vector<VkDescriptorSetLayout> setLayouts(count, layouts.frame.get());
+    sets_.resize(count);
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = pool;
+    alloc.descriptorSetCount = count;
+    alloc.pSetLayouts = setLayouts.data();
+    vk::check(vkAllocateDescriptorSets(device.get(), &alloc, sets_.data()), "vkAllocateDescriptorSets");
+    // Frame and light uniforms share one buffer per slot: the frame's block, then one
+    // light block per subset of the frame's lights, each at an aligned offset.
+    const VkDeviceSize alignment = device.properties().limits.minUniformBufferOffsetAlignment;
+    const auto aligned = [&](VkDeviceSize size) { return (size + alignment - 1) / alignment * alignment; };
+    lightsOffset_ = aligned(sizeof(gpu::FrameUniforms));
+    lightStride_ = aligned(sizeof(gpu::LightUniforms));
+    for (uint32_t i = 0; i < count; ++i) {
+        buffers_.emplace_back(device, context.allocator(), lightsOffset_ + lightStride_ * kLightSubsetCount,
+                              VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::HostUpload,
+                              "frame uniforms " + std::to_string(i));
+        const VkDescriptorBufferInfo buffer{buffers_.back().get(), 0, sizeof(gpu::FrameUniforms)};
+        const VkDescriptorImageInfo image{shadowSampler_.get(), shadowMap.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        const VkDescriptorBufferInfo lights{buffers_.back().get(), lightsOffset_, sizeof(gpu::LightUniforms)};
+        const VkDescriptorImageInfo cube{lookupSampler_.get(), normalizationCube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        const VkDescriptorImageInfo volume{lookupSampler_.get(), lightVolume_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        const VkDescriptorImageInfo ramp{lookupSampler_.get(), falloffRamp_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkWriteDescriptorSet writes[6]{};
+        writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 0, 0, 1,
+                     VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &buffer, nullptr};
+        writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 1, 0, 1,
+                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &image, nullptr, nullptr};
+        writes[2] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 2, 0, 1,
+                     VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, nullptr, &lights, nullptr};
+        writes[3] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 3, 0, 1,
+                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &cube, nullptr, nullptr};
+        writes[4] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 4, 0, 1,
+                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &volume, nullptr, nullptr};
+        writes[5] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 5, 0, 1,
+                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &ramp, nullptr, nullptr};
+        vkUpdateDescriptorSets(device.get(), 6, writes, 0, nullptr);
+        device.setName(sets_[i], "frame set " + std::to_string(i));
+    }
+}
+
+void FrameUniformRing::write(uint32_t slot, const gpu::FrameUniforms& frame, const gpu::LightUniforms& lights) {
+    const vk::GpuBuffer& buffer = buffers_.at(slot);
+    std::memcpy(buffer.mapped(), &frame, sizeof frame);
+    const auto subsets = lightSubsets(lights);
+    for (uint32_t mask = 0; mask < kLightSubsetCount; ++mask)
+        std::memcpy(static_cast<char*>(buffer.mapped()) + lightsOffset_ + lightStride_ * mask, &subsets[mask],
+                    sizeof subsets[mask]);
+    buffer.flush(context_.device());
+}
+
+void FrameUniformRing::bind(VkCommandBuffer cmd, VkPipelineLayout layout, uint32_t slot, uint32_t lightMask) const {
+    const auto offset = static_cast<uint32_t>(lightStride_ * lightMask);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets_.at(slot), 1, &offset);
+}
+
+} // namespace sw::render
