@@ -11,10 +11,10 @@ int main(int argc, char** argv) {
     CLI::App app{"Sweet Water: a 2.5D platform shooter on a tiered Vulkan renderer"};
     app.require_subcommand(0, 1);
     sw::game::ViewOptions view;
-    view.validation = sw::vk::validationRequestedByEnvironment();
+    view.render.validation = sw::vk::validationRequestedByEnvironment();
     sw::game::addViewCommand(app, view);
     sw::game::PlayCommandOptions play;
-    play.validation = view.validation;
+    play.render.validation = view.render.validation;
     sw::game::addPlayOptions(app, play);
     try {
         app.parse(argc, argv);

@@ -1,7 +1,7 @@
 #include "play_command.hpp"
 
 #include "play/headless_play.hpp"
-#include "play/level_scene.hpp"
+#include "play/playable_level.hpp"
 #include "play/windowed_play.hpp"
 #include "window.hpp"
 
@@ -12,8 +12,7 @@
 namespace sw::game {
 
 void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
-    addTierOptions(app, options.tiers);
-    options.tierFlag = app.get_option("--tier");
+    addRenderFlags(app, options.render);
     app.add_flag("--headless", options.headless, "play a replay without a window (the default with no display)");
     app.add_option("--replay", options.replay, "the replay to play (default: the bundled demo)");
     app.add_option("--record", options.record, "in a window: record the inputs to this replay file");
@@ -21,12 +20,6 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
     app.add_option("--screenshot-every", options.screenshotEvery, "headless: write every Nth frame as PNG into DIR")
         ->expected(2)
         ->type_name("N DIR");
-    options.widthFlag = app.add_option("--width", options.width, "frame width in pixels")->check(CLI::Range(16u, 8192u));
-    options.heightFlag = app.add_option("--height", options.height, "frame height in pixels")->check(CLI::Range(16u, 8192u));
-    app.add_option("--device", options.device, "use the first Vulkan device whose name contains this text");
-    app.add_flag("--validation,!--no-validation", options.validation,
-                 "enable the Khronos validation layer; any message fails the run");
-    options.vsyncFlag = app.add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
     app.add_option("--max-steps", options.maxSteps, "in a window: quit after this many simulation steps");
     app.add_option("--steps-per-frame", options.stepsPerFrame,
                    "in a window: run this many steps per frame instead of following the clock (tests)")
@@ -39,9 +32,9 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
     app.add_option("--toggle-vsync", options.toggleVsync,
                    "in a window, test aid: at step N flip vsync as the pause menu would")
         ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
-    addPostEffectOptions(app, options.post);
-    app.add_flag("--frame-graph", options.frameGraph,
-                 "print the last frame's passes in the order they ran: what each reads and writes, its barriers, and the passes culled");
+    app.add_option("--cycle-settings", options.cycleSettings,
+                   "in a window, test aid: every N steps switch to the next tier and post effects as the pause menu would")
+        ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
     app.add_flag("!--no-sound", options.sound, "in a window: no sound (it is also silent without an audio device)");
     app.add_option("--settings", options.settingsFile,
                    "settings file (default: $XDG_CONFIG_HOME/sweetwater/settings.json)");
@@ -51,9 +44,7 @@ namespace {
 
 PlayOptions playOptions(const PlayCommandOptions& options) {
     PlayOptions play;
-    play.post = chosenPostEffects(options.post);
-    play.width = options.width;
-    play.height = options.height;
+    play.settings = renderSettings(options.render);
     if (!options.screenshotEvery.empty()) {
         try {
             const long every = std::stol(options.screenshotEvery[0]);
@@ -90,13 +81,8 @@ int reportValidation(const vk::Context& context) {
 } // namespace
 
 int runPlay(const PlayCommandOptions& options) {
-    highestAllowedTier(options.tiers); // refuse a tier above the profile before any work
+    highestAllowedTier(options.render.tiers); // refuse a tier above the profile before any work
     const bool headless = options.headless || !render::displayAvailable();
-    vk::ContextOptions contextOptions;
-    contextOptions.validation = options.validation;
-    contextOptions.deviceName = options.device;
-    contextOptions.cacheDirectory = shader::SpirvCache::defaultDirectory();
-
     const auto switchTier = parseSwitchTier(options.switchTier);
     // Read (and so checked) on every run: a broken file is reported, never replaced.
     const std::filesystem::path settingsFile =
@@ -105,66 +91,58 @@ int runPlay(const PlayCommandOptions& options) {
 
     if (!headless) {
         render::WindowSystem windows;
-        contextOptions.instanceExtensions = windows.requiredInstanceExtensions();
-        contextOptions.swapchain = true;
-        vk::Context context(contextOptions);
-        render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
+        vk::Context context(contextOptions(options.render, windows.requiredInstanceExtensions()));
+        render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());
         WindowedPlayOptions windowed;
         // A flag on the command line wins over the settings file for this run.
-        const auto given = [](const CLI::Option* flag) { return flag && flag->count() > 0; };
-        windowed.width = given(options.widthFlag) ? options.width : settings.video.width;
-        windowed.height = given(options.heightFlag) ? options.height : settings.video.height;
-        windowed.vsync = given(options.vsyncFlag) ? options.vsync : settings.video.vsync;
-        windowed.record = options.record;
-        windowed.tiers = options.tiers;
-        if (!given(options.tierFlag)) windowed.tiers.tier = settings.video.tier;
+        const RenderFlags& flags = options.render;
+        windowed.render = renderSettings(flags);
+        if (!flags.given("--width")) windowed.render.width = settings.video.width;
+        if (!flags.given("--height")) windowed.render.height = settings.video.height;
+        if (!flags.given("--vsync")) windowed.render.vsync = settings.video.vsync;
+        if (windowed.render.post.empty())
+            for (const std::string& name : settings.video.post) windowed.render.post.push_back({name, ""});
+        windowed.tiers = flags.tiers;
+        if (!flags.given("--tier")) windowed.tiers.tier = settings.video.tier;
         highestAllowedTier(windowed.tiers);
+        windowed.record = options.record;
         windowed.maxSteps = options.maxSteps;
         windowed.stepsPerFrame = options.stepsPerFrame;
         windowed.screenshot = options.windowScreenshot;
         windowed.switchTierAtStep = switchTier.first;
         windowed.switchTierTo = switchTier.second;
+        windowed.toggleVsyncAtStep = options.toggleVsync;
+        windowed.cycleSettingsEvery = options.cycleSettings;
         windowed.settings = settings;
         windowed.sound = options.sound;
-        windowed.post = chosenPostEffects(options.post);
-        windowed.toggleVsyncAtStep = options.toggleVsync;
         windowed.settingsFile = settingsFile;
-        const PlayResult result = playWindowed(windows, context, shaders, windowed);
+        const WindowedPlayResult result = playWindowed(windows, context, shaders, windowed);
         std::printf("sweetwater: %s after %llu steps (state %016llx)\n", result.result.c_str(),
                     static_cast<unsigned long long>(result.steps), static_cast<unsigned long long>(result.stateHash));
+        std::printf("sweetwater: %u settings switch(es); swapchains created %u, frame rings created %u, "
+                    "swapchain recreations %u\n",
+                    result.settingsSwitches, result.swapchainsCreated, result.frameRingsCreated, result.swapchainRecreations);
         for (const std::string& shot : result.screenshots) std::printf("  wrote %s\n", shot.c_str());
+        if (flags.frameGraph) std::printf("%s", result.frameGraph.c_str());
         return reportValidation(context);
     }
 
     const Replay replay = readReplay(options.replay.empty() ? bundledDemo() : std::filesystem::path(options.replay));
-    vk::Context context(contextOptions);
-    render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
+    vk::Context context(contextOptions(options.render));
+    render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());
     PlayOptions play = playOptions(options);
-    {
-        // Calibrate on the level itself when asked for auto.
-        const PlayableLevel playable = loadPlayableLevel(replay.levelId);
-        World world(playable.level, loadShippedWeapons(), replay.seed);
-        const CharacterRigs rigs = loadCharacterRigs();
-    const LevelScene level = buildLevelScene(world, playable, rigs);
-        render::RendererOptions base;
-        base.width = play.width;
-        base.height = play.height;
-        play.tier = chooseTier(options.tiers, context, shaders, level.scene, base);
-    }
-    noteUnavailablePostEffects(play.post, play.tier);
-    const PlayResult result = playHeadless(context, shaders, replay, play);
+    const PlayResult result = playHeadless(context, shaders, replay, play, options.render.tiers);
     std::printf("sweetwater: %s at %s: %s after %llu steps, %llu frames, %.2f ms/frame, state %016llx\n",
-                options.replay.empty() ? "bundled demo" : options.replay.c_str(),
-                std::string(tiers::tierName(play.tier)).c_str(), result.result.c_str(),
+                options.replay.empty() ? "bundled demo" : options.replay.c_str(), result.tier.c_str(), result.result.c_str(),
                 static_cast<unsigned long long>(result.steps), static_cast<unsigned long long>(result.frames),
                 result.msPerFrame, static_cast<unsigned long long>(result.stateHash));
     if (!options.summary.empty()) {
-        writePlaySummary(options.summary, play, result, context.validationMessages());
+        writePlaySummary(options.summary, result, context.validationMessages());
         std::printf("  wrote %s\n", options.summary.c_str());
     }
     if (!result.screenshots.empty())
         std::printf("  wrote %zu screenshots to %s\n", result.screenshots.size(), play.screenshotDir.c_str());
-    if (options.frameGraph) std::printf("%s", result.frameGraph.c_str());
+    if (options.render.frameGraph) std::printf("%s", result.frameGraph.c_str());
     return reportValidation(context);
 }
 

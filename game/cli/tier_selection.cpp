@@ -30,14 +30,14 @@ tiers::Tier highestAllowedTier(const TierOptions& options) {
 }
 
 tiers::Tier chooseTier(const TierOptions& options, vk::Context& context, render::ShaderLibrary& shaders,
-                       const scene::Scene& scene, const render::RendererOptions& base) {
+                       const render::RenderWorld& world, const render::RenderSettings& base) {
     const tiers::Tier highest = highestAllowedTier(options);
     if (options.tier != "auto") return *tiers::parseTier(options.tier);
     const double budgetMs = 1000.0 / options.targetFps;
     for (int t = static_cast<int>(highest); t >= 0; --t) {
-        render::RendererOptions candidate = base;
+        render::RenderSettings candidate = base;
         candidate.tier = static_cast<tiers::Tier>(t);
-        render::SceneRenderer renderer(context, shaders, scene, candidate);
+        render::SceneRenderer renderer(context, shaders, world, candidate);
         const auto result = render::renderHeadless(context, renderer, 4);
         double gpuMs = 0.0;
         for (const auto& pass : result.passTimes) gpuMs += pass.milliseconds;

@@ -1,6 +1,6 @@
 #pragma once
 // --tier, --profile and --target-fps, shared by every command that renders.
-#include "scene.hpp"
+#include "render_world.hpp"
 #include "scene_renderer.hpp"
 #include "shader_library.hpp"
 
@@ -24,10 +24,10 @@ void addTierOptions(CLI::App& command, TierOptions& options);
 // refused with a message (std::runtime_error).
 tiers::Tier highestAllowedTier(const TierOptions& options);
 
-// The tier to render `scene` at. For auto: the highest allowed tier whose measured GPU
+// The tier to render `world` at. For auto: the highest allowed tier whose measured GPU
 // frame time fits the target, after a few calibration frames per tier, highest first;
 // prints what it chose and why.
 tiers::Tier chooseTier(const TierOptions& options, vk::Context& context, render::ShaderLibrary& shaders,
-                       const scene::Scene& scene, const render::RendererOptions& base);
+                       const render::RenderWorld& world, const render::RenderSettings& base);
 
 } // namespace sw::game

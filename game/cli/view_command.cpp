@@ -20,24 +20,14 @@ void addViewCommand(CLI::App& app, ViewOptions& options) {
     view->add_option("file", options.file, "the model to render")->required();
     view->add_flag("--headless", options.headless, "render offscreen, without a window");
     view->add_option("--screenshot", options.screenshot, "write the last frame to this PNG (implies --headless)");
-    view->add_option("--width", options.width, "image width in pixels")->check(CLI::Range(16u, 8192u));
-    view->add_option("--height", options.height, "image height in pixels")->check(CLI::Range(16u, 8192u));
     view->add_option("--frames", options.frames, "frames to render (headless default 1; windowed: until closed)");
-    view->add_option("--device", options.device, "use the first Vulkan device whose name contains this text");
-    view->add_flag("--validation,!--no-validation", options.validation,
-                   "enable the Khronos validation layer (default: on when SW_VALIDATION=1); any message fails the run");
-    view->add_flag("--vsync,!--no-vsync", options.vsync, "wait for vertical sync in a window (default on)");
     view->add_option("--resize-cycles", options.resizeCycles, "test aid: resize the window N times while rendering");
-    addTierOptions(*view, options.tiers);
-    addPostEffectOptions(*view, options.post);
-    view->add_flag("--frame-graph", options.frameGraph,
-                   "print the last frame's passes in the order they ran: what each reads and writes, its barriers, and the passes culled");
+    addRenderFlags(*view, options.render);
     view->add_option("--effect", options.effect, "run this particle effect (assets/effects/*.json) above the model; reloaded on change");
     view->add_flag("--blood", options.blood,
                    "throw blood spray at the model's blood receivers (extras.blood): the blood field runs, dries and is drawn per tier; "
                    "--effect FILE picks the spray (default assets/effects/blood_burst.json)");
     view->add_option("--summary", options.summary, "write a JSON summary of a headless run to this file");
-    view->add_option("--cache-dir", options.cacheDir, "SPIR-V and pipeline cache folder (default: XDG cache)");
 }
 
 namespace {
@@ -64,7 +54,8 @@ void writeSummary(const ViewOptions& options, const std::string& tier, const vk:
     if (!file) throw std::runtime_error(options.summary + ": cannot write the summary");
     std::fprintf(file, "{\n  \"tier\": \"%s\",\n", tier.c_str());
     std::fprintf(file, "  \"file\": \"%s\",\n  \"device\": \"%s\",\n  \"width\": %u,\n  \"height\": %u,\n",
-                 jsonEscape(options.file).c_str(), context.device().properties().deviceName, options.width, options.height);
+                 jsonEscape(options.file).c_str(), context.device().properties().deviceName, options.render.settings.width,
+                 options.render.settings.height);
     std::fprintf(file, "  \"frames\": %u,\n  \"ms_per_frame\": %.3f,\n  \"draws\": %u,\n  \"draws_culled\": %u,\n",
                  options.frames ? options.frames : 1, result.cpuMsPerFrame, result.statistics.drawsSubmitted,
                  result.statistics.drawsCulled);
@@ -93,15 +84,12 @@ void writeSummary(const ViewOptions& options, const std::string& tier, const vk:
 }
 
 // The renderer's settings from the command line, the tier chosen (calibrated for auto).
-render::RendererOptions chooseRendererOptions(const ViewOptions& options, vk::Context& context,
-                                              render::ShaderLibrary& shaders, const scene::Scene& scene) {
-    render::RendererOptions rendererOptions;
-    rendererOptions.width = options.width;
-    rendererOptions.height = options.height;
-    rendererOptions.tier = chooseTier(options.tiers, context, shaders, scene, rendererOptions);
-    rendererOptions.post = chosenPostEffects(options.post);
-    noteUnavailablePostEffects(rendererOptions.post, rendererOptions.tier);
-    return rendererOptions;
+render::RenderSettings chooseSettings(const ViewOptions& options, vk::Context& context, render::ShaderLibrary& shaders,
+                                      const render::RenderWorld& world) {
+    render::RenderSettings settings = renderSettings(options.render);
+    settings.tier = chooseTier(options.render.tiers, context, shaders, world, settings);
+    noteUnavailablePostEffects(settings.post, settings.tier);
+    return settings;
 }
 
 } // namespace
@@ -127,46 +115,38 @@ std::unique_ptr<render::BloodRunner> startBlood(const ViewOptions& options, vk::
 }
 
 int runView(const ViewOptions& options) {
-    highestAllowedTier(options.tiers); // refuse a tier above the profile before any work
+    highestAllowedTier(options.render.tiers); // refuse a tier above the profile before any work
     const scene::Scene scene = scene::loadGltf(options.file);
+    const render::RenderWorld world(scene);
     const bool headless = options.headless || !options.screenshot.empty() || !render::displayAvailable();
-
-    vk::ContextOptions contextOptions;
-    contextOptions.validation = options.validation;
-    contextOptions.deviceName = options.device;
-    contextOptions.cacheDirectory =
-        options.cacheDir.empty() ? shader::SpirvCache::defaultDirectory() : std::filesystem::path(options.cacheDir);
     if (!headless) {
         render::WindowSystem windows; // GLFW stays untouched on the headless path
-        contextOptions.instanceExtensions = windows.requiredInstanceExtensions();
-        contextOptions.swapchain = true;
-        vk::Context context(contextOptions);
-        render::Window window(context.instance().get(), options.width, options.height, "Sweet Water - " + options.file);
-        render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
-        const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene);
-        render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
+        vk::Context context(contextOptions(options.render, windows.requiredInstanceExtensions()));
+        const render::RenderSettings& given = options.render.settings;
+        render::Window window(context.instance().get(), given.width, given.height, "Sweet Water - " + options.file);
+        render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());
+        const render::RenderSettings settings = chooseSettings(options, context, shaders, world);
+        render::SceneRenderer renderer(context, shaders, world, settings);
         const auto effect = startEffect(options, context, shaders, renderer, scene);
         const auto blood = startBlood(options, context, shaders, renderer, scene);
         const auto result = render::runWindowLoop(windows, window, context, renderer,
-                                                  {options.frames, options.vsync, options.resizeCycles,
-                                                   rendererOptions.framesInFlight});
+                                                  {options.frames, settings.vsync, options.resizeCycles, settings.framesInFlight});
         std::printf("%s: presented %u frame(s), recreated the swapchain %u time(s)\n", options.file.c_str(),
                     result.framesPresented, result.swapchainRecreations);
         return reportValidation(context);
     }
 
-    vk::Context context(contextOptions);
-    render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", contextOptions.cacheDirectory);
-    const render::RendererOptions rendererOptions = chooseRendererOptions(options, context, shaders, scene);
-    render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
+    vk::Context context(contextOptions(options.render));
+    render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());
+    const render::RenderSettings settings = chooseSettings(options, context, shaders, world);
+    render::SceneRenderer renderer(context, shaders, world, settings);
     const auto effect = startEffect(options, context, shaders, renderer, scene);
     const auto blood = startBlood(options, context, shaders, renderer, scene);
     const auto result = render::renderHeadless(context, renderer, options.frames ? options.frames : 1);
     if (!options.screenshot.empty()) render::writePng(options.screenshot, result.image);
 
     std::printf("%s: %ux%u at %s on %s, %u frame(s), %.2f ms/frame (CPU wall), draws %u (culled %u), shadow draws %u%s\n",
-                options.file.c_str(), options.width, options.height,
-                std::string(tiers::tierName(rendererOptions.tier)).c_str(), context.device().properties().deviceName,
+                options.file.c_str(), settings.width, settings.height, std::string(tiers::tierName(settings.tier)).c_str(), context.device().properties().deviceName,
                 options.frames ? options.frames : 1, result.cpuMsPerFrame, result.statistics.drawsSubmitted,
                 result.statistics.drawsCulled, result.statistics.shadowDraws,
                 result.statistics.shadowPassRun ? "" : " (shadow map reused: nothing moved)");
@@ -178,10 +158,10 @@ int runView(const ViewOptions& options) {
                     blood->emittedTotal(), totals.wet, totals.stain, result.statistics.bloodFilmDraws);
     }
     for (const auto& pass : result.passTimes) std::printf("  gpu %-16s %.3f ms\n", pass.name.c_str(), pass.milliseconds);
-    if (options.frameGraph) std::printf("%s", result.frameGraph.c_str());
+    if (options.render.frameGraph) std::printf("%s", result.frameGraph.c_str());
     if (!options.screenshot.empty()) std::printf("  wrote %s\n", options.screenshot.c_str());
     if (!options.summary.empty()) {
-        writeSummary(options, std::string(tiers::tierName(rendererOptions.tier)), context, result);
+        writeSummary(options, std::string(tiers::tierName(settings.tier)), context, result);
         std::printf("  wrote %s\n", options.summary.c_str());
     }
     return reportValidation(context);

@@ -9,7 +9,6 @@ namespace {
 
 constexpr float kRunSpeed = 0.5f;       // m/s of horizontal speed that reads as running
 constexpr int kFireHoldSteps = 18;       // the aim is held this long after a shot (0.3 s)
-constexpr float kHiddenBelow = -1000.0f; // the dead player waits out of sight for the respawn
 
 CharacterRig loadRig(const char* name) {
     const std::filesystem::path file = render::sourceRoot() / "assets" / "characters" / (std::string(name) + ".gltf");
@@ -69,19 +68,21 @@ void CharacterPresenter::observeStep(const World& world) {
     }
 }
 
-void CharacterPresenter::pose(render::SceneRenderer& renderer, Animated& character, const AnimationIntent& given,
+void CharacterPresenter::pose(render::RenderWorld& view, Animated& character, const AnimationIntent& given,
                               const glm::mat4& root, float seconds) {
     AnimationIntent intent = given;
     intent.actionStarted = character.actionStarted && intent.action.has_value();
     character.actionStarted = false;
     character.animator.update(intent, seconds);
-    renderer.setSkinPose(character.nodes.body, skinMatrices(*character.rig, character.animator.pose(), root));
+    view.setSkinPose(character.nodes.body, skinMatrices(*character.rig, character.animator.pose(), root));
 }
 
-void CharacterPresenter::present(render::SceneRenderer& renderer, const World& world, float alpha, float seconds) {
+void CharacterPresenter::present(render::RenderWorld& view, const World& world, float alpha, float seconds) {
     const Player& player = world.player();
-    const glm::vec2 feet = player.alive() ? glm::mix(player.previousFeet, player.feet, alpha) : glm::vec2(0.0f, kHiddenBelow);
-    pose(renderer, *player_,
+    // The dead player is out of sight until the respawn.
+    view.setVisible(player_->nodes.body, player.alive());
+    const glm::vec2 feet = glm::mix(player.previousFeet, player.feet, alpha);
+    pose(view, *player_,
          intentFor(player.grounded, player.crouching, player.velocity.x, player.arsenal.reloading(),
                    player_->stepsSinceShot < kFireHoldSteps),
          characterRoot(feet, player.facing, false), seconds);
@@ -92,7 +93,7 @@ void CharacterPresenter::present(render::SceneRenderer& renderer, const World& w
             enemy.alive() ? intentFor(enemy.grounded, enemy.crouching, enemy.velocity.x, enemy.arsenal.reloading(),
                                       animated.stepsSinceShot < kFireHoldSteps)
                           : AnimationIntent{Clip::Idle, std::nullopt, false};
-        pose(renderer, animated, intent, characterRoot(glm::mix(enemy.previousFeet, enemy.feet, alpha), enemy.facing, !enemy.alive()),
+        pose(view, animated, intent, characterRoot(glm::mix(enemy.previousFeet, enemy.feet, alpha), enemy.facing, !enemy.alive()),
              seconds);
     }
 }

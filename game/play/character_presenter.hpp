@@ -3,7 +3,7 @@
 // a copy of its model in the level scene, an animator fed from its state and its
 // events, and a pose handed to the renderer every frame.
 #include "anim/character_animator.hpp"
-#include "scene_renderer.hpp"
+#include "render_world.hpp"
 #include "sim/world.hpp"
 
 #include <memory>
@@ -35,7 +35,7 @@ public:
     void observeStep(const World& world);
     // Once per frame: `seconds` of animation time, characters placed `alpha` of the way
     // through the last step.
-    void present(render::SceneRenderer& renderer, const World& world, float alpha, float seconds);
+    void present(render::RenderWorld& view, const World& world, float alpha, float seconds);
 
 private:
     struct Animated {
@@ -45,7 +45,7 @@ private:
         int stepsSinceShot = 1 << 20;
         bool actionStarted = false;
     };
-    void pose(render::SceneRenderer& renderer, Animated& character, const AnimationIntent& intent, const glm::mat4& root,
+    void pose(render::RenderWorld& view, Animated& character, const AnimationIntent& intent, const glm::mat4& root,
               float seconds);
     std::unique_ptr<Animated> player_;
     std::vector<std::unique_ptr<Animated>> enemies_;

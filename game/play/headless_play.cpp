@@ -1,10 +1,9 @@
 #include "headless_play.hpp"
 
 #include "headless.hpp"
-#include "game_effects.hpp"
-#include "hud_layer.hpp"
-#include "level_scene.hpp"
+#include "game_session.hpp"
 #include "sim/fixed_step.hpp"
+#include "../cli/post_effect_options.hpp"
 
 #include "sw/tiers/tier.hpp"
 
@@ -19,26 +18,18 @@
 namespace sw::game {
 
 PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, const Replay& replay,
-                        const PlayOptions& options) {
-    const PlayableLevel playable = loadPlayableLevel(replay.levelId);
-    World world(playable.level, loadShippedWeapons(), replay.seed);
-    const CharacterRigs rigs = loadCharacterRigs();
-    const LevelScene level = buildLevelScene(world, playable, rigs);
-    render::RendererOptions rendererOptions;
-    rendererOptions.width = options.width;
-    rendererOptions.height = options.height;
-    rendererOptions.tier = options.tier;
-    rendererOptions.post = options.post;
-    render::SceneRenderer renderer(context, shaders, level.scene, rendererOptions);
-    HudLayer hud(context, shaders, renderer);
-    CharacterPresenter characters(rigs, level.player, level.enemies);
-    LevelBlood blood(context, level.scene);
-    GameEffects effects(context, shaders, renderer, world, &blood);
-
-    render::HeadlessPresenter presenter(context, renderer.outputExtent(), rendererOptions.framesInFlight);
+                        const PlayOptions& options, const TierOptions& tiers) {
+    GameSession session(context, shaders, replay.levelId, replay.seed);
     PlayResult result;
+    result.settings = options.settings;
+    result.settings.tier = chooseTier(tiers, context, shaders, session.view(), options.settings);
+    result.tier = std::string(tiers::tierName(result.settings.tier));
+    noteUnavailablePostEffects(result.settings.post, result.settings.tier);
+    session.applySettings(result.settings);
+    render::HeadlessPresenter presenter(context, session.renderer().outputExtent(), result.settings.framesInFlight);
     std::vector<double> frameMs;
     size_t input = 0;
+    const World& world = session.world();
     auto finished = [&] {
         return world.status() == WorldStatus::Complete || input >= replay.frames.size() ||
                world.stepCount() >= options.timeoutSteps;
@@ -46,19 +37,11 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     while (!finished()) {
         const auto start = std::chrono::steady_clock::now();
         uint32_t steps = 0;
-        for (; steps < options.stepsPerFrame && !finished(); ++steps) {
-            world.step(replay.frames[input++]);
-            hud.observeStep(world);
-            characters.observeStep(world);
-            effects.observeStep(world);
-        }
+        for (; steps < options.stepsPerFrame && !finished(); ++steps) session.step(replay.frames[input++]);
         // Headless frames fall on step boundaries: the interpolation is at its end.
-        updateLevelScene(renderer, level, world, 1.0f);
-        characters.present(renderer, world, 1.0f, static_cast<float>(steps) * kStepSeconds);
-        effects.beginFrame(static_cast<float>(steps) * kStepSeconds);
-        hud.compose(world, nullptr);
+        session.prepareFrame(1.0f, static_cast<float>(steps) * kStepSeconds, nullptr);
         const bool screenshot = options.screenshotEvery && result.frames % options.screenshotEvery == 0;
-        const auto image = presenter.frame(renderer, screenshot);
+        const auto image = presenter.frame(session.renderer(), screenshot);
         if (image) {
             char name[64];
             std::snprintf(name, sizeof name, "frame-%06llu.png", static_cast<unsigned long long>(result.frames));
@@ -74,11 +57,11 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     const vk::FrameSummary gpu = vk::summarizeFrames(presenter.ring().history());
     result.gpuMsPerFrame = gpu.milliseconds;
     result.gpuPasses = gpu.passes;
-    result.particlesEmitted = effects.emitted();
-    result.particleFrames = effects.framesSimulated();
-    result.bloodFrames = blood.framesSimulated();
-    result.bloodDryingPasses = blood.dryingPasses();
-    result.bloodUnits = blood.unitsOnTheLevel();
+    result.particlesEmitted = session.effects().emitted();
+    result.particleFrames = session.effects().framesSimulated();
+    result.bloodFrames = session.blood().framesSimulated();
+    result.bloodDryingPasses = session.blood().dryingPasses();
+    result.bloodUnits = session.blood().unitsOnTheLevel();
     result.steps = world.stepCount();
     result.stateHash = world.stateHash();
     result.deaths = world.deaths();
@@ -92,10 +75,9 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     return result;
 }
 
-void writePlaySummary(const std::filesystem::path& file, const PlayOptions& options, const PlayResult& result,
-                      int validationMessages) {
+void writePlaySummary(const std::filesystem::path& file, const PlayResult& result, int validationMessages) {
     nlohmann::json summary;
-    summary["tier"] = std::string(tiers::tierName(options.tier));
+    summary["tier"] = result.tier;
     summary["result"] = result.result;
     summary["frames"] = result.frames;
     summary["steps"] = result.steps;
@@ -119,8 +101,8 @@ void writePlaySummary(const std::filesystem::path& file, const PlayOptions& opti
     summary["blood_frames"] = result.bloodFrames;
     summary["blood_drying_passes"] = result.bloodDryingPasses;
     summary["blood_units"] = result.bloodUnits;
-    summary["width"] = options.width;
-    summary["height"] = options.height;
+    summary["width"] = result.settings.width;
+    summary["height"] = result.settings.height;
     summary["screenshots"] = result.screenshots;
     summary["validation_messages"] = validationMessages;
     std::error_code error;

@@ -4,9 +4,10 @@
 // and a summary written (the game's `--headless` mode and the bundled demo).
 #include "context.hpp"
 #include "pass_summary.hpp"
-#include "post_effect.hpp"
+#include "render_settings.hpp"
 #include "shader_library.hpp"
 #include "sim/replay_file.hpp"
+#include "../cli/tier_selection.hpp"
 
 #include <filesystem>
 #include <string>
@@ -15,16 +16,16 @@
 namespace sw::game {
 
 struct PlayOptions {
-    tiers::Tier tier = tiers::Tier::PS30;
-    uint32_t width = 1280, height = 720;
+    render::RenderSettings settings; // the tier is chosen from the TierOptions given with them
     uint32_t stepsPerFrame = 2;       // a 30 Hz headless frame rate; the physics runs at 60 Hz
     uint32_t screenshotEvery = 0;     // 0: none
     std::filesystem::path screenshotDir;
     uint64_t timeoutSteps = 60 * 60 * 10; // ten minutes of game time
-    std::vector<render::PostEffectChoice> post; // --edges, --glow, ...
 };
 
 struct PlayResult {
+    render::RenderSettings settings; // as played, the tier chosen
+    std::string tier;
     std::string result; // "complete", "died" or "timeout"
     uint64_t frames = 0;
     uint64_t steps = 0;
@@ -42,10 +43,10 @@ struct PlayResult {
     std::string frameGraph;      // the last frame as the graph ran it (graph::describeFrame)
 };
 
+// Plays `replay` at the tier `tiers` asks for (auto calibrates on the level itself).
 PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, const Replay& replay,
-                        const PlayOptions& options);
+                        const PlayOptions& options, const TierOptions& tiers);
 
-void writePlaySummary(const std::filesystem::path& file, const PlayOptions& options, const PlayResult& result,
-                      int validationMessages);
+void writePlaySummary(const std::filesystem::path& file, const PlayResult& result, int validationMessages);
 
 } // namespace sw::game

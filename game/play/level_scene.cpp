@@ -11,7 +11,6 @@ namespace {
 
 // The level's plane is z = 0; boxes get depth so they read as walls and floors.
 constexpr float kSolidDepth = 4.0f;
-constexpr float kHiddenBelow = -1000.0f; // taken pickups are moved out of sight
 
 // A unit cube centred on the origin, with per-face normals, tangents and UVs.
 scene::Mesh unitCube(int material) {
@@ -135,21 +134,21 @@ LevelScene buildLevelScene(const World& world, const PlayableLevel& playable, co
     return level;
 }
 
-void updateLevelScene(render::SceneRenderer& renderer, const LevelScene& level, const World& world, float alpha) {
+void updateLevelScene(render::RenderWorld& view, const LevelScene& level, const World& world, float alpha) {
     const Player& player = world.player();
     const glm::vec2 playerFeet = glm::mix(player.previousFeet, player.feet, alpha);
-    const Aabb hidden = Aabb::fromFeet({0.0f, kHiddenBelow}, 0.1f, 0.1f);
     for (size_t i = 0; i < level.pickupNodes.size(); ++i) {
         const bool shown = i < world.pickups().size() && !world.pickups()[i].taken;
-        renderer.setNodeWorld(level.pickupNodes[i], boxTransform(shown ? world.pickups()[i].box() : hidden, 0.6f));
+        view.setVisible(level.pickupNodes[i], shown);
+        if (shown) view.setNodeWorld(level.pickupNodes[i], boxTransform(world.pickups()[i].box(), 0.6f));
     }
     // The side camera of a 2.5D game: level with the player, a little above, looking in;
     // each room's camera zone sets how close.
     const CameraZone* zone = cameraZoneAt(level.cameraZones, playerFeet);
     const float distance = 16.0f / (zone ? std::max(zone->zoom, 0.1f) : 1.0f);
     const glm::vec3 target(playerFeet.x, playerFeet.y + 1.5f, 0.0f);
-    renderer.setCamera(glm::lookAtRH(target + glm::vec3(0.0f, distance * 0.125f, distance), target, glm::vec3(0, 1, 0)),
-                       glm::radians(45.0f), 0.5f, 80.0f);
+    view.setCamera({glm::lookAtRH(target + glm::vec3(0.0f, distance * 0.125f, distance), target, glm::vec3(0, 1, 0)),
+                    glm::radians(45.0f), 0.5f, 80.0f});
 }
 
 } // namespace sw::game

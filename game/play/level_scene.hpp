@@ -5,7 +5,7 @@
 #include "character_presenter.hpp"
 #include "playable_level.hpp"
 #include "scene.hpp"
-#include "scene_renderer.hpp"
+#include "render_world.hpp"
 #include "sim/world.hpp"
 
 #include <vector>
@@ -23,7 +23,8 @@ struct LevelScene {
 LevelScene buildLevelScene(const World& world, const PlayableLevel& level, const CharacterRigs& rigs);
 
 // Places the pickups at the state `alpha` of the way from the last step's start to its
-// end, and points the side camera at the player (CharacterPresenter poses the characters).
-void updateLevelScene(render::SceneRenderer& renderer, const LevelScene& level, const World& world, float alpha);
+// end (a taken one hidden), and points the side camera at the player (CharacterPresenter
+// poses the characters).
+void updateLevelScene(render::RenderWorld& view, const LevelScene& level, const World& world, float alpha);
 
 } // namespace sw::game

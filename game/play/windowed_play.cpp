@@ -2,10 +2,8 @@
 
 #include "audio/audio_engine.hpp"
 #include "audio/game_sounds.hpp"
-#include "game_effects.hpp"
-#include "hud_layer.hpp"
+#include "game_session.hpp"
 #include "input_mapping.hpp"
-#include "level_scene.hpp"
 #include "sim/fixed_step.hpp"
 #include "window_presenter.hpp"
 
@@ -13,7 +11,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <array>
 #include <memory>
+#include <optional>
 
 namespace sw::game {
 namespace {
@@ -53,42 +53,44 @@ Volumes volumesOf(const Settings& settings) {
     return {settings.audio.master, settings.audio.music, settings.audio.effects};
 }
 
+// What the pause menu and the test aids ask of the presentation, taken before a frame.
+struct Requests {
+    std::string tier;                // as the menu has it; a change switches the tier
+    std::vector<std::string> post;   // the post effects switched on
+    bool vsync = true;
+    bool newPresentation = false;    // the tier or the post effects changed
+    bool newSwapchain = false;       // vsync changed
+};
+
+// The test aid's cycle: every tier, each with another set of post effects.
+void cycleSettings(Requests& requests, uint32_t turn) {
+    static const std::array<std::string, 3> tiers = {"ps1.1", "ps2.0", "ps3.0"};
+    static const std::array<std::vector<std::string>, 4> posts = {
+        std::vector<std::string>{}, {"edges"}, {"glow"}, {"edges", "glow"}};
+    requests.tier = tiers[turn % tiers.size()];
+    requests.post = posts[turn % posts.size()];
+    requests.newPresentation = true;
+}
+
 } // namespace
 
-PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& context, render::ShaderLibrary& shaders,
-                        const WindowedPlayOptions& options) {
+WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context& context, render::ShaderLibrary& shaders,
+                                const WindowedPlayOptions& options) {
+    const uint32_t swapchainsBefore = vk::Swapchain::constructed(), ringsBefore = vk::FrameRing::constructed();
     const uint64_t seed = 2011;
-    const PlayableLevel playable = loadPlayableLevel(kDefaultLevelId);
-    World world(playable.level, loadShippedWeapons(), seed);
-    const CharacterRigs rigs = loadCharacterRigs();
-    const LevelScene level = buildLevelScene(world, playable, rigs);
-    render::Window window(context.instance().get(), options.width, options.height, "Sweet Water");
-    render::RendererOptions rendererOptions;
-    rendererOptions.width = options.width;
-    rendererOptions.height = options.height;
-    rendererOptions.post = options.post;
-    CharacterPresenter characters(rigs, level.player, level.enemies);
-    LevelBlood blood(context, level.scene); // outlives the renderers: a tier switch keeps the blood
-
-    // What draws the level at one tier; the pause menu's tier item rebuilds it while the
-    // game goes on (the world, the animation and the sound are not touched).
-    struct Presentation {
-        std::unique_ptr<render::SceneRenderer> renderer;
-        std::unique_ptr<HudLayer> hud;
-        std::unique_ptr<GameEffects> effects;
-    } shown;
-    const auto present = [&](const TierOptions& choice) {
-        // The layers that hook into the old renderer go before it.
-        shown.effects.reset();
-        shown.hud.reset();
-        shown.renderer.reset();
-        rendererOptions.tier = chooseTier(choice, context, shaders, level.scene, rendererOptions);
-        shown.renderer = std::make_unique<render::SceneRenderer>(context, shaders, level.scene, rendererOptions);
-        shown.hud = std::make_unique<HudLayer>(context, shaders, *shown.renderer);
-        shown.effects = std::make_unique<GameEffects>(context, shaders, *shown.renderer, world, &blood);
-        std::printf("sweetwater: rendering at %s\n", std::string(tiers::tierName(rendererOptions.tier)).c_str());
+    GameSession session(context, shaders, kDefaultLevelId, seed);
+    render::Window window(context.instance().get(), options.render.width, options.render.height, "Sweet Water");
+    render::RenderSettings settings = options.render;
+    // A presentation at `tier` with `settings`' post effects; the world, the animation, the
+    // blood and the sound are not touched.
+    const auto present = [&](const std::string& tier) {
+        TierOptions choice = options.tiers;
+        choice.tier = tier;
+        settings.tier = chooseTier(choice, context, shaders, session.view(), settings);
+        session.applySettings(settings);
+        std::printf("sweetwater: rendering at %s\n", std::string(tiers::tierName(settings.tier)).c_str());
     };
-    present(options.tiers);
+    present(options.tiers.tier);
 
     AudioEngine audio(options.sound, volumesOf(options.settings));
     std::printf("sweetwater: %s\n", audio.status().c_str());
@@ -97,20 +99,23 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
 
     Replay recording;
     recording.seed = seed;
-    recording.levelId = world.level().id;
+    recording.levelId = session.world().level().id;
     FixedStepClock clock;
     PauseMenu menu(options.settings);
-    std::string menuTier = menu.settings().video.tier; // a change of it switches the tier
+    Requests requests{menu.settings().video.tier, {}, settings.vsync};
+    for (const auto& choice : settings.post) requests.post.push_back(choice.name);
     VkExtent2D menuSize{menu.settings().video.width, menu.settings().video.height}; // a change resizes the window
-    bool menuVsync = options.vsync; // in effect (a flag may override the file); a change recreates the swapchain
     bool vsyncToggled = false;                    // the test aid's flip happened
-    bool paused = false, pauseWasHeld = true, quit = false, captured = false, switchTier = false, newSwapchain = false;
+    bool paused = false, pauseWasHeld = true, quit = false, captured = false;
+    uint64_t cycledAtStep = 0;
+    uint32_t switches = 0;
     MenuKeys menuKeys;
     const KeyDown keyDown = [&](int key) { return window.keyDown(key); };
+    const World& world = session.world();
 
-    render::WindowPresenter presenter(context, window, options.vsync, rendererOptions.framesInFlight);
+    render::WindowPresenter presenter(context, window, settings.vsync, settings.framesInFlight);
     // Updates the game for one frame: input, the menu, the steps it owes, the HUD; says
-    // what to do with the frame. A tier or vsync change is taken before the next frame.
+    // what to do with the frame. A switch the menu asks for is taken before the next frame.
     const auto update = [&](double seconds) {
         const render::GamepadSnapshot pad = windows.gamepad();
         const bool pauseHeldNow = pauseHeld(menu.settings(), keyDown, pad);
@@ -126,25 +131,31 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
                 if (video.width != menuSize.width || video.height != menuSize.height)
                     window.requestSize(video.width, video.height); // the presenter follows the window
                 menuSize = {video.width, video.height};
-                switchTier = video.tier != menuTier;
-                menuTier = video.tier;
-                newSwapchain = video.vsync != menuVsync;
-                menuVsync = video.vsync;
+                requests.newPresentation = video.tier != requests.tier || video.post != requests.post;
+                requests.tier = video.tier;
+                requests.post = video.post;
+                requests.newSwapchain = video.vsync != requests.vsync;
+                requests.vsync = video.vsync;
                 if (!options.settingsFile.empty()) saveSettings(options.settingsFile, menu.settings());
             }
         } else {
             menuKeys.sample(window, pad); // keep the edges current while playing
         }
-        if (options.switchTierAtStep && world.stepCount() == options.switchTierAtStep && menuTier != options.switchTierTo) {
-            switchTier = true;
-            menuTier = options.switchTierTo;
+        if (options.switchTierAtStep && world.stepCount() == options.switchTierAtStep && requests.tier != options.switchTierTo) {
+            requests.newPresentation = true;
+            requests.tier = options.switchTierTo;
         }
         if (options.toggleVsyncAtStep && world.stepCount() == options.toggleVsyncAtStep && !vsyncToggled) {
             vsyncToggled = true; // once: the step count stays the same when the loop comes back
-            newSwapchain = true;
-            menuVsync = !menuVsync;
+            requests.newSwapchain = true;
+            requests.vsync = !requests.vsync;
         }
-        if (quit || switchTier || newSwapchain) return FrameRequest::Skip;
+        if (options.cycleSettingsEvery && world.stepCount() > 0 && world.stepCount() % options.cycleSettingsEvery == 0 &&
+            world.stepCount() != cycledAtStep) {
+            cycledAtStep = world.stepCount();
+            cycleSettings(requests, switches);
+        }
+        if (quit || requests.newPresentation || requests.newSwapchain) return FrameRequest::Skip;
         // Paused: the clock does not run, so resuming does not replay the paused time.
         const StepPlan plan = paused ? StepPlan{0, clock.alpha()}
                               : options.stepsPerFrame ? StepPlan{static_cast<int>(options.stepsPerFrame), 1.0f}
@@ -155,18 +166,11 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
         for (; steps < plan.steps && world.status() != WorldStatus::Complete && stepsLeft(); ++steps) {
             const InputFrame input = gameInput(menu.settings(), keyDown, window.mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT), pad,
                                                world.player().facing);
-            world.step(input);
-            shown.hud->observeStep(world);
-            characters.observeStep(world);
-            shown.effects->observeStep(world);
+            session.step(input);
             for (const SoundCue& cue : sounds.cues(world)) audio.play(cue.sound, cue.pan, cue.gain);
             recording.frames.push_back(input);
         }
-        updateLevelScene(*shown.renderer, level, world, plan.alpha);
-        // Animation runs on simulation time: paused, it stops; a replay looks the same at any frame rate.
-        characters.present(*shown.renderer, world, plan.alpha, static_cast<float>(steps) * kStepSeconds);
-        shown.effects->beginFrame(static_cast<float>(steps) * kStepSeconds);
-        shown.hud->compose(world, paused ? &menu : nullptr);
+        session.prepareFrame(plan.alpha, static_cast<float>(steps) * kStepSeconds, paused ? &menu : nullptr);
         const bool running = stepsLeft() && world.status() != WorldStatus::Complete;
         if (running) return FrameRequest::Render;
         // The last frame: shown (and captured when asked) once, then the loop ends.
@@ -177,31 +181,30 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     for (;;) {
         windows.poll();
         if (window.shouldClose() || quit) break;
-        if (newSwapchain) { // only the swapchain presents with it
-            presenter.setVsync(menuVsync);
-            std::printf("sweetwater: vsync %s\n", menuVsync ? "on" : "off");
-            newSwapchain = false;
+        if (requests.newSwapchain) { // only the swapchain presents with it
+            presenter.setVsync(requests.vsync);
+            std::printf("sweetwater: vsync %s\n", requests.vsync ? "on" : "off");
+            requests.newSwapchain = false;
         }
-        if (switchTier) { // a new renderer; the window, swapchain and frames in flight stay
-            switchTier = false;
+        if (requests.newPresentation) { // a new renderer; the window, swapchain and frames in flight stay
+            requests.newPresentation = false;
             presenter.waitIdle();
-            TierOptions choice = options.tiers;
-            choice.tier = menuTier;
+            ++switches;
+            settings.post.clear();
+            for (const std::string& name : requests.post) settings.post.push_back({name, ""});
             try {
-                present(choice);
+                present(requests.tier);
             } catch (const std::runtime_error& refused) { // above the hardware profile: stay
                 std::printf("sweetwater: %s; staying at %s\n", refused.what(),
-                            std::string(tiers::tierName(rendererOptions.tier)).c_str());
-                TierOptions current = options.tiers;
-                current.tier = std::string(tiers::tierName(rendererOptions.tier));
-                present(current);
+                            std::string(tiers::tierName(settings.tier)).c_str());
+                present(std::string(tiers::tierName(settings.tier)));
             }
         }
         if (!presenter.ready()) { // minimised
             windows.waitEvents();
             continue;
         }
-        shown.renderer->resize(presenter.extent().width, presenter.extent().height); // the HUD lays out at this size
+        session.renderer().resize(presenter.extent().width, presenter.extent().height); // the HUD lays out at this size
         const auto now = std::chrono::steady_clock::now();
         const double seconds = std::chrono::duration<double>(now - last).count();
         last = now;
@@ -210,7 +213,7 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
         if (request == FrameRequest::Skip) continue;
         std::optional<render::Rgba8Image> image;
         const bool capture = request == FrameRequest::RenderAndCapture;
-        if (presenter.present(*shown.renderer, capture ? &image : nullptr) && image) {
+        if (presenter.present(session.renderer(), capture ? &image : nullptr) && image) {
             render::writePng(options.screenshot, *image);
             captured = true;
         }
@@ -220,12 +223,19 @@ PlayResult playWindowed(const render::WindowSystem& windows, vk::Context& contex
     if (!options.screenshot.empty() && !captured && !quit)
         throw std::runtime_error(options.screenshot.string() + ": the window closed before the screenshot was taken");
 
-    PlayResult result;
+    WindowedPlayResult result;
+    result.settings = settings;
+    result.tier = std::string(tiers::tierName(settings.tier));
     result.steps = world.stepCount();
     result.stateHash = world.stateHash();
     result.deaths = world.deaths();
     result.result = world.status() == WorldStatus::Complete ? "complete" : "quit";
     if (captured) result.screenshots.push_back(options.screenshot.string());
+    result.frameGraph = presenter.graph().describe();
+    result.settingsSwitches = switches;
+    result.swapchainsCreated = vk::Swapchain::constructed() - swapchainsBefore;
+    result.frameRingsCreated = vk::FrameRing::constructed() - ringsBefore;
+    result.swapchainRecreations = presenter.swapchainRecreations();
     return result;
 }
 

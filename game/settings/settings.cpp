@@ -2,6 +2,8 @@
 
 #include "key_names.hpp"
 
+#include "post_effect.hpp"
+
 #include <GLFW/glfw3.h>
 #include <nlohmann/json.hpp>
 
@@ -27,6 +29,13 @@ constexpr uint32_t kMinDimension = 16, kMaxDimension = 8192;
 
 [[noreturn]] void fail(const std::string& source, const std::string& field, const std::string& problem) {
     throw SettingsError(source + ": " + field + ": " + problem);
+}
+
+std::string switchablePostEffects() {
+    std::string names;
+    for (const render::PostEffectKind& kind : render::postEffectKinds())
+        if (kind.argument.empty()) names += (names.empty() ? "\"" : ", \"") + std::string(kind.name) + "\"";
+    return names;
 }
 
 void rejectUnknown(const json& object, std::initializer_list<std::string_view> known, const std::string& source,
@@ -104,7 +113,7 @@ Settings parseSettings(std::string_view jsonText, const std::string& source) {
     Settings settings;
     if (root.contains("video")) {
         const json& video = objectField(root, "video", source, "video");
-        rejectUnknown(video, {"width", "height", "tier", "vsync"}, source, "video.");
+        rejectUnknown(video, {"width", "height", "tier", "vsync", "post"}, source, "video.");
         if (video.contains("width")) settings.video.width = dimension(video["width"], source, "video.width");
         if (video.contains("height")) settings.video.height = dimension(video["height"], source, "video.height");
         if (video.contains("tier")) {
@@ -116,6 +125,16 @@ Settings parseSettings(std::string_view jsonText, const std::string& source) {
         if (video.contains("vsync")) {
             if (!video["vsync"].is_boolean()) fail(source, "video.vsync", "must be true or false");
             settings.video.vsync = video["vsync"].get<bool>();
+        }
+        if (video.contains("post")) {
+            const json& post = video["post"];
+            if (!post.is_array()) fail(source, "video.post", "must be a list of post effect names");
+            for (const json& name : post) {
+                const render::PostEffectKind* kind = name.is_string() ? render::findPostEffect(name.get<std::string>()) : nullptr;
+                if (!kind || !kind->argument.empty())
+                    fail(source, "video.post", name.dump() + " is not a post effect the menu switches (" + switchablePostEffects() + ")");
+                settings.video.post.push_back(name.get<std::string>());
+            }
         }
     }
     if (root.contains("audio")) {
@@ -152,7 +171,8 @@ std::string serializeSettings(const Settings& settings) {
     root["video"] = {{"width", settings.video.width},
                      {"height", settings.video.height},
                      {"tier", settings.video.tier},
-                     {"vsync", settings.video.vsync}};
+                     {"vsync", settings.video.vsync},
+                     {"post", settings.video.post}};
     root["audio"] = {{"master", settings.audio.master}, {"music", settings.audio.music}, {"effects", settings.audio.effects}};
     json bindings = json::object();
     for (int a = 0; a < kActionCount; ++a) {

@@ -2,8 +2,11 @@
 
 #include "hud_style.hpp"
 
+#include "post_effect.hpp"
+
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <utility>
 
@@ -30,6 +33,36 @@ float stepVolume(float volume, int direction) {
 
 std::string percent(float volume) { return std::to_string(static_cast<int>(std::lround(volume * 100.0f))) + "%"; }
 
+// The post effects the menu switches (those without a file), as a bit set in the table's order.
+std::vector<std::string> switchable() {
+    std::vector<std::string> names;
+    for (const render::PostEffectKind& kind : render::postEffectKinds())
+        if (kind.argument.empty()) names.emplace_back(kind.name);
+    return names;
+}
+
+// The next of the 2^n sets of them, in counting order: none, the first, the second, both, ...
+std::vector<std::string> stepPost(const std::vector<std::string>& on, int direction) {
+    const std::vector<std::string> names = switchable();
+    uint32_t bits = 0;
+    for (size_t i = 0; i < names.size(); ++i)
+        if (std::find(on.begin(), on.end(), names[i]) != on.end()) bits |= 1u << i;
+    const uint32_t count = 1u << names.size();
+    bits = (bits + count + static_cast<uint32_t>(direction)) % count;
+    std::vector<std::string> next;
+    for (size_t i = 0; i < names.size(); ++i)
+        if (bits & (1u << i)) next.push_back(names[i]);
+    return next;
+}
+
+std::string postLabel(const std::vector<std::string>& on) {
+    std::string text;
+    for (const std::string& name : on) text += (text.empty() ? "" : " + ") + name;
+    if (text.empty()) return "NONE";
+    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    return text;
+}
+
 } // namespace
 
 MenuOutcome PauseMenu::handle(const MenuInput& input) {
@@ -54,6 +87,7 @@ void PauseMenu::adjust(int direction) {
     case Item::Tier:
         video.tier = kTiers[cycleIndex(kTiers, [&](std::string_view t) { return t == video.tier; }, direction)];
         break;
+    case Item::Post: video.post = stepPost(video.post, direction); break;
     case Item::Resolution: {
         const Resolution next = kResolutions[cycleIndex(
             kResolutions, [&](Resolution r) { return r.width == video.width && r.height == video.height; }, direction)];
@@ -79,6 +113,7 @@ std::string PauseMenu::label(Item item) const {
     switch (item) {
     case Item::Resume: return "RESUME";
     case Item::Tier: return "TIER  < " + video.tier + " >";
+    case Item::Post: return "POST EFFECTS  < " + postLabel(video.post) + " >";
     case Item::Resolution: return "RESOLUTION  < " + std::to_string(video.width) + "X" + std::to_string(video.height) + " >";
     case Item::Vsync: return std::string("VSYNC  < ") + (video.vsync ? "ON" : "OFF") + " >";
     case Item::Master: return "MASTER VOLUME  < " + percent(audio.master) + " >";
@@ -104,7 +139,7 @@ void PauseMenu::draw(render::OverlayList& overlay, float width, float height) co
                                          render::OverlayList::lineHeight(scale), kHudHighlight);
         overlay.text(x, y, scale, text, i == selected_ ? kHudShade : kHudText);
     }
-    const std::string hint = "TIER AND RESOLUTION APPLY AT THE NEXT START";
+    const std::string hint = "CHANGES APPLY AT ONCE AND ARE SAVED";
     overlay.text((width - render::OverlayList::textWidth(hint, scale)) * 0.5f, top + line * (kItemCount + 2.5f), scale,
                  hint, kHudDim);
 }

@@ -1,6 +1,6 @@
 #pragma once
-// The pause menu: resume, the settings (tier, resolution, vsync, three volumes) and
-// quit. Pure state: the window feeds it key presses, the HUD draws it, the caller saves
+// The pause menu: resume, the settings (tier, post effects, resolution, vsync, three
+// volumes) and quit. Pure state: the window feeds it key presses, the HUD draws it, the caller saves
 // the settings when it reports them changed.
 #include "settings/settings.hpp"
 
@@ -18,8 +18,8 @@ enum class MenuOutcome { None, Resume, Quit };
 
 class PauseMenu {
 public:
-    enum class Item : int { Resume, Tier, Resolution, Vsync, Master, Music, Effects, Quit };
-    static constexpr int kItemCount = 8;
+    enum class Item : int { Resume, Tier, Post, Resolution, Vsync, Master, Music, Effects, Quit };
+    static constexpr int kItemCount = 9;
 
     explicit PauseMenu(Settings settings) : settings_(std::move(settings)) {}
 

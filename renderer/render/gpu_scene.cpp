@@ -221,6 +221,14 @@ void GpuScene::setNodeWorld(int node, const glm::mat4& world) {
     }
 }
 
+void GpuScene::setNodeVisible(int node, bool visible) {
+    for (size_t index : nodeDraws_.at(static_cast<size_t>(node))) {
+        if (draws_[index].visible == visible) continue;
+        markDynamic(draws_[index]);
+        draws_[index].visible = visible;
+    }
+}
+
 void GpuScene::createDefaultTextures() {
     auto solid = [&](vk::GpuImage& image, VkFormat format, std::array<uint8_t, 4> texel, const char* name) {
         vk::ImageDesc desc;

@@ -43,12 +43,13 @@ public:
     GpuScene(vk::Context& context, const SceneLayouts& layouts, const scene::Scene& scene, uint32_t framesInFlight);
 
     const std::vector<Draw>& draws() const { return draws_; }
-    VkBuffer vertexBuffer() const { return vertices_.get(); }
     VkBuffer indexBuffer() const { return indices_.get(); }
     VkDescriptorSet materialSet(uint32_t material) const { return materialSets_[material]; }
     scene::Bounds bounds() const { return bounds_; } // of the scene as loaded
     // Moves a node's draws (animated entities); the scene bounds that fit the shadow map stay.
     void setNodeWorld(int node, const glm::mat4& world);
+    // Shows or hides a node's draws (RenderWorld::setVisible); either way they stop being static.
+    void setNodeVisible(int node, bool visible);
     // Poses a skinned node: one matrix per joint of its skin (scene::jointMatrices), in
     // world space. The next prepareFrame of each frame in flight skins its vertices.
     void setSkinPose(int node, std::span<const glm::mat4> jointMatrices);
@@ -59,7 +60,6 @@ public:
     int32_t vertexOffsetFor(const Draw& draw) const {
         return draw.skinnedVertexOffset >= 0 ? draw.skinnedVertexOffset : draw.vertexOffset;
     }
-    bool hasSkins() const { return skinnedVertexCount_ > 0; }
     bool hasDynamicDraws() const { return dynamicDraws_ > 0; }
     // Draws that sway move every frame: their shadows with them.
     bool hasSwayingDraws() const { return swayingDraws_ > 0; }

@@ -35,10 +35,10 @@ std::set<LitVariant> usedLitVariants(const GpuScene& scene) {
 
 } // namespace
 
-SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const scene::Scene& scene,
-                             const RendererOptions& options)
-    : context_(context), scene_(scene), options_(options), formats_(pickFormats(context.device())),
-      layouts_(context.device()), gpuScene_(context, layouts_, scene, options.framesInFlight),
+SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const RenderWorld& world,
+                             const RenderSettings& options)
+    : context_(context), world_(world), options_(options), formats_(pickFormats(context.device())),
+      layouts_(context.device()), gpuScene_(context, layouts_, world.scene(), options.framesInFlight),
       pipelines_(context, shaders, layouts_, formats_, options.tier, usedLitVariants(gpuScene_)),
       shadow_(context, formats_, options.shadowMapSize),
       uniforms_(context, layouts_, shadow_.map(), formats_.shadow, options.framesInFlight),
@@ -52,6 +52,7 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
     }
     for (const PostEffectChoice& choice : options.post)
         if (!findPostEffect(choice.name)) throw std::invalid_argument("no post effect is named '" + choice.name + "'");
+    seenVersions_.assign(world.nodeCount(), 0); // version 0: where the scene put it, as the draws are
 }
 
 SceneRenderer::~SceneRenderer() = default;
@@ -61,18 +62,18 @@ void SceneRenderer::resize(uint32_t width, uint32_t height) {
     options_.height = height; // the frame graph's transients follow the output's size
 }
 
-void SceneRenderer::setNodeWorld(int node, const glm::mat4& world) {
-    gpuScene_.setNodeWorld(node, world);
-    shadow_.markDirty();
-}
-
-void SceneRenderer::setSkinPose(int node, std::span<const glm::mat4> jointMatrices) {
-    gpuScene_.setSkinPose(node, jointMatrices);
-    shadow_.markDirty();
-}
-
-void SceneRenderer::setCamera(const glm::mat4& view, float yfov, float znear, float zfar) {
-    camera_ = CameraOverride{view, yfov, znear, zfar};
+void SceneRenderer::followWorld() {
+    bool moved = false;
+    for (size_t node = 0; node < seenVersions_.size(); ++node) {
+        const int index = static_cast<int>(node);
+        if (world_.nodeVersion(index) == seenVersions_[node]) continue;
+        seenVersions_[node] = world_.nodeVersion(index);
+        moved = true;
+        if (const auto* pose = world_.skinPose(index)) gpuScene_.setSkinPose(index, *pose);
+        gpuScene_.setNodeWorld(index, world_.nodeWorld(index));
+        gpuScene_.setNodeVisible(index, world_.visible(index));
+    }
+    if (moved) shadow_.markDirty(); // what moved may cast; a light may have moved
 }
 
 void SceneRenderer::addContributor(FrameContributor* contributor) { contributors_.push_back(contributor); }
@@ -81,21 +82,23 @@ void SceneRenderer::removeContributor(FrameContributor* contributor) { std::eras
 
 View SceneRenderer::frameView() const {
     const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
-    return camera_ ? applicationView(camera_->view, camera_->yfov, aspect, camera_->znear, camera_->zfar)
-                   : sceneView(scene_, gpuScene_.bounds(), aspect);
+    if (const auto& camera = world_.camera())
+        return applicationView(camera->view, camera->yfov, aspect, camera->znear, camera->zfar);
+    return sceneView(world_, gpuScene_.bounds(), aspect);
 }
 
 graph::ImageRef SceneRenderer::declareFrame(graph::GraphBuilder& graph, uint32_t slot) {
     stats_ = {};
+    followWorld();
     gpuScene_.prepareFrame(slot);
     const View view = frameView();
-    FrameState frame{graph, slot, outputExtent(), view, frameUniforms(scene_, gpuScene_.bounds(), view), {}, stats_};
+    FrameState frame{graph, slot, outputExtent(), view, frameUniforms(world_, gpuScene_.bounds(), view), {}, stats_};
     frame.visible = visibleFrontToBack(gpuScene_.draws(), frame.lighting.frame.viewProjection, view.position, stats_.drawsCulled);
     for (FrameContributor* contributor : contributors_) contributor->beforeScene(frame);
 
     gpu::FrameUniforms& uniforms = frame.lighting.frame;
     // The time the swaying vertices follow: the application's, or 60 Hz per declared frame.
-    uniforms.cameraPosition.w = static_cast<float>(time_ ? *time_ : static_cast<double>(framesDeclared_) / 60.0);
+    uniforms.cameraPosition.w = static_cast<float>(world_.time().value_or(static_cast<double>(framesDeclared_) / 60.0));
     ++framesDeclared_;
     // zw: one texel of the blood atlas, for the film's gradient (blood_gloss.frag).
     const glm::vec2 bloodTexel = frame.bloodFilm ? 1.0f / glm::vec2(static_cast<float>(frame.bloodFilm->size.width),

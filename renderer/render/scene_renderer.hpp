@@ -7,6 +7,7 @@
 #include "frame_contributor.hpp"
 #include "lit_pass.hpp"
 #include "post_effect.hpp"
+#include "render_settings.hpp"
 #include "shadow_pass.hpp"
 #include "transparent_pass.hpp"
 
@@ -16,19 +17,10 @@
 
 namespace sw::render {
 
-struct RendererOptions {
-    uint32_t width = 1280;
-    uint32_t height = 720;
-    uint32_t shadowMapSize = 2048;
-    uint32_t framesInFlight = 2;
-    tiers::Tier tier = tiers::Tier::PS30;
-    // The post effects asked for (post_effect.hpp); one a tier does not have is left out.
-    std::vector<PostEffectChoice> post;
-};
-
 class SceneRenderer {
 public:
-    SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const scene::Scene& scene, const RendererOptions& options);
+    // Draws `world` (which outlives it) each frame, as it is then.
+    SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const RenderWorld& world, const RenderSettings& options);
     ~SceneRenderer();
     SceneRenderer(const SceneRenderer&) = delete;
     SceneRenderer& operator=(const SceneRenderer&) = delete;
@@ -39,15 +31,6 @@ public:
     void resize(uint32_t width, uint32_t height);
     VkExtent2D outputExtent() const { return {options_.width, options_.height}; }
 
-    // Moves a node (an animated entity) and re-renders the shadows that it casts.
-    void setNodeWorld(int node, const glm::mat4& world);
-    // Poses a skinned node (one world-space matrix per joint, scene::jointMatrices);
-    // its shadow is re-rendered.
-    void setSkinPose(int node, std::span<const glm::mat4> jointMatrices);
-    // A camera set by the application (a game camera); without one, the scene's own or a framing.
-    void setCamera(const glm::mat4& view, float yfov, float znear, float zfar);
-    // The time (seconds) swaying vertices follow; without one, 1/60 s per recorded frame.
-    void setTime(double seconds) { time_ = seconds; }
     // Work the application adds to every frame; it must outlive its registration.
     void addContributor(FrameContributor* contributor);
     void removeContributor(FrameContributor* contributor);
@@ -60,11 +43,13 @@ public:
     ShaderLibrary& shaders() const { return passContext_.shaders; }
 
 private:
+    // Takes what changed in the world since the last frame: draws moved, shown or posed.
+    void followWorld();
     View frameView() const;
 
     vk::Context& context_;
-    const scene::Scene& scene_;
-    RendererOptions options_;
+    const RenderWorld& world_;
+    RenderSettings options_;
     TargetFormats formats_;
     SceneLayouts layouts_;
     GpuScene gpuScene_;
@@ -78,9 +63,7 @@ private:
     std::vector<std::unique_ptr<PostEffect>> post_;
     std::vector<FrameContributor*> contributors_;
     FrameStatistics stats_;
-    struct CameraOverride { glm::mat4 view; float yfov, znear, zfar; };
-    std::optional<CameraOverride> camera_;
-    std::optional<double> time_;
+    std::vector<uint64_t> seenVersions_; // per node, the RenderWorld version the draws follow
     uint64_t framesDeclared_ = 0;
 };
 

@@ -29,7 +29,8 @@ View applicationView(const glm::mat4& viewMatrix, float yfov, float aspect, floa
     return view;
 }
 
-View sceneView(const scene::Scene& scene, const scene::Bounds& bounds, float aspect) {
+View sceneView(const RenderWorld& world, const scene::Bounds& bounds, float aspect) {
+    const scene::Scene& scene = world.scene();
     View view;
     const glm::vec3 center = (bounds.min + bounds.max) * 0.5f;
     const float radius = std::max(glm::length(bounds.max - bounds.min) * 0.5f, 1e-3f);
@@ -37,10 +38,11 @@ View sceneView(const scene::Scene& scene, const scene::Bounds& bounds, float asp
         const scene::Node& n = scene.nodes[static_cast<size_t>(*node)];
         const scene::Camera& camera = scene.cameras[static_cast<size_t>(n.camera)];
         // Camera nodes may carry scale; keep only rotation and translation.
-        glm::mat4 world = n.world;
-        for (int c = 0; c < 3; ++c) world[c] = glm::vec4(glm::normalize(glm::vec3(world[c])), 0.0f);
-        view.view = glm::inverse(world);
-        view.position = glm::vec3(n.world[3]);
+        glm::mat4 placed = world.nodeWorld(*node);
+        const glm::vec3 position(placed[3]);
+        for (int c = 0; c < 3; ++c) placed[c] = glm::vec4(glm::normalize(glm::vec3(placed[c])), 0.0f);
+        view.view = glm::inverse(placed);
+        view.position = position;
         const float znear = std::max(camera.znear, 1e-4f);
         const float zfar = camera.zfar > znear ? camera.zfar : znear + glm::length(view.position - center) + radius * 4.0f;
         if (camera.perspective) {
@@ -72,7 +74,8 @@ glm::mat4 sunViewProjection(const glm::vec3& towardsSun, const scene::Bounds& bo
     return projection * view;
 }
 
-FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& bounds, const View& view) {
+FrameLighting frameUniforms(const RenderWorld& world, const scene::Bounds& bounds, const View& view) {
+    const scene::Scene& scene = world.scene();
     FrameLighting result;
     gpu::FrameUniforms& u = result.frame;
     u.viewProjection = view.projection * view.view;
@@ -83,17 +86,18 @@ FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& boun
     uint32_t points = 0;
     // The point lights nearest the camera's focus get the few slots there are; a level
     // has more lights than any frame can afford.
-    std::vector<const scene::Node*> lightNodes;
-    for (const auto& node : scene.nodes)
-        if (node.light >= 0) lightNodes.push_back(&node);
+    std::vector<int> lightNodes;
+    for (size_t node = 0; node < scene.nodes.size(); ++node)
+        if (scene.nodes[node].light >= 0 && world.visible(static_cast<int>(node))) lightNodes.push_back(static_cast<int>(node));
     const glm::vec3 focus = view.position + glm::vec3(glm::inverse(view.view) * glm::vec4(0, 0, -10.0f, 0));
-    std::stable_sort(lightNodes.begin(), lightNodes.end(), [&](const scene::Node* a, const scene::Node* b) {
-        return glm::length(glm::vec3(a->world[3]) - focus) < glm::length(glm::vec3(b->world[3]) - focus);
+    const auto position = [&](int node) { return glm::vec3(world.nodeWorld(node)[3]); };
+    std::stable_sort(lightNodes.begin(), lightNodes.end(), [&](int a, int b) {
+        return glm::length(position(a) - focus) < glm::length(position(b) - focus);
     });
-    for (const scene::Node* nodePointer : lightNodes) {
-        const scene::Node& node = *nodePointer;
-        const scene::Light& light = scene.lights[static_cast<size_t>(node.light)];
-        const glm::vec3 forward = glm::normalize(glm::vec3(node.world * glm::vec4(0, 0, -1, 0)));
+    for (int lightNode : lightNodes) {
+        const glm::mat4& placed = world.nodeWorld(lightNode);
+        const scene::Light& light = scene.lights[static_cast<size_t>(scene.nodes[static_cast<size_t>(lightNode)].light)];
+        const glm::vec3 forward = glm::normalize(glm::vec3(placed * glm::vec4(0, 0, -1, 0)));
         if (light.type == scene::LightType::Directional) {
             towardsSun = -forward;
             sunColor = light.color;
@@ -102,7 +106,7 @@ FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& boun
         }
         if (points == SW_MAX_POINT_LIGHTS) continue;
         gpu::PointLight& p = result.lights.pointLights[points++];
-        p.positionRange = glm::vec4(glm::vec3(node.world[3]), light.range);
+        p.positionRange = glm::vec4(glm::vec3(placed[3]), light.range);
         p.colorIntensity = glm::vec4(light.color, light.intensity / (4.0f * 3.14159265f)); // candela from lumens-ish
         const float inverseRange2 = light.range > 0.0f ? 1.0f / (light.range * light.range) : 0.0f;
         // ps1.1 reads the falloff from a volume texture scaled to this radius (light_volume.hpp).

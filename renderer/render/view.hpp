@@ -1,6 +1,7 @@
 #pragma once
 // The camera and lights of a frame, derived from the scene: its own camera and
 // KHR_lights_punctual lights when it has them, an automatic framing and a default sun otherwise.
+#include "render_world.hpp"
 #include "scene.hpp"
 #include "shared_types.h"
 
@@ -16,7 +17,8 @@ struct View {
     glm::vec3 position{0.0f};
 };
 
-View sceneView(const scene::Scene& scene, const scene::Bounds& bounds, float aspect);
+// The scene's first camera, where the world has its node, or a framing of `bounds`.
+View sceneView(const RenderWorld& world, const scene::Bounds& bounds, float aspect);
 // A camera the application places: a view matrix and a perspective projection.
 View applicationView(const glm::mat4& view, float yfov, float aspect, float znear, float zfar);
 
@@ -25,7 +27,8 @@ struct FrameLighting {
     gpu::LightUniforms lights{};
 };
 
-FrameLighting frameUniforms(const scene::Scene& scene, const scene::Bounds& bounds, const View& view);
+// The scene's lights where the world has their nodes (hidden ones off), or a default sun.
+FrameLighting frameUniforms(const RenderWorld& world, const scene::Bounds& bounds, const View& view);
 
 // An orthographic projection from the sun that encloses the bounds.
 glm::mat4 sunViewProjection(const glm::vec3& towardsSun, const scene::Bounds& bounds);

@@ -2,7 +2,7 @@
 
 namespace sw::vk {
 
-Context::Context(const ContextOptions& options) {
+Context::Context(const ContextOptions& options) : cacheDirectory_(options.cacheDirectory) {
     instance_ = std::make_unique<Instance>(InstanceOptions{options.validation, options.instanceExtensions});
     device_ = std::make_unique<Device>(*instance_, DeviceOptions{options.deviceName, options.swapchain});
     allocator_ = std::make_unique<Allocator>(*device_);

@@ -31,6 +31,8 @@ public:
     PipelineCache& pipelineCache() { return *pipelineCache_; }
     Uploader& uploader() { return *uploader_; }
     int validationMessages() const { return instance_->messages().total(); }
+    // Where compiled SPIR-V and the pipeline cache live (ContextOptions::cacheDirectory).
+    const std::filesystem::path& cacheDirectory() const { return cacheDirectory_; }
 
 private:
     std::unique_ptr<Instance> instance_;
@@ -38,6 +40,7 @@ private:
     std::unique_ptr<Allocator> allocator_;
     std::unique_ptr<PipelineCache> pipelineCache_;
     std::unique_ptr<Uploader> uploader_;
+    std::filesystem::path cacheDirectory_;
 };
 
 } // namespace sw::vk

@@ -1,11 +1,12 @@
 # The sweetwater command line end to end: help, bad flags, bad files, a broken shader,
 # a headless screenshot, tier selection and profiles, and 100 window resizes under Xvfb.
 foreach(case help bad-flags bad-files bad-shader screenshot tiers effect glow blood play settings window-play window-resize
-             window-screenshot window-tier-switch)
+             window-screenshot window-tier-switch window-settings-cycle frame-graph)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sweetwater> ${SW_SOURCE_ROOT} ${SW_SHARED_ROOT})
   set_tests_properties(cli.${case} PROPERTIES TIMEOUT 600 ENVIRONMENT
     "${SW_TEST_ENV};IMAGE_COMPARE=$<TARGET_FILE:image-compare>;SW_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output")
 endforeach()
 # xvfb-run -a can hand two servers started at the same moment the same display number.
-set_tests_properties(cli.window-play cli.window-resize cli.window-screenshot cli.window-tier-switch PROPERTIES RESOURCE_LOCK xvfb)
+set_tests_properties(cli.window-play cli.window-resize cli.window-screenshot cli.window-tier-switch cli.window-settings-cycle
+                     PROPERTIES RESOURCE_LOCK xvfb)

@@ -250,6 +250,47 @@ window-tier-switch)
   "$sweetwater" --switch-tier 5:ps9.9 >"$work/out" 2>"$work/err" && fail "a bad --switch-tier was accepted"
   grep -q "is not N:TIER" "$work/err" || fail "unclear --switch-tier error: $(cat "$work/err")"
   echo "ok: switched ps1.1 -> ps3.0 live, state $plain" ;;
+window-settings-cycle)
+  command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
+  # Twenty switches of tier and post effects through the pause menu's path, in one window:
+  # each is a new renderer; the swapchain and the frames in flight are made once, and the
+  # game goes on untouched.
+  run_window() {
+    xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" --max-steps 246 --steps-per-frame 3 --no-vsync \
+      --width 320 --height 180 --validation --tier ps2.0 "$@" >"$work/out" 2>"$work/err" ||
+      fail "windowed play exited $?: $(tail -n 20 "$work/err")"
+  }
+  run_window
+  plain=$(sed -n 's/.*quit after 246 steps (state \([0-9a-f]*\)).*/\1/p' "$work/out")
+  [ -n "$plain" ] || fail "no final state reported: $(cat "$work/out")"
+  run_window --cycle-settings 12
+  switches=$(sed -n 's/.*: \([0-9]*\) settings switch(es).*/\1/p' "$work/out")
+  [ -n "$switches" ] && [ "$switches" -ge 20 ] || fail "fewer than 20 switches: $(cat "$work/out")"
+  grep -q "swapchains created 1, frame rings created 1," "$work/out" ||
+    fail "a switch re-created the swapchain or the frame ring: $(grep 'switch(es)' "$work/out")"
+  for tier in ps1.1 ps2.0 ps3.0; do
+    grep -q "rendering at $tier" "$work/out" || fail "never rendered at $tier: $(cat "$work/out")"
+  done
+  grep -q "quit after 246 steps (state $plain)" "$work/out" ||
+    fail "the switches changed the game: $(grep 'quit after' "$work/out") against state $plain"
+  echo "ok: $switches switches of tier and post effects, one swapchain, one frame ring, state $plain" ;;
+frame-graph)
+  # The frame as the graph ran it: without --glow no glow pass, with it its four.
+  "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --headless --width 160 --height 90 --tier ps3.0 \
+    --frame-graph >"$work/plain" 2>"$work/err" || fail "--frame-graph exited $?: $(cat "$work/err")"
+  grep -q "^  1\. " "$work/plain" || fail "no passes listed: $(cat "$work/plain")"
+  grep -q "^  [0-9]*\. lit (graphics)" "$work/plain" || fail "no lit pass: $(cat "$work/plain")"
+  if grep -q "glow" "$work/plain"; then fail "a glow pass without --glow: $(cat "$work/plain")"; fi
+  "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --headless --width 160 --height 90 --tier ps3.0 --glow \
+    --frame-graph >"$work/glow" 2>"$work/err" || fail "--frame-graph --glow exited $?: $(cat "$work/err")"
+  [ "$(grep -c '^  [0-9]*\. glow combine (graphics)' "$work/glow")" -eq 1 ] || fail "not one glow: $(cat "$work/glow")"
+  grep -q "barrier scene colour: colour attachment -> shader read-only" "$work/glow" ||
+    fail "no barrier before the glow reads the scene: $(cat "$work/glow")"
+  # The game lists its frame too: compute, the shadow cache, the HUD.
+  "$sweetwater" --headless --tier ps2.0 --width 160 --height 90 --frame-graph >"$work/game" 2>"$work/err" ||
+    fail "the game with --frame-graph exited $?: $(cat "$work/err")"
+  grep -q "^  [0-9]*\. overlay (graphics)" "$work/game" || fail "no overlay in the game's frame: $(cat "$work/game")"
+  echo "ok: --frame-graph lists the passes, their barriers, and a glow only with --glow" ;;
 settings)
   # A broken settings file: one clear line naming the file and the field, exit 1, and
   # the file left exactly as it was.

@@ -76,6 +76,24 @@ TEST(PauseMenu, TierAndResolutionCycle) {
     EXPECT_TRUE(menu.takeChanged());
 }
 
+TEST(PauseMenu, PostEffectsStepThroughEveryCombinationOfTheSwitches) {
+    PauseMenu menu{Settings{}};
+    selectItem(menu, Item::Post);
+    EXPECT_EQ(menu.label(Item::Post), "POST EFFECTS  < NONE >");
+    menu.handle(press(&MenuInput::right));
+    EXPECT_EQ(menu.settings().video.post, (std::vector<std::string>{"edges"}));
+    menu.handle(press(&MenuInput::right));
+    EXPECT_EQ(menu.settings().video.post, (std::vector<std::string>{"glow"}));
+    menu.handle(press(&MenuInput::right));
+    EXPECT_EQ(menu.settings().video.post, (std::vector<std::string>{"edges", "glow"}));
+    EXPECT_EQ(menu.label(Item::Post), "POST EFFECTS  < EDGES + GLOW >");
+    menu.handle(press(&MenuInput::right));
+    EXPECT_TRUE(menu.settings().video.post.empty()) << "and round to none";
+    menu.handle(press(&MenuInput::left));
+    EXPECT_EQ(menu.settings().video.post, (std::vector<std::string>{"edges", "glow"}));
+    EXPECT_TRUE(menu.takeChanged());
+}
+
 TEST(PauseMenu, DrawsEveryItem) {
     PauseMenu menu{Settings{}};
     sw::render::OverlayList overlay;

@@ -49,7 +49,7 @@ TEST(Settings, MissingFileGivesTheDefaults) {
 TEST(Settings, SaveThenLoadGivesTheSameSettings) {
     const fs::path file = freshDirectory("roundtrip") / "nested" / "settings.json";
     Settings settings;
-    settings.video = {1920, 1080, "ps1.1", false};
+    settings.video = {1920, 1080, "ps1.1", false, {"edges", "glow"}};
     settings.audio = {0.3f, 0.0f, 1.0f};
     settings.bindings[static_cast<size_t>(Action::Fire)] = {GLFW_KEY_LEFT_SHIFT, GLFW_KEY_F};
     saveSettings(file, settings);
@@ -57,6 +57,7 @@ TEST(Settings, SaveThenLoadGivesTheSameSettings) {
     EXPECT_EQ(serializeSettings(loaded), serializeSettings(settings));
     EXPECT_EQ(loaded.video.tier, "ps1.1");
     EXPECT_FALSE(loaded.video.vsync);
+    EXPECT_EQ(loaded.video.post, (std::vector<std::string>{"edges", "glow"}));
     EXPECT_EQ(loaded.keys(Action::Fire), (std::vector<int>{GLFW_KEY_LEFT_SHIFT, GLFW_KEY_F}));
 }
 
@@ -109,6 +110,8 @@ TEST(Settings, BrokenFilesNameTheFileAndTheField) {
     EXPECT_NE(errorOf(R"({"bindings": {"jump": []}})").find("bindings.jump: must be a non-empty list"), std::string::npos);
     EXPECT_NE(errorOf(R"({"bindings": {"jump": [32]}})").find("bindings.jump: 32 is not a key name"), std::string::npos);
     EXPECT_NE(errorOf(R"({"version": 2})").find("version"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"video": {"post": "edges"}})").find("video.post: must be a list"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"video": {"post": ["shiny"]}})").find("video.post: \"shiny\" is not a post effect"), std::string::npos);
 }
 
 TEST(KeyNames, EveryNameMapsBackToItself) {

@@ -79,20 +79,22 @@ TEST(BloodAtlas, AReceiverWhoseAtlasUvLeavesTheAtlasIsRefusedByName) {
 TEST(BloodRunner, ASceneWithoutReceiversIsRefused) {
     const auto scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets" / "scenes" / "courtyard.gltf").string());
     sw::render::test::TestGpu gpu;
-    sw::render::RendererOptions options;
+    sw::render::RenderSettings options;
     options.width = 64;
     options.height = 64;
-    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, scene, options);
+    sw::render::RenderWorld rendererWorld(scene);
+    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, rendererWorld, options);
     EXPECT_THROW(sw::render::BloodRunner(gpu.context, gpu.shaders, renderer, scene, kBurst, 1.0 / 60), std::runtime_error);
 }
 
 TEST(BloodFilmRegion, OnlyReceiversInTheRegionGetTheFilm) {
     const auto scene = sw::scene::loadGltf(kBloodWall.string());
     sw::render::test::TestGpu gpu;
-    sw::render::RendererOptions options;
+    sw::render::RenderSettings options;
     options.width = 96;
     options.height = 64;
-    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, scene, options);
+    sw::render::RenderWorld rendererWorld(scene);
+    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, rendererWorld, options);
     sw::render::BloodRunner blood(gpu.context, gpu.shaders, renderer, scene, kBurst, 1.0 / 60);
     EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 1).statistics.bloodFilmDraws, 4u) << "no region: every receiver";
     blood.setRegions({{{-1.0f, 2.0f, -0.5f}, {1.0f, 2.5f, 0.5f}}}); // on the wall, above the floor strip
@@ -113,16 +115,18 @@ class BloodFilmRender : public ::testing::TestWithParam<sw::tiers::Tier> {};
 TEST_P(BloodFilmRender, EachTierDrawsTheFieldAndMatchesItsGolden) {
     const auto scene = sw::scene::loadGltf(kBloodWall.string());
     sw::render::test::TestGpu gpu;
-    sw::render::RendererOptions options;
+    sw::render::RenderSettings options;
     options.width = 320;
     options.height = 240;
     options.tier = GetParam();
     {
-        sw::render::SceneRenderer plain(gpu.context, gpu.shaders, scene, options);
+        sw::render::RenderWorld plainWorld(scene);
+        sw::render::SceneRenderer plain(gpu.context, gpu.shaders, plainWorld, options);
         EXPECT_EQ(sw::render::renderHeadless(gpu.context, plain, 2).statistics.bloodFilmDraws, 0u)
             << "without a field the receivers are drawn once, as any surface";
     }
-    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, scene, options);
+    sw::render::RenderWorld rendererWorld(scene);
+    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, rendererWorld, options);
     sw::render::BloodRunner blood(gpu.context, gpu.shaders, renderer, scene, kBurst, 1.0 / 60);
     const auto result = sw::render::renderHeadless(gpu.context, renderer, 150);
     EXPECT_EQ(gpu.context.validationMessages(), 0);

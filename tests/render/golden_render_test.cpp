@@ -44,10 +44,11 @@ TEST_P(GoldenRender, MatchesGoldenWithNoValidationMessages) {
     sw::render::test::TestGpu gpu;
     auto& context = gpu.context;
     auto& shaders = gpu.shaders;
-    sw::render::RendererOptions rendererOptions;
+    sw::render::RenderSettings rendererOptions;
     rendererOptions.width = 320;
     rendererOptions.height = 240;
-    sw::render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
+    sw::render::RenderWorld rendererWorld(scene);
+    sw::render::SceneRenderer renderer(context, shaders, rendererWorld, rendererOptions);
     // Three frames: the ring wraps, so frame-to-frame hazards are exercised too.
     const auto result = sw::render::renderHeadless(context, renderer, 3);
     EXPECT_EQ(context.validationMessages(), 0);
@@ -72,7 +73,7 @@ TEST_P(EdgeRender, EachTierDarkensItsEdgesAndMatchesItsGolden) {
     sw::render::test::TestGpu gpu;
     auto& context = gpu.context;
     auto& shaders = gpu.shaders;
-    sw::render::RendererOptions rendererOptions;
+    sw::render::RenderSettings rendererOptions;
     rendererOptions.width = 320;
     rendererOptions.height = 240;
     rendererOptions.tier = GetParam();
@@ -81,11 +82,13 @@ TEST_P(EdgeRender, EachTierDarkensItsEdgesAndMatchesItsGolden) {
             if (pass.name == "edges") return true;
         return false;
     };
-    sw::render::SceneRenderer plain(context, shaders, scene, rendererOptions);
+    sw::render::RenderWorld plainWorld(scene);
+    sw::render::SceneRenderer plain(context, shaders, plainWorld, rendererOptions);
     const auto without = sw::render::renderHeadless(context, plain, 2);
     EXPECT_FALSE(hasPostPass(without)) << "off, the effect costs nothing";
     rendererOptions.post = {{"edges", ""}};
-    sw::render::SceneRenderer edged(context, shaders, scene, rendererOptions);
+    sw::render::RenderWorld edgedWorld(scene);
+    sw::render::SceneRenderer edged(context, shaders, edgedWorld, rendererOptions);
     const auto with = sw::render::renderHeadless(context, edged, 3);
     EXPECT_TRUE(hasPostPass(with));
     EXPECT_EQ(with.statistics.postPasses, 1u);
@@ -114,14 +117,16 @@ class GlowRender : public ::testing::TestWithParam<sw::tiers::Tier> {};
 TEST_P(GlowRender, BrightPartsBloomAbovePs11AndMatchTheGolden) {
     const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
     sw::render::test::TestGpu gpu;
-    sw::render::RendererOptions options;
+    sw::render::RenderSettings options;
     options.width = 320;
     options.height = 240;
     options.tier = GetParam();
-    sw::render::SceneRenderer plain(gpu.context, gpu.shaders, scene, options);
+    sw::render::RenderWorld plainWorld(scene);
+    sw::render::SceneRenderer plain(gpu.context, gpu.shaders, plainWorld, options);
     const auto without = sw::render::renderHeadless(gpu.context, plain, 2);
     options.post = {{"glow", ""}};
-    sw::render::SceneRenderer glowing(gpu.context, gpu.shaders, scene, options);
+    sw::render::RenderWorld glowingWorld(scene);
+    sw::render::SceneRenderer glowing(gpu.context, gpu.shaders, glowingWorld, options);
     const auto with = sw::render::renderHeadless(gpu.context, glowing, 3);
     EXPECT_EQ(gpu.context.validationMessages(), 0);
     if (!sw::render::findPostEffect("glow")->availableAt(GetParam())) {
@@ -150,11 +155,12 @@ INSTANTIATE_TEST_SUITE_P(Tiers, GlowRender, ::testing::ValuesIn(sw::tiers::kAllT
 TEST(PostEffects, EdgesThenGlowChainWithoutHazards) {
     const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
     sw::render::test::TestGpu gpu;
-    sw::render::RendererOptions options;
+    sw::render::RenderSettings options;
     options.width = 160;
     options.height = 120;
     options.post = {{"glow", ""}, {"edges", ""}}; // applied in the table's order: edges first
-    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, scene, options);
+    sw::render::RenderWorld rendererWorld(scene);
+    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, rendererWorld, options);
     const auto result = sw::render::renderHeadless(gpu.context, renderer, 4);
     EXPECT_EQ(result.statistics.postPasses, 2u);
     EXPECT_EQ(gpu.context.validationMessages(), 0);
@@ -171,22 +177,24 @@ class SwayRender : public ::testing::TestWithParam<sw::tiers::Tier> {};
 TEST_P(SwayRender, SwayingVerticesFollowTheTimeAndMatchTheGolden) {
     const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/sway_banners.gltf").string());
     sw::render::test::TestGpu gpu;
-    sw::render::RendererOptions options;
+    sw::render::RenderSettings options;
     options.width = 320;
     options.height = 240;
     options.tier = GetParam();
-    sw::render::SceneRenderer early(gpu.context, gpu.shaders, scene, options);
-    early.setTime(0.5);
+    sw::render::RenderWorld earlyWorld(scene);
+    sw::render::SceneRenderer early(gpu.context, gpu.shaders, earlyWorld, options);
+    earlyWorld.setTime(0.5);
     const auto atHalf = sw::render::renderHeadless(gpu.context, early, 2);
-    sw::render::SceneRenderer late(gpu.context, gpu.shaders, scene, options);
-    late.setTime(1.4);
+    sw::render::RenderWorld lateWorld(scene);
+    sw::render::SceneRenderer late(gpu.context, gpu.shaders, lateWorld, options);
+    lateWorld.setTime(1.4);
     const auto atLater = sw::render::renderHeadless(gpu.context, late, 4);
     EXPECT_TRUE(atLater.statistics.shadowPassRun) << "swaying casters re-render the shadow every frame";
     size_t moved = 0;
     for (size_t i = 0; i < atHalf.image.pixels.size(); i += 4)
         moved += std::abs(int(atHalf.image.pixels[i]) - int(atLater.image.pixels[i])) > 24;
     EXPECT_GT(moved, atHalf.image.pixels.size() / 4 / 200) << "the banners swung";
-    late.setTime(0.5);
+    lateWorld.setTime(0.5);
     EXPECT_EQ(sw::render::renderHeadless(gpu.context, late, 1).image.pixels, atHalf.image.pixels)
         << "the same time, the same picture";
     EXPECT_EQ(gpu.context.validationMessages(), 0);
@@ -203,10 +211,11 @@ TEST(SkinnedRender, PosedByAClipMatchesGolden) {
     sw::render::test::TestGpu gpu;
     auto& context = gpu.context;
     auto& shaders = gpu.shaders;
-    sw::render::RendererOptions rendererOptions;
+    sw::render::RenderSettings rendererOptions;
     rendererOptions.width = 320;
     rendererOptions.height = 240;
-    sw::render::SceneRenderer renderer(context, shaders, scene, rendererOptions);
+    sw::render::RenderWorld rendererWorld(scene);
+    sw::render::SceneRenderer renderer(context, shaders, rendererWorld, rendererOptions);
     const auto rest = sw::render::renderHeadless(context, renderer, 1);
 
     std::vector<sw::scene::Transform> pose = sw::scene::restPose(scene);
@@ -219,7 +228,7 @@ TEST(SkinnedRender, PosedByAClipMatchesGolden) {
     ASSERT_GE(body, 0);
     const auto joints = sw::scene::jointMatrices(scene.skins[size_t(scene.nodes[size_t(body)].skin)],
                                                  sw::scene::nodeWorlds(scene, pose));
-    renderer.setSkinPose(body, joints);
+    rendererWorld.setSkinPose(body, joints);
     const auto posed = sw::render::renderHeadless(context, renderer, 3); // every frame in flight skins its copy
     EXPECT_TRUE(posed.statistics.shadowPassRun || posed.frameTimes.size() > 1);
     EXPECT_EQ(context.validationMessages(), 0);
@@ -231,5 +240,5 @@ TEST(SkinnedRender, PosedByAClipMatchesGolden) {
     const auto compare = sw::render::compareWithGolden(posed.image, fs::path(SW_SOURCE_DIR) / "tests" / "goldens" / "prisoner_run.png",
                                                      fs::path(SW_TEST_OUTPUT_DIR) / "golden");
     EXPECT_TRUE(compare.matches) << compare.message;
-    EXPECT_THROW(renderer.setSkinPose(body, std::vector<glm::mat4>(3)), std::invalid_argument);
+    EXPECT_THROW(rendererWorld.setSkinPose(body, std::vector<glm::mat4>(3)), std::invalid_argument);
 }

@@ -46,10 +46,11 @@ Rendered render(sw::tiers::Tier tier, const OverlayList& list) {
     sw::vk::Context context(options);
     ShaderLibrary shaders(context.device(), fs::path(SW_SOURCE_DIR) / "shaders", sw::shader::SpirvCache::defaultDirectory());
     const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SHARED_DIR) / "assets" / "gltf-samples" / "Box.gltf").string());
-    RendererOptions rendererOptions;
+    RenderSettings rendererOptions;
     rendererOptions.width = rendererOptions.height = kSize;
     rendererOptions.tier = tier;
-    SceneRenderer renderer(context, shaders, scene, rendererOptions);
+    RenderWorld rendererWorld(scene);
+    SceneRenderer renderer(context, shaders, rendererWorld, rendererOptions);
     Rendered out;
     out.plain = renderHeadless(context, renderer, 2).image;
     struct Overlay : FrameContributor {

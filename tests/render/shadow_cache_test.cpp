@@ -26,28 +26,34 @@ TEST(ShadowCache, MovingCasterLeavesNoTrail) {
     sw::render::test::TestGpu gpu;
     auto& context = gpu.context;
     auto& shaders = gpu.shaders;
-    sw::render::RendererOptions rendererOptions;
+    sw::render::RenderSettings rendererOptions;
     rendererOptions.width = 320;
     rendererOptions.height = 240;
 
-    sw::render::SceneRenderer moving(context, shaders, scene, rendererOptions);
+    sw::render::RenderWorld movingWorld(scene);
+
+    sw::render::SceneRenderer moving(context, shaders, movingWorld, rendererOptions);
     sw::render::HeadlessPresenter presenter(context, moving.outputExtent());
     std::optional<sw::render::Rgba8Image> last;
     uint32_t partialFrames = 0;
+    // Frame 0 leaves the crate where the scene has it (no change for the world); frame 1
+    // moves it, which makes it a moving caster and the rest a cache; later frames reuse that.
     for (int frame = 0; frame <= 12; ++frame) {
-        moving.setNodeWorld(crate, crateAt(-2.5f + 0.4f * static_cast<float>(frame)));
+        movingWorld.setNodeWorld(crate, crateAt(-2.5f + 0.4f * static_cast<float>(frame)));
         last = presenter.frame(moving, frame == 12);
         const auto& stats = moving.statistics();
-        if (frame > 0) {
+        if (frame > 1) {
             EXPECT_TRUE(stats.staticShadowsReused) << "frame " << frame;
             if (stats.shadowTilesCopied < 32 * 32) ++partialFrames;
         }
     }
     presenter.waitIdle();
-    EXPECT_GT(partialFrames, 10u) << "frames after the first restore only the tiles the crate touched";
+    EXPECT_GT(partialFrames, 9u) << "frames after the first restore only the tiles the crate touched";
 
-    sw::render::SceneRenderer fresh(context, shaders, scene, rendererOptions);
-    fresh.setNodeWorld(crate, crateAt(-2.5f + 0.4f * 12.0f));
+    sw::render::RenderWorld freshWorld(scene);
+
+    sw::render::SceneRenderer fresh(context, shaders, freshWorld, rendererOptions);
+    freshWorld.setNodeWorld(crate, crateAt(-2.5f + 0.4f * 12.0f));
     const auto direct = sw::render::renderHeadless(context, fresh, 1);
     ASSERT_TRUE(last.has_value());
     EXPECT_EQ(last->pixels, direct.image.pixels) << "the incrementally restored shadow map differs from a fresh one";

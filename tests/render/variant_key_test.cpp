@@ -89,10 +89,11 @@ TEST_P(CompiledVariants, OnlyTheVariantsTheSceneUses) {
     sw::vk::Context context(options);
     ShaderLibrary shaders(context.device(), fs::path(SW_SOURCE_DIR) / "shaders", sw::shader::SpirvCache::defaultDirectory());
     for (Tier tier : sw::tiers::kAllTiers) {
-        RendererOptions rendererOptions;
+        RenderSettings rendererOptions;
         rendererOptions.width = rendererOptions.height = 64;
         rendererOptions.tier = tier;
-        SceneRenderer renderer(context, shaders, scene, rendererOptions);
+        RenderWorld rendererWorld(scene);
+        SceneRenderer renderer(context, shaders, rendererWorld, rendererOptions);
         EXPECT_EQ(renderer.litVariantCount(), GetParam().litVariants) << sw::tiers::tierName(tier);
     }
     EXPECT_EQ(context.validationMessages(), 0);

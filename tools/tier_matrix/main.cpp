@@ -92,12 +92,13 @@ int main(int argc, char** argv) {
             const scene::Scene loaded = scene::loadGltf(scene.file.string());
             for (tiers::Tier tier : tiers::kAllTiers) {
                 const std::string tierName(tiers::tierName(tier));
-                render::RendererOptions options;
+                render::RenderSettings options;
                 options.width = width;
                 options.height = height;
                 options.tier = tier;
                 options.post = scene.post;
-                render::SceneRenderer renderer(context, shaders, loaded, options);
+                render::RenderWorld rendererWorld(loaded);
+                render::SceneRenderer renderer(context, shaders, rendererWorld, options);
                 // A blood scene runs its spray long enough for drops to land, run and dry.
                 std::unique_ptr<render::BloodRunner> blood;
                 if (scene.blood)

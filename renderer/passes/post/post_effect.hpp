@@ -1,7 +1,7 @@
 #pragma once
 // A post effect: passes that read the finished scene (frame.color, frame.depth) and leave
 // frame.color as their output. The effects a renderer runs are data: a list of choices
-// (RendererOptions::post) looked up in one table of kinds (post_effects.cpp), applied in
+// (RenderSettings::post) looked up in one table of kinds (post_effects.cpp), applied in
 // the table's order. Adding one is its pass file, its shaders, one line in that table,
 // and its test.
 #include "frame_state.hpp"

@@ -1,0 +1,47 @@
+#include "render_flags.hpp"
+
+#include "spirv_cache.hpp"
+
+namespace sw::game {
+
+void addRenderFlags(CLI::App& command, RenderFlags& flags) {
+    flags.command = &command;
+    addTierOptions(command, flags.tiers);
+    command.add_option("--width", flags.settings.width, "frame width in pixels")->check(CLI::Range(16u, 8192u));
+    command.add_option("--height", flags.settings.height, "frame height in pixels")->check(CLI::Range(16u, 8192u));
+    command.add_flag("--vsync,!--no-vsync", flags.settings.vsync, "wait for vertical sync in a window (default on)");
+    command.add_option("--frames-in-flight", flags.settings.framesInFlight,
+                       "frames the CPU records ahead of the GPU (default 2)")
+        ->check(CLI::Range(1u, 4u));
+    addPostEffectOptions(command, flags.post);
+    command.add_option("--device", flags.device, "use the first Vulkan device whose name contains this text");
+    command.add_flag("--validation,!--no-validation", flags.validation,
+                     "enable the Khronos validation layer (default: on when SW_VALIDATION=1); any message fails the run");
+    command.add_option("--cache-dir", flags.cacheDir, "SPIR-V and pipeline cache folder (default: XDG cache)");
+    command.add_flag("--frame-graph", flags.frameGraph,
+                     "print the last frame's passes in the order they ran: what each reads and writes, its barriers, "
+                     "and the passes culled");
+}
+
+bool RenderFlags::given(const char* flag) const {
+    const CLI::Option* option = command ? command->get_option_no_throw(flag) : nullptr;
+    return option && option->count() > 0;
+}
+
+vk::ContextOptions contextOptions(const RenderFlags& flags, std::vector<const char*> windowExtensions) {
+    vk::ContextOptions options;
+    options.validation = flags.validation;
+    options.deviceName = flags.device;
+    options.cacheDirectory = flags.cacheDir.empty() ? shader::SpirvCache::defaultDirectory() : std::filesystem::path(flags.cacheDir);
+    options.swapchain = !windowExtensions.empty();
+    options.instanceExtensions = std::move(windowExtensions);
+    return options;
+}
+
+render::RenderSettings renderSettings(const RenderFlags& flags) {
+    render::RenderSettings settings = flags.settings;
+    settings.post = chosenPostEffects(flags.post);
+    return settings;
+}
+
+} // namespace sw::game
