@@ -7,7 +7,7 @@
 //          and the sun's shadow filtered from 4 taps.
 //   ps2.0: forward differences (3 taps), the half vector from the vertex, one shadow tap.
 // The atlas's axes are taken as the surface's tangent frame (the level generator lays
-// the atlas out along TEXCOORD_0's axes); frame.shadowParams.zw is one atlas texel.
+// the atlas out along TEXCOORD_0's axes); frame.bloodAtlasTexel.xy is one atlas texel.
 #include "include/blood_bindings.glsl"
 
 layout(location = 0) in vec2 inAtlasUv;
@@ -26,7 +26,7 @@ const float FILM_SHININESS = 96.0;
 const float FILM_GLOSS = 1.6;
 
 void main() {
-    vec2 texel = frame.shadowParams.zw;
+    vec2 texel = frame.bloodAtlasTexel.xy;
     float wet = texture(bloodDisplay, inAtlasUv).r;
 #if TIER >= 30
     // ps3.0 branches: a dry pixel (most of the scissored region) skips the rest. The
@@ -40,7 +40,7 @@ void main() {
     vec2 gradient = vec2(right - left, up - down) * 0.5;
     vec3 v = normalize(frame.cameraPosition.xyz - inWorldPosition);
     vec3 h = normalize(frame.sunDirection.xyz + v);
-    vec2 shadowTexel = vec2(frame.shadowParams.y * 0.5);
+    vec2 shadowTexel = vec2(frame.shadowBias.y * 0.5);
     float shadow = 0.25 * (textureLod(shadowMap, vec3(inShadowCoord.xy + vec2(-shadowTexel.x, -shadowTexel.y), inShadowCoord.z), 0.0) +
                            textureLod(shadowMap, vec3(inShadowCoord.xy + vec2(shadowTexel.x, -shadowTexel.y), inShadowCoord.z), 0.0) +
                            textureLod(shadowMap, vec3(inShadowCoord.xy + vec2(-shadowTexel.x, shadowTexel.y), inShadowCoord.z), 0.0) +

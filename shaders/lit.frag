@@ -79,12 +79,12 @@ void main() {
 // the taps inside the branch take an explicit LOD: implicit-LOD sampling is not allowed
 // in non-uniform flow control.
 float shadowTap(vec2 offsetTexels) {
-    return texture(shadowMap, vec3(inShadowCoord.xy + offsetTexels * frame.shadowParams.y, inShadowCoord.z));
+    return texture(shadowMap, vec3(inShadowCoord.xy + offsetTexels * frame.shadowBias.y, inShadowCoord.z));
 }
 
 // Inside the early-out branch: explicit LOD (the map has one level).
 float shadowTapInBranch(vec2 offsetTexels) {
-    return textureLod(shadowMap, vec3(inShadowCoord.xy + offsetTexels * frame.shadowParams.y, inShadowCoord.z), 0.0);
+    return textureLod(shadowMap, vec3(inShadowCoord.xy + offsetTexels * frame.shadowBias.y, inShadowCoord.z), 0.0);
 }
 
 float sunShadow() {

@@ -71,7 +71,7 @@ void main() {
     // biased depth are ready here: ps1.1 needs an unmodified interpolant, and the other
     // tiers save the arithmetic per pixel. xyz: shadow map uv and depth.
     vec4 shadowClip = frame.lightViewProjection * world;
-    outShadowCoord = vec4(shadowClip.xy * 0.5 + 0.5, shadowClip.z - frame.shadowParams.x, 1.0);
+    outShadowCoord = vec4(shadowClip.xy * 0.5 + 0.5, shadowClip.z - frame.shadowBias.x, 1.0);
 #if TIER == 11
     vec3 n = normalize(normalMatrix() * inNormal);
 #ifdef USES_TANGENT

@@ -1,7 +1,8 @@
 #version 460
 // The atlas holds premultiplied white coverage, so one multiply tints glyphs and fills
 // rectangles alike: a single texture read and a single arithmetic slot at every tier.
-layout(set = 0, binding = 0) uniform sampler2D fontAtlas;
+#include "include/overlay_contract.h"
+layout(set = 0, binding = SW_OVERLAY_BINDING_FONT) uniform sampler2D fontAtlas;
 
 layout(location = 0) in vec4 inColour;
 layout(location = 1) in vec2 inUv;

@@ -7,9 +7,8 @@ layout(location = 1) in vec4 inRect;   // per instance: x, y, width, height in p
 layout(location = 2) in vec4 inAtlas;  // u0, v0, u1, v1
 layout(location = 3) in vec4 inColour; // premultiplied
 
-layout(push_constant) uniform OverlayPush {
-    vec4 pixelToClip; // 2 / width, 2 / height, -1, -1
-} target;
+#include "include/overlay_contract.h"
+layout(push_constant, std430) uniform OverlayBlock { OverlayPush target; };
 
 layout(location = 0) out vec4 outColour;
 layout(location = 1) out vec2 outUv;

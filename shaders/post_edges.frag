@@ -1,16 +1,13 @@
 #version 460
-// The edge post effect (renderer/render/edge_pass.hpp): the lit frame with its edges darkened.
+// The edge post effect (renderer/passes/post/edge_pass.hpp): the lit frame with its edges darkened.
 //   TIER 11: a Roberts cross of colour: |a - d|^2 + |b - c|^2 over the 2x2 taps.
 //   TIER 20: Sobel on luminance, 3x3 taps at offsets computed here.
 //   TIER 30: the same, and depth edges: the depth's Laplacian relative to 1 - depth
 //            (proportional to 1/z), zero on planes, large at silhouettes and creases.
-layout(set = 0, binding = 0) uniform sampler2D sceneColor;
-layout(set = 0, binding = 1) uniform sampler2D sceneDepth;
+#include "include/edge_push.glsl"
+layout(set = 0, binding = SW_EDGE_BINDING_COLOR) uniform sampler2D sceneColor;
+layout(set = 0, binding = SW_EDGE_BINDING_DEPTH) uniform sampler2D sceneDepth;
 
-layout(push_constant, std430) uniform EdgeBlock {
-    vec4 texel;  // 1/width, 1/height
-    vec4 params; // colour strength, depth strength, unused, colour threshold * colour strength
-} post;
 
 layout(location = 0) in vec2 inUv;
 #if TIER == 11
@@ -40,7 +37,7 @@ void main() {
     vec3 p = a - d;
     vec3 q = b - c;
     // (difference - threshold) * strength as one mad: ps1.1 has 8 slots.
-    float edge = clamp((dot(p, p) + dot(q, q)) * post.params.x - post.params.w, 0.0, 1.0);
+    float edge = clamp((dot(p, p) + dot(q, q)) * post.strengths.x - post.strengths.w, 0.0, 1.0);
     outColor = vec4(a * (1.0 - edge), 1.0);
 #else
     float tl = luminance(vec2(-1.0, -1.0)), t = luminance(vec2(0.0, -1.0)), tr = luminance(vec2(1.0, -1.0));
@@ -49,12 +46,12 @@ void main() {
     float gx = (tr + 2.0 * r + br) - (tl + 2.0 * l + bl);
     float gy = (bl + 2.0 * b + br) - (tl + 2.0 * t + tr);
     // Sobel's weights sum to 4 a side: / 16 puts its square on the Roberts cross's scale.
-    float edge = clamp((gx * gx + gy * gy) * (1.0 / 16.0) * post.params.x - post.params.w, 0.0, 1.0);
+    float edge = clamp((gx * gx + gy * gy) * (1.0 / 16.0) * post.strengths.x - post.strengths.w, 0.0, 1.0);
 #if TIER >= 30
     float centre = depthAt(vec2(0.0));
     float laplacian = depthAt(vec2(-1.0, 0.0)) + depthAt(vec2(1.0, 0.0)) + depthAt(vec2(0.0, -1.0)) +
                       depthAt(vec2(0.0, 1.0)) - 4.0 * centre;
-    edge = max(edge, clamp(abs(laplacian) / max(1.0 - centre, 1e-5) * post.params.y, 0.0, 1.0));
+    edge = max(edge, clamp(abs(laplacian) / max(1.0 - centre, 1e-5) * post.strengths.y, 0.0, 1.0));
 #endif
     outColor = vec4(texture(sceneColor, inUv).rgb * (1.0 - edge), 1.0);
 #endif

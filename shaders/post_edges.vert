@@ -1,12 +1,9 @@
 #version 460
-// The edge post effect's full-screen triangle (renderer/render/edge_pass.hpp). At ps1.1
+// The edge post effect's full-screen triangle (renderer/passes/post/edge_pass.hpp). At ps1.1
 // the four Roberts-cross taps come from here: its pixel shader reads interpolants only.
 layout(location = 0) in vec2 inPosition; // clip space
 
-layout(push_constant, std430) uniform EdgeBlock {
-    vec4 texel;  // 1/width, 1/height
-    vec4 params; // colour strength, depth strength, unused, colour threshold * colour strength
-} post;
+#include "include/edge_push.glsl"
 
 layout(location = 0) out vec2 outUv;
 #if TIER == 11

@@ -1,9 +1,9 @@
 #version 460
 // One direction of the glow's separable blur (glow.step says which): binomial weights,
-// 9 taps at ps3.0, 5 at ps2.0 (renderer/render/glow_pass.hpp).
+// 9 taps at ps3.0, 5 at ps2.0 (renderer/passes/post/glow_pass.hpp).
 #include "include/glow_push.glsl"
 
-layout(set = 0, binding = 0) uniform sampler2D glowSource;
+layout(set = 0, binding = SW_GLOW_BINDING_SOURCE) uniform sampler2D glowSource;
 layout(location = 0) in vec2 inUv;
 layout(location = 0) out vec4 outColor;
 

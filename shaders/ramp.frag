@@ -43,10 +43,10 @@ void main() {
     vec3 x = base.rgb * ramp * sun;
     outColor = vec4(x * 0.4 + lit * (x * 0.6 + inHighlight), 1.0); // opaque: the ramp has no alpha mask
 #else
-    float lit = (texture(shadowMap, vec3(inShadowCoord.xy + vec2(-0.5, -0.5) * frame.shadowParams.y, inShadowCoord.z)) +
-                 texture(shadowMap, vec3(inShadowCoord.xy + vec2(0.5, -0.5) * frame.shadowParams.y, inShadowCoord.z)) +
-                 texture(shadowMap, vec3(inShadowCoord.xy + vec2(-0.5, 0.5) * frame.shadowParams.y, inShadowCoord.z)) +
-                 texture(shadowMap, vec3(inShadowCoord.xy + vec2(0.5, 0.5) * frame.shadowParams.y, inShadowCoord.z))) * 0.25;
+    float lit = (texture(shadowMap, vec3(inShadowCoord.xy + vec2(-0.5, -0.5) * frame.shadowBias.y, inShadowCoord.z)) +
+                 texture(shadowMap, vec3(inShadowCoord.xy + vec2(0.5, -0.5) * frame.shadowBias.y, inShadowCoord.z)) +
+                 texture(shadowMap, vec3(inShadowCoord.xy + vec2(-0.5, 0.5) * frame.shadowBias.y, inShadowCoord.z)) +
+                 texture(shadowMap, vec3(inShadowCoord.xy + vec2(0.5, 0.5) * frame.shadowBias.y, inShadowCoord.z))) * 0.25;
     vec3 n = normalize(inNormal) * (gl_FrontFacing ? 1.0 : -1.0);
     vec3 v = normalize(frame.cameraPosition.xyz - inWorldPosition);
     vec3 l = frame.sunDirection.xyz;

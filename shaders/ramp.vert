@@ -31,7 +31,7 @@ void main() {
     outUv = inUv;
 #endif
     vec4 shadowClip = frame.lightViewProjection * world;
-    outShadowCoord = vec4(shadowClip.xy * 0.5 + 0.5, shadowClip.z - frame.shadowParams.x, 1.0);
+    outShadowCoord = vec4(shadowClip.xy * 0.5 + 0.5, shadowClip.z - frame.shadowBias.x, 1.0);
 #if TIER != 11
     outWorldPosition = world.xyz;
     outNormal = normalMatrix() * inNormal;

@@ -32,6 +32,6 @@ void main() {
                                              step(0.0, dot(n, frame.sunDirection.xyz)));
     outUv = inUv;
     vec4 shadowClip = frame.lightViewProjection * world;
-    outShadowCoord = vec4(shadowClip.xy * 0.5 + 0.5, shadowClip.z - frame.shadowParams.x, 1.0);
+    outShadowCoord = vec4(shadowClip.xy * 0.5 + 0.5, shadowClip.z - frame.shadowBias.x, 1.0);
     gl_Position = frame.viewProjection * world;
 }

@@ -4,6 +4,7 @@
 
 #include "check.hpp"
 #include "graphics_pipeline.hpp"
+#include "overlay_contract.h"
 #include "sampler.hpp"
 #include "upload.hpp"
 
@@ -14,10 +15,6 @@ namespace sw::render {
 namespace {
 
 constexpr float kCorners[8] = {0, 0, 1, 0, 0, 1, 1, 1}; // a 4-vertex strip
-
-struct OverlayPush {
-    float pixelToClip[4];
-};
 
 } // namespace
 
@@ -50,12 +47,13 @@ OverlayPass::OverlayPass(vk::Context& context, ShaderLibrary& shaders, tiers::Ti
     sampler_ = vk::createClampedSampler(device, VK_FILTER_NEAREST, "overlay sampler");
     const VkSampler sampler = sampler_.get();
 
-    const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
-                                               nullptr};
-    set_ = vk::SingleSet(device, {&binding, 1}, {VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(OverlayPush)}, "overlay set");
+    const VkDescriptorSetLayoutBinding binding{SW_OVERLAY_BINDING_FONT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                               VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    set_ = vk::SingleSet(device, {&binding, 1}, {VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(gpu::OverlayPush)}, "overlay set");
     const VkDescriptorImageInfo image{sampler, atlas_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = set_.set;
+    write.dstBinding = SW_OVERLAY_BINDING_FONT;
     write.descriptorCount = 1;
     write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     write.pImageInfo = &image;
@@ -98,7 +96,7 @@ void OverlayPass::record(VkCommandBuffer cmd, uint32_t slotIndex, VkExtent2D tar
     dropped_ += list.quads().size() - count;
     std::memcpy(buffer.mapped(), list.quads().data(), count * sizeof(OverlayQuad));
     buffer.flush(context_.device());
-    const OverlayPush push{{2.0f / static_cast<float>(target.width), 2.0f / static_cast<float>(target.height), -1.0f, -1.0f}};
+    const gpu::OverlayPush push{{2.0f / static_cast<float>(target.width), 2.0f / static_cast<float>(target.height), -1.0f, -1.0f}};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, set_.pipelineLayout.get(), 0, 1, &set_.set, 0, nullptr);
     vkCmdPushConstants(cmd, set_.pipelineLayout.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof push, &push);

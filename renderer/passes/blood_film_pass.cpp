@@ -5,6 +5,7 @@
 #include "graphics_pipeline.hpp"
 #include "sampler.hpp"
 #include "scene.hpp"
+#include "scene_bindings.h"
 #include "shared_types.h"
 
 #include <algorithm>
@@ -49,7 +50,7 @@ BloodFilmPass::BloodFilmPass(vk::Context& context, ShaderLibrary& shaders, tiers
     sampler_ = vk::createClampedSampler(device, VK_FILTER_LINEAR, "blood film sampler");
 
     const VkDescriptorSetLayoutBinding bindings[] = {
-        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+        {SW_BLOOD_FILM_BINDING_DISPLAY, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
     // The scene's push constants and frame set (set 0), shared with the lit pass.
     const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::DrawConstants)};
     const VkDescriptorSetLayout frame = layouts.frame.get();
@@ -69,7 +70,8 @@ BloodFilmPass::BloodFilmPass(vk::Context& context, ShaderLibrary& shaders, tiers
 
 void BloodFilmPass::bind(VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, set_.pipelineLayout.get(), 1, 1, &set, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, set_.pipelineLayout.get(), SW_SET_BLOOD_FILM, 1, &set, 0,
+                            nullptr);
 }
 
 void BloodFilmPass::declare(FrameState& frame, const ScenePassContext& scene) {

@@ -1,5 +1,6 @@
 #include "draw_recorder.hpp"
 
+#include "scene_bindings.h"
 #include "view.hpp"
 
 #include <algorithm>
@@ -21,7 +22,7 @@ void DrawRecorder::draw(const Draw& draw, bool bindMaterial, uint32_t lightIndex
                        &constants);
     if (bindMaterial) {
         const VkDescriptorSet set = scene_.materialSet(draw.material);
-        vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 1, 1, &set, 0, nullptr);
+        vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, SW_SET_MATERIAL, 1, &set, 0, nullptr);
     }
     // Static draws share the scene's vertex buffer; skinned ones read this frame's dynamic one.
     const VkBuffer vertices = scene_.vertexBufferFor(draw, slot_);

@@ -7,6 +7,7 @@
 #include "light_volume.hpp"
 #include "normalization_cube.hpp"
 #include "sampler.hpp"
+#include "scene_bindings.h"
 
 #include <cstring>
 
@@ -57,20 +58,22 @@ FrameUniformRing::FrameUniformRing(vk::Context& context, const SceneLayouts& lay
         const VkDescriptorImageInfo cube{lookupSampler_.get(), normalizationCube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         const VkDescriptorImageInfo volume{lookupSampler_.get(), lightVolume_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         const VkDescriptorImageInfo ramp{lookupSampler_.get(), falloffRamp_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkWriteDescriptorSet writes[6]{};
-        writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 0, 0, 1,
-                     VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &buffer, nullptr};
-        writes[1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 1, 0, 1,
-                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &image, nullptr, nullptr};
-        writes[2] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 2, 0, 1,
-                     VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, nullptr, &lights, nullptr};
-        writes[3] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 3, 0, 1,
-                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &cube, nullptr, nullptr};
-        writes[4] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 4, 0, 1,
-                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &volume, nullptr, nullptr};
-        writes[5] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], 5, 0, 1,
-                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &ramp, nullptr, nullptr};
-        vkUpdateDescriptorSets(device.get(), 6, writes, 0, nullptr);
+        const auto bufferWrite = [&](uint32_t bindingIndex, VkDescriptorType type, const VkDescriptorBufferInfo* info) {
+            return VkWriteDescriptorSet{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], bindingIndex, 0, 1, type,
+                                        nullptr, info, nullptr};
+        };
+        const auto imageWrite = [&](uint32_t bindingIndex, const VkDescriptorImageInfo* info) {
+            return VkWriteDescriptorSet{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], bindingIndex, 0, 1,
+                                        VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, info, nullptr, nullptr};
+        };
+        const VkWriteDescriptorSet writes[SW_FRAME_BINDING_COUNT] = {
+            bufferWrite(SW_FRAME_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &buffer),
+            imageWrite(SW_FRAME_BINDING_SHADOW_MAP, &image),
+            bufferWrite(SW_FRAME_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, &lights),
+            imageWrite(SW_FRAME_BINDING_NORMALIZATION_CUBE, &cube),
+            imageWrite(SW_FRAME_BINDING_LIGHT_VOLUME, &volume),
+            imageWrite(SW_FRAME_BINDING_FALLOFF_RAMP, &ramp)};
+        vkUpdateDescriptorSets(device.get(), SW_FRAME_BINDING_COUNT, writes, 0, nullptr);
         device.setName(sets_[i], "frame set " + std::to_string(i));
     }
 }
@@ -87,7 +90,7 @@ void FrameUniformRing::write(uint32_t slot, const gpu::FrameUniforms& frame, con
 
 void FrameUniformRing::bind(VkCommandBuffer cmd, VkPipelineLayout layout, uint32_t slot, uint32_t lightMask) const {
     const auto offset = static_cast<uint32_t>(lightStride_ * lightMask);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets_.at(slot), 1, &offset);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, SW_SET_FRAME, 1, &sets_.at(slot), 1, &offset);
 }
 
 } // namespace sw::render

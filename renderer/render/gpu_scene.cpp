@@ -6,6 +6,7 @@
 #include "draw_chunks.hpp"
 #include "check.hpp"
 #include "mipmaps.hpp"
+#include "scene_bindings.h"
 #include "shared_types.h"
 
 #include <cstring>
@@ -323,17 +324,16 @@ void GpuScene::createMaterials(const scene::Scene& scene, const SceneLayouts& la
         const VkDescriptorImageInfo images[3] = {imageInfo(m.baseColorTexture, true, white_),
                                                  imageInfo(m.normalTexture, false, flatNormal_),
                                                  imageInfo(m.emissiveTexture, true, white_)};
-        VkWriteDescriptorSet writes[4]{};
-        for (uint32_t w = 0; w < 4; ++w) {
-            writes[w].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-            writes[w].dstSet = materialSets_[i];
-            writes[w].dstBinding = w;
-            writes[w].descriptorCount = 1;
-            writes[w].descriptorType = w == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            if (w == 0) writes[w].pBufferInfo = &bufferInfo;
-            else writes[w].pImageInfo = &images[w - 1];
-        }
-        vkUpdateDescriptorSets(device.get(), 4, writes, 0, nullptr);
+        const VkDescriptorImageInfo* textures[] = {&images[0], &images[1], &images[2]};
+        const uint32_t textureBindings[] = {SW_MATERIAL_BINDING_BASE_COLOR, SW_MATERIAL_BINDING_NORMAL,
+                                            SW_MATERIAL_BINDING_EMISSIVE};
+        VkWriteDescriptorSet writes[SW_MATERIAL_BINDING_COUNT]{};
+        writes[0] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, materialSets_[i], SW_MATERIAL_BINDING_UNIFORMS, 0, 1,
+                     VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &bufferInfo, nullptr};
+        for (uint32_t t = 0; t < 3; ++t)
+            writes[t + 1] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, materialSets_[i], textureBindings[t], 0, 1,
+                             VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textures[t], nullptr, nullptr};
+        vkUpdateDescriptorSets(device.get(), SW_MATERIAL_BINDING_COUNT, writes, 0, nullptr);
         device.setName(materialSets_[i], i < scene.materials.size() ? "material " + m.name : "default material");
     }
 }

@@ -1,6 +1,7 @@
 #include "layouts.hpp"
 
 #include "check.hpp"
+#include "scene_bindings.h"
 #include "shared_types.h"
 
 #include <vector>
@@ -27,22 +28,27 @@ VkDescriptorSetLayoutBinding binding(uint32_t index, VkDescriptorType type, VkSh
 
 SceneLayouts::SceneLayouts(const vk::Device& device) {
     const VkShaderStageFlags graphics = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     frame = makeLayout(device,
-                       {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, graphics),
-                        binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT),
+                       {binding(SW_FRAME_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, graphics),
+                        binding(SW_FRAME_BINDING_SHADOW_MAP, sampled, fragment),
                         // The lights that reach the draw (light_sets.hpp), at a dynamic offset; per vertex at ps1.1.
-                        binding(2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, graphics),
-                        binding(3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT),
-                        binding(4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT), // light volume
-                        binding(5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)}, // falloff ramp
+                        binding(SW_FRAME_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, graphics),
+                        binding(SW_FRAME_BINDING_NORMALIZATION_CUBE, sampled, fragment),
+                        binding(SW_FRAME_BINDING_LIGHT_VOLUME, sampled, fragment),
+                        binding(SW_FRAME_BINDING_FALLOFF_RAMP, sampled, fragment)},
                        "frame set layout");
     material = makeLayout(device,
-                          {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, graphics), // ps1.1 lights specular per vertex
-                           binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT),
-                           binding(2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT),
-                           binding(3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)},
+                          {// ps1.1 lights specular per vertex: the vertex stage reads the material too.
+                           binding(SW_MATERIAL_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, graphics),
+                           binding(SW_MATERIAL_BINDING_BASE_COLOR, sampled, fragment),
+                           binding(SW_MATERIAL_BINDING_NORMAL, sampled, fragment),
+                           binding(SW_MATERIAL_BINDING_EMISSIVE, sampled, fragment)},
                           "material set layout");
-    const VkDescriptorSetLayout sets[] = {frame.get(), material.get()};
+    VkDescriptorSetLayout sets[2];
+    sets[SW_SET_FRAME] = frame.get();
+    sets[SW_SET_MATERIAL] = material.get();
     VkPushConstantRange push{graphics, 0, sizeof(gpu::DrawConstants)};
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     info.setLayoutCount = 2;

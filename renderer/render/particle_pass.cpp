@@ -5,8 +5,11 @@
 #include "barrier.hpp"
 #include "check.hpp"
 #include "commands.hpp"
+#include "billboard_contract.h"
 #include "graphics_pipeline.hpp"
 #include "sampler.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
 
 #include <cstring>
 #include <stdexcept>
@@ -28,15 +31,7 @@ ParticleCamera particleCameraFor(const View& view) {
 
 namespace {
 
-// The vertex stage reads the first 96 bytes, ps3.0's fragment stage the last 32.
-struct BillboardPush {
-    std::array<float, 16> viewProjection;
-    std::array<float, 4> right;
-    std::array<float, 4> up;
-    std::array<float, 4> depthFromNdc;
-    std::array<float, 4> softness; // 1/width, 1/height of the target, 1/fade distance, -
-};
-static_assert(sizeof(BillboardPush) == 128, "within the 128 bytes every device has");
+static_assert(sizeof(gpu::BillboardPush) == 128, "within the 128 bytes every device has");
 
 // The quad as a 4-vertex strip.
 constexpr float kCorners[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
@@ -99,10 +94,10 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
                                                 sims::compileSimsShader("particle_expand.comp", expandDefines),
                                                 "particle expand");
 
-    const VkDescriptorSetLayoutBinding depthBinding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+    const VkDescriptorSetLayoutBinding depthBinding{SW_BILLBOARD_BINDING_SCENE_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                                     VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     drawSet_ = vk::SingleSet(device, std::span(&depthBinding, 1),
-                             {VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(BillboardPush)},
+                             {VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::BillboardPush)},
                              "particle scene depth", {}, framesInFlight);
     depthSampler_ = vk::createClampedSampler(device, VK_FILTER_NEAREST, "particle scene depth sampler");
     const VkShaderModule vertex =
@@ -138,19 +133,19 @@ void ParticlePass::recordPrepare(VkCommandBuffer cmd, const ParticleCamera& came
 }
 
 void ParticlePass::recordDraw(VkCommandBuffer cmd, uint32_t slot, const ParticleCamera& camera, const SampledDepth& depth) {
-    BillboardPush push{};
-    push.viewProjection = camera.viewProjection;
-    push.right = {camera.right[0], camera.right[1], camera.right[2], 0.0f};
-    push.up = {camera.up[0], camera.up[1], camera.up[2], 0.0f};
-    push.depthFromNdc = camera.depthFromNdc;
+    gpu::BillboardPush push{};
+    push.viewProjection = glm::make_mat4(camera.viewProjection.data());
+    push.right = glm::vec4(camera.right[0], camera.right[1], camera.right[2], 0.0f);
+    push.up = glm::vec4(camera.up[0], camera.up[1], camera.up[2], 0.0f);
+    push.depthFromNdc = glm::vec4(camera.depthFromNdc[0], camera.depthFromNdc[1], camera.depthFromNdc[2], camera.depthFromNdc[3]);
     const VkPipelineLayout layout = drawSet_.pipelineLayout.get();
     if (readsSceneDepth()) {
         if (!depth.view)
             throw std::logic_error("soft particles drawn without the scene depth: see the transparent pass");
         const VkDescriptorImageInfo image{depthSampler_.get(), depth.view, depth.layout};
         const VkDescriptorSet set = drawSet_.images(context_.device(), slot, std::span(&image, 1));
-        push.softness = {1.0f / static_cast<float>(depth.extent.width), 1.0f / static_cast<float>(depth.extent.height),
-                         1.0f / kSoftParticleFadeDistance, 0.0f};
+        push.softness = glm::vec4(1.0f / static_cast<float>(depth.extent.width), 1.0f / static_cast<float>(depth.extent.height),
+                                  1.0f / kSoftParticleFadeDistance, 0.0f);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, drawPipeline_.get());

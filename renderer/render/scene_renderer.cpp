@@ -8,6 +8,9 @@
 namespace sw::render {
 namespace {
 
+// Subtracted from each shadow-map coordinate's depth: no acne on lit faces at 2048 texels.
+constexpr float kShadowDepthBias = 0.0015f;
+
 // The first depth format that can be both rendered and sampled with a compare; linear
 // filtering only where the format supports it (lavapipe 22.3 crashes when it is assumed).
 VkFormat pickDepthFormat(const vk::Device& device, VkFormatFeatureFlags needs) {
@@ -98,13 +101,12 @@ graph::ImageRef SceneRenderer::declareFrame(graph::GraphBuilder& graph, uint32_t
 
     gpu::FrameUniforms& uniforms = frame.lighting.frame;
     // The time the swaying vertices follow: the application's, or 60 Hz per declared frame.
-    uniforms.cameraPosition.w = static_cast<float>(world_.time().value_or(static_cast<double>(framesDeclared_) / 60.0));
+    uniforms.time.x = static_cast<float>(world_.time().value_or(static_cast<double>(framesDeclared_) / 60.0));
     ++framesDeclared_;
-    // zw: one texel of the blood atlas, for the film's gradient (blood_gloss.frag).
-    const glm::vec2 bloodTexel = frame.bloodFilm ? 1.0f / glm::vec2(static_cast<float>(frame.bloodFilm->size.width),
-                                                                    static_cast<float>(frame.bloodFilm->size.height))
-                                                 : glm::vec2(0.0f);
-    uniforms.shadowParams = glm::vec4(0.0015f, 1.0f / static_cast<float>(options_.shadowMapSize), bloodTexel);
+    if (frame.bloodFilm)
+        uniforms.bloodAtlasTexel = glm::vec4(1.0f / static_cast<float>(frame.bloodFilm->size.width),
+                                             1.0f / static_cast<float>(frame.bloodFilm->size.height), 0.0f, 0.0f);
+    uniforms.shadowBias = glm::vec4(kShadowDepthBias, 1.0f / static_cast<float>(options_.shadowMapSize), 0.0f, 0.0f);
     uniforms_.write(slot, uniforms, frame.lighting.lights);
 
     shadow_.declare(frame, passContext_);

@@ -23,7 +23,7 @@ View sceneView(const RenderWorld& world, const scene::Bounds& bounds, float aspe
 View applicationView(const glm::mat4& view, float yfov, float aspect, float znear, float zfar);
 
 struct FrameLighting {
-    gpu::FrameUniforms frame{};   // all but shadowParams
+    gpu::FrameUniforms frame{};   // all but the shadow bias, the blood atlas texel and the time
     gpu::LightUniforms lights{};
 };
 

@@ -1,18 +1,19 @@
 // Descriptor layout shared by the lit and shadow pipelines.
 #ifndef SW_BINDINGS_GLSL
 #define SW_BINDINGS_GLSL
+#include "scene_bindings.h"
 #include "shared_types.h"
 
-layout(set = 0, binding = 0, std140) uniform FrameBlock { FrameUniforms frame; };
-layout(set = 0, binding = 1) uniform sampler2DShadow shadowMap;
-layout(set = 0, binding = 2, std140) uniform LightBlock { LightUniforms lights; };
-layout(set = 0, binding = 3) uniform samplerCube normalizationCube; // ps1.1 (normalization_cube.hpp)
-layout(set = 0, binding = 5) uniform sampler2D falloffRamp;        // ramp.frag (falloff_ramp.hpp)
+layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_UNIFORMS, std140) uniform FrameBlock { FrameUniforms frame; };
+layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_SHADOW_MAP) uniform sampler2DShadow shadowMap;
+layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_LIGHTS, std140) uniform LightBlock { LightUniforms lights; };
+layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_NORMALIZATION_CUBE) uniform samplerCube normalizationCube; // ps1.1 (normalization_cube.hpp)
+layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_FALLOFF_RAMP) uniform sampler2D falloffRamp;        // ramp.frag (falloff_ramp.hpp)
 
-layout(set = 1, binding = 0, std140) uniform MaterialBlock { MaterialUniforms material; };
-layout(set = 1, binding = 1) uniform sampler2D baseColorTexture;
-layout(set = 1, binding = 2) uniform sampler2D normalTexture;
-layout(set = 1, binding = 3) uniform sampler2D emissiveTexture;
+layout(set = SW_SET_MATERIAL, binding = SW_MATERIAL_BINDING_UNIFORMS, std140) uniform MaterialBlock { MaterialUniforms material; };
+layout(set = SW_SET_MATERIAL, binding = SW_MATERIAL_BINDING_BASE_COLOR) uniform sampler2D baseColorTexture;
+layout(set = SW_SET_MATERIAL, binding = SW_MATERIAL_BINDING_NORMAL) uniform sampler2D normalTexture;
+layout(set = SW_SET_MATERIAL, binding = SW_MATERIAL_BINDING_EMISSIVE) uniform sampler2D emissiveTexture;
 
 layout(push_constant, std430) uniform DrawBlock { DrawConstants draw; };
 

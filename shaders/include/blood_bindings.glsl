@@ -3,11 +3,12 @@
 // display (r: the wet film's coverage, g: the stain's; sims_shared.h SW_BLOOD_DISPLAY_*).
 #ifndef SW_BLOOD_BINDINGS_GLSL
 #define SW_BLOOD_BINDINGS_GLSL
+#include "scene_bindings.h"
 #include "shared_types.h"
 
-layout(set = 0, binding = 0, std140) uniform FrameBlock { FrameUniforms frame; };
-layout(set = 0, binding = 1) uniform sampler2DShadow shadowMap;
-layout(set = 1, binding = 0) uniform sampler2D bloodDisplay;
+layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_UNIFORMS, std140) uniform FrameBlock { FrameUniforms frame; };
+layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_SHADOW_MAP) uniform sampler2DShadow shadowMap;
+layout(set = SW_SET_BLOOD_FILM, binding = SW_BLOOD_FILM_BINDING_DISPLAY) uniform sampler2D bloodDisplay;
 
 layout(push_constant, std430) uniform DrawBlock { DrawConstants draw; };
 

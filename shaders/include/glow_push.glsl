@@ -1,5 +1,3 @@
-// The glow passes' push constants (renderer/render/glow_pass.cpp, GlowPush).
-layout(push_constant, std430) uniform GlowBlock {
-    vec4 step;   // xy: uv distance between blur taps
-    vec4 params; // x threshold (linear luminance), y strength
-} glow;
+// The glow passes' push constants (renderer/passes/post/glow_pass.cpp): GlowPush, shared.
+#include "post_contracts.h"
+layout(push_constant, std430) uniform GlowBlock { GlowPush glow; };

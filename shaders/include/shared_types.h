@@ -2,17 +2,9 @@
 // std140: only vec4, mat4 and scalars packed into vec4s.
 #ifndef SW_SHARED_TYPES_H
 #define SW_SHARED_TYPES_H
+#include "contract.h"
 
-#ifdef __cplusplus
-#include <glm/glm.hpp>
-namespace sw::gpu {
-using vec4 = glm::vec4;
-using mat4 = glm::mat4;
-using uint = uint32_t;
-#define SW_STRUCT(name) struct alignas(16) name
-#else
-#define SW_STRUCT(name) struct name
-#endif
+SW_CONTRACT_BEGIN
 
 #define SW_MAX_POINT_LIGHTS 4
 
@@ -35,11 +27,13 @@ SW_STRUCT(PointLight) {
 SW_STRUCT(FrameUniforms) {
     mat4 viewProjection;
     mat4 lightViewProjection;  // world -> shadow map clip space
-    vec4 cameraPosition;       // xyz; w: the time in seconds (include/sway.glsl)
+    vec4 cameraPosition;       // xyz; w 1
     vec4 sunDirection;         // xyz unit vector towards the light, w intensity
     vec4 sunColor;             // rgb linear
     vec4 ambientColor;         // rgb linear
-    vec4 shadowParams;         // x depth bias, y 1/shadow map size, zw unused
+    vec4 shadowBias;           // x depth bias, y one shadow-map texel (1/size)
+    vec4 bloodAtlasTexel;      // xy one texel of the blood field's atlas (1/size), for the film's gradient
+    vec4 time;                 // x the time in seconds, which swaying vertices follow (include/sway.glsl)
 };
 
 // Apart from FrameUniforms, so the tiers that light only with the sun do not spend
@@ -64,8 +58,5 @@ SW_STRUCT(DrawConstants) {
     vec4 lightIndex;   // x: the point light a per-light pass adds (ps1.1); y: the sway amplitude (m, include/sway.glsl)
 };
 
-#ifdef __cplusplus
-} // namespace sw::gpu
-#undef SW_STRUCT
-#endif
+SW_CONTRACT_END
 #endif

@@ -1,5 +1,5 @@
 // Animated vertices (VERTEX_SWAY, materials with extras.sway = an amplitude in metres):
-// cloth and grass swinging in a wind from a time uniform (frame.cameraPosition.w, seconds).
+// cloth and grass swinging in a wind from a time uniform (frame.time.x, seconds).
 // The weight is TEXCOORD_0's v: 0 stays put (a banner's top edge, a blade's root), 1
 // swings fully. Every pass that draws the surface sways it the same way (lit, shadow,
 // ps1.1's highlight and light passes), from the unswayed world position, so their depths
@@ -29,7 +29,7 @@ float swayWave(float phase) {
 
 // draw.lightIndex.y is the draw's sway amplitude (DrawConstants).
 vec4 swayed(vec4 world, float weight) {
-    float phase = frame.cameraPosition.w * SWAY_SPEED + (world.x + world.z) * SWAY_WAVENUMBER;
+    float phase = frame.time.x * SWAY_SPEED + (world.x + world.z) * SWAY_WAVENUMBER;
     return vec4(world.xyz + SWAY_DIRECTION * (draw.lightIndex.y * clamp(weight, 0.0, 1.0) * swayWave(phase)), world.w);
 }
 #endif

@@ -11,11 +11,9 @@ layout(location = 1) in vec2 inCorner;
 layout(location = 0) out vec4 outColour;
 
 #if TIER >= 30
-layout(set = 0, binding = 0) uniform sampler2D sceneDepth;
-layout(push_constant) uniform SoftPush {
-    layout(offset = 96) vec4 depthFromNdc; // the projection's P22, P32, P23, P33
-    vec4 softness;                         // 1/width, 1/height of the target, 1/fade distance
-} soft;
+#include "include/billboard_contract.h"
+layout(set = 0, binding = SW_BILLBOARD_BINDING_SCENE_DEPTH) uniform sampler2D sceneDepth;
+layout(push_constant, std430) uniform BillboardBlock { BillboardPush soft; };
 
 // A depth-buffer value's distance from the eye along the view direction.
 float viewDistance(float d) {

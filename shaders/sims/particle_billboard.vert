@@ -6,17 +6,14 @@ layout(location = 0) in vec2 inCorner;       // per vertex: (+-1, +-1)
 layout(location = 1) in vec4 inCentreSize;   // per instance: world centre, half size
 layout(location = 2) in vec4 inColour;       // per instance: premultiplied rgb, alpha (0: additive)
 
-layout(push_constant) uniform BillboardPush {
-    mat4 viewProjection;
-    vec4 cameraRight; // world space, unit length
-    vec4 cameraUp;
-} camera;
+#include "include/billboard_contract.h"
+layout(push_constant, std430) uniform BillboardBlock { BillboardPush camera; };
 
 layout(location = 0) out vec4 outColour;
 layout(location = 1) out vec2 outCorner;
 
 void main() {
-    vec3 world = inCentreSize.xyz + (camera.cameraRight.xyz * inCorner.x + camera.cameraUp.xyz * inCorner.y) * inCentreSize.w;
+    vec3 world = inCentreSize.xyz + (camera.right.xyz * inCorner.x + camera.up.xyz * inCorner.y) * inCentreSize.w;
     outColour = inColour;
     outCorner = inCorner;
     gl_Position = camera.viewProjection * vec4(world, 1.0);

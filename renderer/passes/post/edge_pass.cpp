@@ -1,29 +1,21 @@
 #include "edge_pass.hpp"
 
 #include "graphics_pipeline.hpp"
+#include "post_contracts.h"
 #include "sampler.hpp"
 
 #include <span>
 
 namespace sw::render {
-namespace {
-
-struct EdgePush {
-    float texel[4];  // 1/width, 1/height
-    float params[4]; // kEdgeStrengths: colour, depth, -, colour threshold x colour
-};
-
-} // namespace
-
 EdgePass::EdgePass(const PostEffectSetup& setup)
     : context_(setup.context), colorFormat_(setup.colorFormat), triangle_(setup.context) {
     const auto& device = context_.device();
     // Nearest: the taps sit on texel centres.
     sampler_ = vk::createClampedSampler(device, VK_FILTER_NEAREST, "edge pass sampler");
     const VkDescriptorSetLayoutBinding bindings[] = {
-        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},  // scene colour
-        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}; // scene depth
-    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(EdgePush)};
+        {SW_EDGE_BINDING_COLOR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {SW_EDGE_BINDING_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::EdgePush)};
     set_ = vk::SingleSet(device, bindings, range, "edge pass set", {}, setup.framesInFlight);
 
     const VkVertexInputBindingDescription binding = FullScreenTriangle::binding();
@@ -49,13 +41,14 @@ void EdgePass::declare(FrameState& frame) {
     frame.color = pass.color(frame.graph.createImage("edges colour", {colorFormat_}), graph::Load::Discard);
     frame.stats.postPasses++;
     pass.record([this, color, depth](graph::PassContext& context) {
-        const VkDescriptorImageInfo images[] = {{sampler_.get(), context.view(color), context.layout(color)},
-                                                {sampler_.get(), context.view(depth), context.layout(depth)}};
+        VkDescriptorImageInfo images[2];
+        images[SW_EDGE_BINDING_COLOR] = {sampler_.get(), context.view(color), context.layout(color)};
+        images[SW_EDGE_BINDING_DEPTH] = {sampler_.get(), context.view(depth), context.layout(depth)};
         const VkDescriptorSet set = set_.images(context_.device(), context.frameSlot(), images);
-        const EdgePush push{{1.0f / static_cast<float>(context.area().width), 1.0f / static_cast<float>(context.area().height),
-                             0.0f, 0.0f},
-                            {kEdgeStrengths.colour, kEdgeStrengths.depth, 0.0f,
-                             kEdgeStrengths.colourThreshold * kEdgeStrengths.colour}};
+        const gpu::EdgePush push{{1.0f / static_cast<float>(context.area().width), 1.0f / static_cast<float>(context.area().height),
+                                  0.0f, 0.0f},
+                                 {kEdgeStrengths.colour, kEdgeStrengths.depth, 0.0f,
+                                  kEdgeStrengths.colourThreshold * kEdgeStrengths.colour}};
         triangle_.draw(context.cmd(), pipeline_.get(), set_.pipelineLayout.get(), set, std::as_bytes(std::span(&push, 1)));
     });
 }

@@ -1,17 +1,13 @@
 #include "glow_pass.hpp"
 
 #include "graphics_pipeline.hpp"
+#include "post_contracts.h"
 #include "sampler.hpp"
 
 #include <vector>
 
 namespace sw::render {
 namespace {
-
-struct GlowPush {
-    float step[4];   // xy: the uv distance between blur taps
-    float params[4]; // x threshold, y strength
-};
 
 constexpr const char* kFragments[] = {"post_glow_bright.frag", "post_glow_blur.frag", "post_glow_blur.frag",
                                       "post_glow_combine.frag"};
@@ -25,10 +21,10 @@ GlowPass::GlowPass(const PostEffectSetup& setup)
     : context_(setup.context), colorFormat_(setup.colorFormat), triangle_(setup.context) {
     const auto& device = context_.device();
     sampler_ = vk::createClampedSampler(device, VK_FILTER_LINEAR, "glow sampler"); // bilinear: the downsample averages
-    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(GlowPush)};
+    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::GlowPush)};
     const VkDescriptorSetLayoutBinding two[] = {
-        {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+        {SW_GLOW_BINDING_SOURCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {SW_GLOW_BINDING_GLOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
     const VkShaderModule vertex = setup.shaders.get({"post_fullscreen.vert", shader::Stage::Vertex, {}, setup.tier}).module.get();
     const VkVertexInputBindingDescription binding = FullScreenTriangle::binding();
     const VkVertexInputAttributeDescription attribute = FullScreenTriangle::attribute();
@@ -60,7 +56,8 @@ graph::ImageRef GlowPass::step(FrameState& frame, Step which, std::span<const gr
         for (const graph::ImageRef& input : inputs)
             images.push_back({sampler_.get(), context.view(input), context.layout(input)});
         const VkDescriptorSet set = sets_[which].images(context_.device(), context.frameSlot(), images);
-        const GlowPush push{{texelStep.x, texelStep.y, 0.0f, 0.0f}, {kGlowSettings.threshold, kGlowSettings.strength, 0.0f, 0.0f}};
+        const gpu::GlowPush push{{texelStep.x, texelStep.y, 0.0f, 0.0f},
+                                 {kGlowSettings.threshold, kGlowSettings.strength, 0.0f, 0.0f}};
         triangle_.draw(context.cmd(), pipelines_[which].get(), sets_[which].pipelineLayout.get(), set,
                        std::as_bytes(std::span(&push, 1)));
     });
@@ -76,6 +73,7 @@ void GlowPass::declare(FrameState& frame) {
     const glm::vec2 texel(kGlowSettings.spacing / static_cast<float>(extent.width),
                           kGlowSettings.spacing / static_cast<float>(extent.height));
     const graph::ImageRef scene = frame.color;
+    // Each step's sources are bound in SW_GLOW_BINDING_* order.
     half = step(frame, Bright, std::span(&scene, 1), half, {0.0f, 0.0f});
     blurred = step(frame, BlurAcross, std::span(&half, 1), blurred, {texel.x, 0.0f});
     half = step(frame, BlurDown, std::span(&blurred, 1), half, {0.0f, texel.y});
