@@ -91,7 +91,7 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
     std::vector<shader::Define> expandDefines;
     if (sort_) expandDefines.push_back({"SORTED", ""});
     expandPipeline_ = vk::createComputePipeline(device, context.pipelineCache().get(), expandSet_->layout(),
-                                                sims::compileSimsShader("particle_expand.comp", expandDefines),
+                                                sims::compileSimsShader(context.cacheDirectory(), "particle_expand.comp", expandDefines),
                                                 "particle expand");
 
     const VkDescriptorSetLayoutBinding depthBinding{SW_BILLBOARD_BINDING_SCENE_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,

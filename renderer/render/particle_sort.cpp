@@ -53,7 +53,7 @@ ParticleSort::ParticleSort(vk::Context& context, const sims::GpuParticles& parti
         static_cast<uint32_t>(sizeof(sims::gpu::ParticleSortPushConstants)), "particle sort");
     const auto build = [&](const char* file, const char* name) {
         return vk::createComputePipeline(device, context.pipelineCache().get(), set_->layout(),
-                                         sims::compileSimsShader(file, {}), name);
+                                         sims::compileSimsShader(context.cacheDirectory(), file, {}), name);
     };
     argsPipeline_ = build("particle_sort_args.comp", "particle sort arguments");
     blockPipeline_ = build("particle_sort_block.comp", "particle sort block");

@@ -28,11 +28,7 @@ struct LitVariant {
     bool doubleSided = false;
     uint32_t pointLights = 0; // per-pixel point lights of the lit pass (pointLightSlots)
     bool spotLights = false;  // some of them are spots (VariantKey::spotLights)
-    bool operator<(const LitVariant& o) const {
-        if (features != o.features) return features < o.features;
-        if (doubleSided != o.doubleSided) return doubleSided < o.doubleSided;
-        return pointLights != o.pointLights ? pointLights < o.pointLights : spotLights < o.spotLights;
-    }
+    auto operator<=>(const LitVariant&) const = default;
 };
 
 // The scene's pipelines: the lit pipelines of the (features, sidedness) the scene's

@@ -62,11 +62,7 @@ struct VariantKey {
     std::vector<shader::Define> defines(shader::Stage stage) const;
     // Bit i: the lit vertex shader reads attribute location i (shaders/include/features.glsl).
     uint32_t litVertexAttributes() const;
-    bool operator<(const VariantKey& other) const {
-        if (tier != other.tier) return tier < other.tier;
-        if (features != other.features) return features < other.features;
-        return pointLights != other.pointLights ? pointLights < other.pointLights : spotLights < other.spotLights;
-    }
+    auto operator<=>(const VariantKey&) const = default;
 };
 
 // The features a material asks for (a texture it has, its alpha mode).

@@ -114,20 +114,20 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
     if (!seams.empty()) defines.push_back({"HAS_SEAMS", ""});
     const VkPipelineCache cache = context.pipelineCache().get();
     const std::string suffix = std::string(" (") + storageName(storage) + ")";
-    tilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_tiles.comp", defines), "blood tiles" + suffix);
-    fluxPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_flux.comp", defines), "blood flux" + suffix);
-    gatherPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_gather.comp", defines), "blood gather" + suffix);
-    markPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_mark.comp", defines), "blood mark" + suffix);
-    wetTilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_frame_tiles.comp", defines), "blood wet tiles" + suffix);
+    tilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_tiles.comp", defines), "blood tiles" + suffix);
+    fluxPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_flux.comp", defines), "blood flux" + suffix);
+    gatherPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_gather.comp", defines), "blood gather" + suffix);
+    markPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_mark.comp", defines), "blood mark" + suffix);
+    wetTilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_frame_tiles.comp", defines), "blood wet tiles" + suffix);
     auto dirtyDefines = defines;
     dirtyDefines.push_back({"LIST_DIRTY", ""});
-    dirtyTilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_frame_tiles.comp", dirtyDefines), "blood dirty tiles" + suffix);
-    dryPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_dry.comp", defines), "blood dry" + suffix);
-    displayPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_display.comp", defines), "blood display" + suffix);
+    dirtyTilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_frame_tiles.comp", dirtyDefines), "blood dirty tiles" + suffix);
+    dryPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_dry.comp", defines), "blood dry" + suffix);
+    displayPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_display.comp", defines), "blood display" + suffix);
     if (storage == BloodStorage::Fixed32) {
-        depositPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader("blood_deposit.comp", {}), "blood deposit");
+        depositPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_deposit.comp", {}), "blood deposit");
         depositFlagsPipeline_ = vk::createComputePipeline(device, cache, set_->layout(),
-                                                            compileSimsShader("blood_deposit.comp", {{"DEPOSIT_FLAGS", ""}}),
+                                                            compileSimsShader(context_.cacheDirectory(), "blood_deposit.comp", {{"DEPOSIT_FLAGS", ""}}),
                                                             "blood deposit flags");
     }
 
@@ -235,13 +235,6 @@ std::vector<uint32_t> GpuBlood::fixedAmounts() {
     std::vector<uint32_t> steps(surface_.texels());
     download(steps.data(), steps.size() * 4, amounts_);
     return steps;
-}
-
-std::vector<float> GpuBlood::fp32Amounts() {
-    if (storage_ != BloodStorage::Fp32) throw std::logic_error("fp32Amounts of a fixed-point field");
-    std::vector<float> amounts(surface_.texels());
-    download(amounts.data(), amounts.size() * 4, amounts_);
-    return amounts;
 }
 
 // A per-texel field (the amounts or the stains) in units, whatever the storage.

@@ -56,7 +56,6 @@ public:
     void setFp32Amounts(const std::vector<float>& amounts);   // fp32 storage only
 
     std::vector<uint32_t> fixedAmounts();  // fixed storage only
-    std::vector<float> fp32Amounts();      // fp32 storage only
     std::vector<double> amountsInUnits();
     std::vector<uint32_t> fixedStains();   // fixed storage only: the dried blood
     std::vector<double> stainsInUnits();

@@ -58,7 +58,7 @@ GpuParticles::GpuParticles(vk::Context& context, uint32_t capacity, uint32_t dep
         static_cast<uint32_t>(sizeof(gpu::ParticlePushConstants)), "particles");
     const VkPipelineCache cache = context.pipelineCache().get();
     auto make = [&](const char* file, const char* name) {
-        return vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(file, {}), name);
+        return vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), file, {}), name);
     };
     initPipeline_ = make("particle_init.comp", "particle init");
     beginPipeline_ = make("particle_begin.comp", "particle begin");

@@ -12,7 +12,9 @@ namespace sw::sims {
 // $SW_SOURCE_ROOT/shaders, else the source tree's, baked in at build time.
 std::filesystem::path shaderRoot();
 
-// `file` relative to shaders/sims, e.g. "blood_flux.comp".
-std::vector<uint32_t> compileSimsShader(const std::string& file, const std::vector<shader::Define>& defines);
+// `file` relative to shaders/sims, e.g. "blood_flux.comp", through the SPIR-V cache in
+// `cacheDirectory` (the context's, so --cache-dir holds these too; empty: the default one).
+std::vector<uint32_t> compileSimsShader(const std::filesystem::path& cacheDirectory, const std::string& file,
+                                        const std::vector<shader::Define>& defines);
 
 } // namespace sw::sims

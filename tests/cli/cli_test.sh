@@ -136,6 +136,15 @@ blood)
   grep -q "units wet" "$work/out" || fail "no blood report: $(cat "$work/out")"
   python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['blood_film_draws'] == 4 and s['validation_messages'] == 0, s" \
     "$work/blood.json" || fail "summary: $(cat "$work/blood.json")"
+  # --cache-dir holds every compiled shader, the simulations' compute shaders too: the
+  # blood run compiles more than a plain view of the same scene.
+  "$sweetwater" view "$source_root/assets/scenes/blood_wall.gltf" --frames 1 --headless --width 64 --height 64 \
+    --cache-dir "$work/plain-cache" >"$work/out" 2>"$work/err" || fail "the plain view exited $?: $(cat "$work/err")"
+  "$sweetwater" view "$source_root/assets/scenes/blood_wall.gltf" --blood --frames 2 --headless --width 64 --height 64 \
+    --cache-dir "$work/blood-cache" >"$work/out" 2>"$work/err" || fail "--blood --cache-dir exited $?: $(cat "$work/err")"
+  plain=$(ls "$work/plain-cache/spirv" | wc -l)
+  blood=$(ls "$work/blood-cache/spirv" | wc -l)
+  [ "$blood" -ge $((plain + 10)) ] || fail "the blood field's shaders are not in --cache-dir ($blood entries against $plain)"
   # The crate's lid and front are charts apart in the atlas, joined by a seam: the field
   # runs with the edge table (HAS_SEAMS) under validation.
   "$sweetwater" view "$source_root/assets/scenes/blood_crate.gltf" --blood --frames 60 --headless --width 160 --height 90 \
