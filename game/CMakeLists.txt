@@ -14,9 +14,14 @@ add_library(sw_game_frontend STATIC settings/settings.cpp settings/key_names.cpp
 target_include_directories(sw_game_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sw_game_frontend PUBLIC sw_renderer sw_game_sim sw_game_anim
   PRIVATE nlohmann_json::nlohmann_json glfw OpenAL::OpenAL sw_warnings)
-add_executable(sweetwater main.cpp cli/view_command.cpp cli/tier_selection.cpp cli/play_command.cpp cli/post_effect_options.cpp cli/render_flags.cpp
-  play/playable_level.cpp play/level_scene.cpp play/headless_play.cpp play/windowed_play.cpp play/hud_layer.cpp
-  play/character_presenter.cpp play/game_effects.cpp play/level_blood.cpp play/game_session.cpp)
+# sw_game_play: the game in play on the renderer (GameSession, the level as a scene, the
+# characters, particles and blood, headless and windowed play); unit-tested in tests/play.
+add_library(sw_game_play STATIC play/playable_level.cpp play/level_scene.cpp play/headless_play.cpp
+  play/windowed_play.cpp play/hud_layer.cpp play/character_presenter.cpp play/game_effects.cpp play/level_blood.cpp
+  play/game_session.cpp cli/tier_selection.cpp cli/post_effect_options.cpp)
+target_include_directories(sw_game_play PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sw_game_play PUBLIC sw_game_frontend sw_renderer sw_game_level sw_game_sim CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json glfw sw_warnings)
+add_executable(sweetwater main.cpp cli/view_command.cpp cli/play_command.cpp cli/render_flags.cpp)
 target_include_directories(sweetwater PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sweetwater PRIVATE sw_game_frontend sw_renderer sw_game_level sw_game_sim CLI11::CLI11
-  nlohmann_json::nlohmann_json glfw sw_warnings)
+target_link_libraries(sweetwater PRIVATE sw_game_play CLI11::CLI11 nlohmann_json::nlohmann_json glfw sw_warnings)

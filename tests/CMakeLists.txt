@@ -26,7 +26,7 @@ add_custom_target(sw_sanitized_tests)
 
 # Every test folder, unless -DSW_TEST_AREAS="render;cli" asks for a subset while working.
 if(NOT DEFINED SW_TEST_AREAS)
-  set(SW_TEST_AREAS compiler tiers scene vk graph render cli matrix sims game level frontend)
+  set(SW_TEST_AREAS compiler tiers scene vk graph render cli matrix sims game level frontend play)
 endif()
 foreach(area IN LISTS SW_TEST_AREAS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

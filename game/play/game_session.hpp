@@ -31,6 +31,7 @@ public:
     const World& world() const { return world_; }
     const render::RenderWorld& view() const { return view_; }
     const scene::Scene& scene() const { return level_.scene; }
+    const LevelScene& level() const { return level_; }
     // One 60 Hz step: the world, then what follows its events (HUD, animation, particles).
     void step(const InputFrame& input);
     // Before a frame: what moves placed `alpha` of the way through the last step, `seconds`

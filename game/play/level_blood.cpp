@@ -44,20 +44,26 @@ void LevelBlood::noteSplatter(glm::vec3 position) {
     ++splatters_;
 }
 
-void LevelBlood::declare(render::FrameState& frame, render::ParticleSystem* particles, float seconds) {
-    if (!blood_) return;
-    // This slot's last readback is from framesInFlight_ declared frames ago: the frame ring
-    // waited for that frame's fence before this one is declared into its slot.
-    const uint32_t slot = frame_ % framesInFlight_;
-    SlotRecord& slotRecord = slots_[slot];
-    if (slotRecord.pending) {
+// Every readback whose frame has finished (the frame ring waited for the fence of the frame
+// declared framesInFlight_ frames ago before this one), oldest or not: each counts alone.
+void LevelBlood::readFinished(float seconds) {
+    for (uint32_t slot = 0; slot < slots_.size(); ++slot) {
+        SlotRecord& record = slots_[slot];
+        if (!record.pending || declared_ - record.declaredAt < framesInFlight_) continue;
+        record.pending = false;
         const sims::GpuBlood::Activity activity = blood_->activityAt(slot);
         // Blood still moving keeps the field awake past the splatter's few seconds.
         if (awakeFor_ > 0.0f && activity.movingTiles > 0)
             awakeFor_ = std::max(awakeFor_, seconds * static_cast<float>(framesInFlight_ + 1));
         // Nothing wet, as of a drying pass asleep after the last splatter: nothing left to dry.
-        if (slotRecord.driedAsleep && slotRecord.splatters == splatters_ && activity.wetTiles == 0) mayBeWet_ = false;
+        if (record.driedAsleep && record.splatters == splatters_ && activity.wetTiles == 0) mayBeWet_ = false;
     }
+}
+
+void LevelBlood::declare(render::FrameState& frame, render::ParticleSystem* particles, float seconds) {
+    if (!blood_) return;
+    ++declared_;
+    readFinished(seconds);
     const bool awake = awakeFor_ > 0.0f;
     bool runs = awake;
     if (!awake && mayBeWet_) {
@@ -77,6 +83,8 @@ void LevelBlood::declare(render::FrameState& frame, render::ParticleSystem* part
     std::optional<sims::BloodDepositSource> landed;
     if (awake && particles) landed = particles->takeDeposits(pass);
     const double dryingSeconds = asleepFor_;
+    // A slot is taken again kActivitySlots recordings later, long after its frame finished.
+    const uint32_t slot = recorded_++ % sims::GpuBlood::kActivitySlots;
     pass.record([this, awake, landed, particles, seconds, dryingSeconds, slot](graph::PassContext& context) {
         const VkCommandBuffer cmd = context.cmd();
         if (awake) {
@@ -98,8 +106,7 @@ void LevelBlood::declare(render::FrameState& frame, render::ParticleSystem* part
         asleepFor_ = 0.0f;
         ++dryingPasses_;
     }
-    slotRecord = {true, !awake, splatters_};
-    ++frame_;
+    slots_[slot] = {true, !awake, splatters_, declared_};
 }
 
 double LevelBlood::unitsOnTheLevel() {

@@ -52,6 +52,7 @@ public:
     void declare(render::FrameState& frame, render::ParticleSystem* particles, float seconds);
 
     uint64_t framesSimulated() const { return framesSimulated_; } // awake frames: flow and drying
+    sims::GpuBlood* field() { return blood_.get(); }              // null without receivers (tests seed it)
     uint64_t dryingPasses() const { return dryingPasses_; }       // asleep: drying alone
     double unitsOnTheLevel(); // wet + dried, read back from the device
 
@@ -65,16 +66,19 @@ private:
     bool mayBeWet_ = false;     // until a readback recorded after the last splatter says no tile is wet
     uint64_t splatters_ = 0;
     uint64_t framesSimulated_ = 0, dryingPasses_ = 0;
-    uint32_t framesInFlight_ = 2; // the renderer's: a readback is safe that many frames later
+    uint32_t framesInFlight_ = 2; // the renderer's: a frame declared that many frames ago has finished
     // What each activity slot's readback was recorded after.
     struct SlotRecord {
         bool pending = false;     // a readback waits in the slot
         bool driedAsleep = false; // from a drying pass while asleep: only such a count of 0 wet
                                   // tiles means the field is dry (awake, drops may still be in flight)
         uint64_t splatters = 0;   // splatters_ when it was recorded
+        uint64_t declaredAt = 0;  // declared_ then: it can be read framesInFlight_ frames later
     };
+    void readFinished(float seconds);
     std::array<SlotRecord, sims::GpuBlood::kActivitySlots> slots_{};
-    uint32_t frame_ = 0;          // frames that recorded work, for the readback slot
+    uint64_t declared_ = 0;       // frames declared
+    uint32_t recorded_ = 0;       // frames that recorded work: the next readback slot
 };
 
 } // namespace sw::game

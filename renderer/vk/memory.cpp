@@ -111,7 +111,10 @@ AllocatorStats Allocator::stats() const {
         stats.liveAllocations += block.live;
         stats.reservedBytes += block.size;
         VkDeviceSize freeBytes = 0;
-        for (const auto& range : block.freeRanges) freeBytes += range.second;
+        for (const auto& range : block.freeRanges) {
+            freeBytes += range.second;
+            stats.largestFreeRange = std::max(stats.largestFreeRange, range.second);
+        }
         stats.usedBytes += block.size - freeBytes;
     }
     return stats;

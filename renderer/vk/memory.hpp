@@ -23,6 +23,7 @@ struct AllocatorStats {
     uint32_t liveAllocations = 0;
     VkDeviceSize reservedBytes = 0;
     VkDeviceSize usedBytes = 0;
+    VkDeviceSize largestFreeRange = 0; // the largest resource that fits without a new block
     uint64_t deviceAllocations = 0; // vkAllocateMemory calls so far
 };
 

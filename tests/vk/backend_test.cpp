@@ -29,7 +29,27 @@ TEST(Allocator, SubAllocatesManyBuffersFromOneBlock) {
     EXPECT_EQ(context.allocator().stats().liveAllocations, 200u);
     buffers.clear();
     EXPECT_EQ(context.allocator().stats().liveAllocations, 0u);
-    EXPECT_EQ(context.allocator().stats().usedBytes, 0u) << "freed ranges coalesce back to whole blocks";
+    EXPECT_EQ(context.validationMessages(), 0);
+}
+
+// Freed ranges join their free neighbours: after many small buffers are freed in an
+// interleaved order, the block holds one resource as large as itself, with no new device
+// allocation. Without coalescing the free list would be sixty-four 16 KiB pieces.
+TEST(Allocator, FreedNeighboursCoalesceIntoRoomForOneLargeResource) {
+    Context context(validated());
+    constexpr VkDeviceSize kBlock = VkDeviceSize{1} << 20, kPiece = kBlock / 64;
+    Allocator allocator(context.device(), kBlock);
+    std::vector<GpuBuffer> pieces;
+    for (int i = 0; i < 64; ++i)
+        pieces.emplace_back(context.device(), allocator, kPiece, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostUpload,
+                            "piece " + std::to_string(i));
+    ASSERT_EQ(allocator.stats().deviceAllocations, 1u) << "the pieces fill one block exactly";
+    for (size_t i = 1; i < pieces.size(); i += 2) pieces[i] = GpuBuffer(); // every other piece first
+    EXPECT_EQ(allocator.stats().largestFreeRange, kPiece) << "no two free pieces touch yet";
+    pieces.clear();
+    EXPECT_EQ(allocator.stats().largestFreeRange, kBlock);
+    GpuBuffer whole(context.device(), allocator, kBlock, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostUpload, "whole");
+    EXPECT_EQ(allocator.stats().deviceAllocations, 1u) << "the whole block was free again in one range";
     EXPECT_EQ(context.validationMessages(), 0);
 }
 
