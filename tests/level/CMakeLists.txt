@@ -28,6 +28,9 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME level.blood_atlas_gutter
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blood_atlas_gutter_test.py ${SW_SOURCE_ROOT})
+  # The generators' normal maps (tools/common/gltf_writer.py) follow glTF's +Y-up convention.
+  add_test(NAME level.normal_map_convention
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/normal_convention_test.py ${SW_SOURCE_ROOT})
   foreach(check IN ITEMS "generator_reproducible;level/make_level.py;assets/levels/prison_ship.gltf"
                          "demo_script_reproducible;level/make_demo.py;assets/demos/prison_ship.replay"
                          "prisoner_reproducible;characters/make_characters.py;assets/characters/prisoner.gltf"

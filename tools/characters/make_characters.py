@@ -10,28 +10,24 @@ path whose name ends in prisoner.gltf or guard.gltf gets that one character (so 
 
 Standard library only, and deterministic: the same bytes on every run (sorted JSON keys,
 floats rounded before they are written or packed, no timestamps). Everything is embedded
-in the .gltf as a data URI, as in the level files.
+in the .gltf as a data URI, as in the level files (tools/common/gltf_writer.py writes
+both).
 
 Conventions: metres, +Y up, feet on y = 0, the character faces +X, its right arm (gun
 arm) is on +Z (toward the side camera). The bind pose stands straight with the arms down
 at the sides; every joint's rest rotation is identity, so a rotation about Z swings a
 limb forward (+) or back (-) in the X-Y plane the camera sees.
 """
-import base64
-import json
 import math
-import struct
 import sys
 from pathlib import Path
 
-sys.dont_write_bytecode = True  # leave no __pycache__ in tools/level
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "level"))
+sys.dont_write_bytecode = True  # leave no __pycache__ in tools/common
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "common"))
 
-from gltf_writer import BOX_FACES, cross, rounded  # noqa: E402
+from gltf_writer import UNSIGNED_SHORT, GltfWriter, box_quads  # noqa: E402
 
 GENERATOR = "sweetwater tools/characters/make_characters.py"
-ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
-UNSIGNED_BYTE, UNSIGNED_SHORT, FLOAT = 5121, 5123, 5126
 
 # ---------------------------------------------------------------------------------------
 # The skeleton: (name, parent, bind-pose world position). The order is the skin's joint
@@ -294,75 +290,13 @@ def sample_clip(duration, times, pose_fn, joints, loop):
 
 # ---------------------------------------------------------------------------------------
 # The glTF document.
-class Document:
-    """One embedded buffer. Mesh and skin data get a bufferView each; all animation data
-    shares one bufferView (appended last), and identical animation accessors (the 2-key
-    input, a constant identity rotation) are stored once."""
-
-    def __init__(self):
-        self.binary = bytearray()
-        self.views, self.accessors = [], []
-        self.animation_data = bytearray()
-        self.animation_accessors = []  # indices of accessors that live in animation_data
-        self.shared = {}  # (kind, bytes) -> accessor index, for animation data
-
-    def _pad(self, blob):
-        while len(blob) % 4:
-            blob.append(0)
-
-    def accessor(self, flat, fmt, component_type, kind, count, target=None, minmax=False, width=1, animation=False):
-        data = struct.pack("<%d%s" % (len(flat), fmt), *flat)
-        if animation and (kind, data) in self.shared:
-            return self.shared[(kind, data)]
-        accessor = {"componentType": component_type, "count": count, "type": kind}
-        if animation:
-            self._pad(self.animation_data)
-            accessor["byteOffset"] = len(self.animation_data)
-            self.animation_data.extend(data)
-            self.animation_accessors.append(len(self.accessors))
-            self.shared[(kind, data)] = len(self.accessors)
-        else:
-            self._pad(self.binary)
-            view = {"buffer": 0, "byteOffset": len(self.binary), "byteLength": len(data)}
-            if target is not None:
-                view["target"] = target
-            self.binary.extend(data)
-            self.views.append(view)
-            accessor["bufferView"] = len(self.views) - 1
-        if minmax:
-            # min/max of the stored float32 values (the validator compares against those).
-            stored = struct.unpack("<%d%s" % (len(flat), fmt), data)
-            accessor["min"] = [min(stored[i::width]) for i in range(width)]
-            accessor["max"] = [max(stored[i::width]) for i in range(width)]
-        self.accessors.append(accessor)
-        return len(self.accessors) - 1
-
-    def floats(self, rows, kind, target=None, minmax=False, animation=False):
-        flat = [float(c) for row in rows for c in row]
-        return self.accessor(flat, "f", FLOAT, kind, len(rows), target, minmax, len(rows[0]), animation)
-
-    def buffer(self):
-        """Appends the animation view and returns the glTF buffer (a data URI)."""
-        if self.animation_data:
-            self._pad(self.binary)
-            self.views.append({"buffer": 0, "byteOffset": len(self.binary), "byteLength": len(self.animation_data)})
-            self.binary.extend(self.animation_data)
-            for index in self.animation_accessors:
-                self.accessors[index]["bufferView"] = len(self.views) - 1
-        return {"byteLength": len(self.binary),
-                "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(self.binary)).decode()}
-
-
 def box_vertices(lo, hi):
     """24 vertices (4 per face, outward normals, UV 0..1 per face) and 12 CCW triangles."""
-    centre = [(a + b) / 2 for a, b in zip(lo, hi)]
-    half = [(b - a) / 2 for a, b in zip(lo, hi)]
     verts, tris = [], []
-    for n, t in BOX_FACES:
-        b = cross(n, t)
+    for n, _t, _b, corners in box_quads(lo, hi):
         base = len(verts)
-        for du, dv in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
-            p = tuple(round(centre[i] + (n[i] + t[i] * du + b[i] * dv) * half[i], 6) + 0.0 for i in range(3))
+        for p, du, dv in corners:
+            p = tuple(round(c, 6) + 0.0 for c in p)
             verts.append((p, tuple(float(c) for c in n), ((du + 1) / 2, (1 - dv) / 2)))
         tris += [base, base + 1, base + 2, base, base + 2, base + 3]
     return verts, tris
@@ -370,12 +304,9 @@ def box_vertices(lo, hi):
 
 def build(name):
     spec = CHARACTERS[name]
-    doc = Document()
-    materials = []
+    doc = GltfWriter(GENERATOR, scene_name=name)
     for key in MATERIAL_ORDER:
-        materials.append({"name": spec["names"][key], "extras": {"specularStrength": 0.3, "shininess": 24.0},
-                          "pbrMetallicRoughness": {"baseColorFactor": list(spec["colours"][key]),
-                                                   "metallicFactor": 0.0, "roughnessFactor": 0.7}})
+        doc.material(spec["names"][key], spec["colours"][key], specular_strength=0.3, shininess=24.0, roughness=0.7)
 
     primitives = []
     for material, key in enumerate(MATERIAL_ORDER):
@@ -394,37 +325,28 @@ def build(name):
         if not indices:
             continue
         assert len(positions) <= 65535
-        primitives.append({"attributes": {
-            "POSITION": doc.floats(positions, "VEC3", ARRAY_BUFFER, minmax=True),
-            "NORMAL": doc.floats(normals, "VEC3", ARRAY_BUFFER),
-            "TEXCOORD_0": doc.floats(uvs, "VEC2", ARRAY_BUFFER),
-            "JOINTS_0": doc.accessor([c for j in joints for c in j], "B", UNSIGNED_BYTE, "VEC4", len(joints), ARRAY_BUFFER),
-            "WEIGHTS_0": doc.floats(weights, "VEC4", ARRAY_BUFFER)},
-            "indices": doc.accessor(indices, "H", UNSIGNED_SHORT, "SCALAR", len(indices), ELEMENT_ARRAY_BUFFER),
-            "material": material})
+        primitives.append(doc.primitive(material, indices, UNSIGNED_SHORT, POSITION=positions, NORMAL=normals,
+                                        TEXCOORD_0=uvs, JOINTS_0=joints, WEIGHTS_0=weights))
+    body_mesh = doc.mesh(name + "_body", primitives)
 
     # Nodes: 0 "character" (the skeleton's root), 1..15 the joints in skin order, 16
     # "body", a second scene root: a skinned mesh ignores its node's transform, so glTF
     # asks that it have no parent.
-    nodes = [{"name": "character", "children": []}]
+    root = doc.node({"name": "character"})
     for joint, parent, _w in JOINTS:
-        node = {"name": joint, "translation": list(local_translation(joint))}
-        nodes.append(node)
-        if parent is None:
-            nodes[0]["children"].append(len(nodes) - 1)
-        else:
-            nodes[1 + JOINT_INDEX[parent]].setdefault("children", []).append(len(nodes) - 1)
-    nodes.append({"name": "body", "mesh": 0, "skin": 0})
+        doc.node({"name": joint, "translation": list(local_translation(joint))},
+                 root if parent is None else root + 1 + JOINT_INDEX[parent])
+    doc.node({"name": "body", "mesh": body_mesh, "skin": 0})
 
     # Every joint's bind rotation is identity, so its inverse bind matrix is a translation
     # by minus its world position (column-major mat4).
     ibm = []
     for joint, _p, (x, y, z) in JOINTS:
         ibm += [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -x + 0.0, -y + 0.0, -z + 0.0, 1.0]
-    skin = {"name": name + "_skin", "joints": [1 + i for i in range(len(JOINTS))], "skeleton": 1 + JOINT_INDEX["hips"],
-            "inverseBindMatrices": doc.accessor(ibm, "f", FLOAT, "MAT4", len(JOINTS))}
+    doc.gltf["skins"] = [{"name": name + "_skin", "joints": [root + 1 + i for i in range(len(JOINTS))],
+                          "skeleton": root + 1 + JOINT_INDEX["hips"], "inverseBindMatrices": doc.accessor(ibm, "MAT4")}]
 
-    animations = []
+    doc.gltf["animations"] = []
     for clip, duration, times, pose_fn, clip_joints, loop in CLIPS:
         assert times[0] == 0.0 and abs(times[-1] - duration) < 1e-9
         rotations, translations = sample_clip(duration, times, pose_fn, clip_joints, loop)
@@ -436,7 +358,7 @@ def build(name):
         def input_for(count):
             if count not in inputs:
                 keys = times if count == len(times) else [0.0, duration]
-                inputs[count] = doc.floats([(k,) for k in keys], "SCALAR", minmax=True, animation=True)
+                inputs[count] = doc.accessor(keys, "SCALAR", minmax=True, animation=True)
             return inputs[count]
 
         samplers, channels = [], []
@@ -444,23 +366,17 @@ def build(name):
         def channel(joint, path, keys, kind):
             if all(k == keys[0] for k in keys):
                 keys = [keys[0], keys[0]]
-            samplers.append({"input": input_for(len(keys)), "output": doc.floats(keys, kind, animation=True), "interpolation": "LINEAR"})
-            channels.append({"sampler": len(samplers) - 1, "target": {"node": 1 + JOINT_INDEX[joint], "path": path}})
+            samplers.append({"input": input_for(len(keys)), "output": doc.accessor(keys, kind, animation=True), "interpolation": "LINEAR"})
+            channels.append({"sampler": len(samplers) - 1, "target": {"node": root + 1 + JOINT_INDEX[joint], "path": path}})
 
         if translations:
             channel("hips", "translation", translations, "VEC3")
         for joint in clip_joints:
             channel(joint, "rotation", rotations[joint], "VEC4")
-        animations.append({"name": clip, "samplers": samplers, "channels": channels,
-                           "extras": {"loop": loop, "duration": duration}})
+        doc.gltf["animations"].append({"name": clip, "samplers": samplers, "channels": channels,
+                                       "extras": {"loop": loop, "duration": duration}})
 
-    gltf = {"asset": {"version": "2.0", "generator": GENERATOR},
-            "scene": 0, "scenes": [{"name": name, "nodes": [0, len(nodes) - 1]}],
-            "nodes": nodes, "meshes": [{"name": name + "_body", "primitives": primitives}],
-            "materials": materials, "skins": [skin], "animations": animations,
-            "accessors": doc.accessors, "bufferViews": doc.views,
-            "buffers": [doc.buffer()]}
-    return json.dumps(rounded(gltf), indent=1, sort_keys=True) + "\n"
+    return doc.finish()
 
 
 def main():

@@ -6,13 +6,15 @@
 Standard library only, and deterministic: the same bytes on every run, so a test can
 check the committed file against a fresh build of it. The layout is data in
 prison_ship_layout.py; the textures are procedural_textures.py; this file turns both
-into glTF nodes: visible geometry, collision boxes, entities, lights and camera zones.
+into glTF nodes: visible geometry, collision boxes, entities, lights and camera zones,
+written by tools/common/gltf_writer.py.
 """
 import math
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # siblings, also when imported from elsewhere
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "common"))  # the glTF writer
 
 import prison_ship_layout as layout  # noqa: E402
 from gltf_writer import GltfWriter, MeshData  # noqa: E402
@@ -22,29 +24,29 @@ GENERATOR = "sweetwater tools/level/make_level.py"
 
 
 def make_materials(writer):
-    for name, data in textures():
-        writer.texture(name, data)
+    t = {name: writer.texture(name, data) for name, data in textures()}
     m = {}
-    m["floor"] = writer.material("floor grating", (1, 1, 1, 1), diffuse="grating_diffuse", normal="grating_normal",
-                                 specular="grating_specular", specular_strength=0.6, shininess=48.0)
-    m["wall"] = writer.material("steel panel", (1, 1, 1, 1), diffuse="panel_diffuse", normal="panel_normal",
-                                specular="panel_specular", specular_strength=0.5, shininess=40.0)
-    m["hull"] = writer.material("hull panel", (1, 1, 1, 1), diffuse="hull_diffuse", normal="panel_normal",
-                                specular="panel_specular", specular_strength=0.3, shininess=24.0)
+    m["floor"] = writer.material("floor grating", (1, 1, 1, 1), diffuse=t["grating_diffuse"],
+                                 normal=t["grating_normal"], specular=t["grating_specular"], specular_strength=0.6,
+                                 shininess=48.0)
+    m["wall"] = writer.material("steel panel", (1, 1, 1, 1), diffuse=t["panel_diffuse"], normal=t["panel_normal"],
+                                specular=t["panel_specular"], specular_strength=0.5, shininess=40.0)
+    m["hull"] = writer.material("hull panel", (1, 1, 1, 1), diffuse=t["hull_diffuse"], normal=t["panel_normal"],
+                                specular=t["panel_specular"], specular_strength=0.3, shininess=24.0)
     # The hull's face behind the play plane receives blood (docs/level-format.md).
-    m["hull_blood"] = writer.material("hull panel, blood receiver", (1, 1, 1, 1), diffuse="hull_diffuse",
-                                      normal="panel_normal", specular="panel_specular", specular_strength=0.3,
+    m["hull_blood"] = writer.material("hull panel, blood receiver", (1, 1, 1, 1), diffuse=t["hull_diffuse"],
+                                      normal=t["panel_normal"], specular=t["panel_specular"], specular_strength=0.3,
                                       shininess=24.0)
     writer.gltf["materials"][m["hull_blood"]]["extras"]["blood"] = True
-    m["red"] = writer.material("red balcony", (1, 1, 1, 1), diffuse="red_paint_diffuse", normal="panel_normal",
-                               specular="panel_specular", specular_strength=0.7, shininess=64.0)
-    m["hazard"] = writer.material("hazard stripes", (1, 1, 1, 1), diffuse="hazard_diffuse", normal="panel_normal",
+    m["red"] = writer.material("red balcony", (1, 1, 1, 1), diffuse=t["red_paint_diffuse"], normal=t["panel_normal"],
+                               specular=t["panel_specular"], specular_strength=0.7, shininess=64.0)
+    m["hazard"] = writer.material("hazard stripes", (1, 1, 1, 1), diffuse=t["hazard_diffuse"], normal=t["panel_normal"],
                                   specular_strength=0.4, shininess=32.0)
-    m["pipe"] = writer.material("pipe", (0.42, 0.45, 0.5, 1), normal="grating_normal", specular_strength=0.9,
+    m["pipe"] = writer.material("pipe", (0.42, 0.45, 0.5, 1), normal=t["grating_normal"], specular_strength=0.9,
                                 shininess=96.0)
-    m["lamp"] = writer.material("light strip", (0.9, 0.95, 1, 1), emissive="light_strip_emissive",
+    m["lamp"] = writer.material("light strip", (0.9, 0.95, 1, 1), emissive=t["light_strip_emissive"],
                                 emissive_factor=(1, 1, 1), specular_strength=0.0, shininess=8.0)
-    m["exit"] = writer.material("exit sign", (0.1, 0.6, 0.2, 1), emissive="exit_sign_emissive",
+    m["exit"] = writer.material("exit sign", (0.1, 0.6, 0.2, 1), emissive=t["exit_sign_emissive"],
                                 emissive_factor=(1, 1, 1), specular_strength=0.2, shininess=16.0)
     return m
 
@@ -82,7 +84,9 @@ def room_geometry(writer, materials, room):
     if layout.EXIT[1] == name:
         _e, _r, x0, y0, x1, y1 = layout.EXIT
         parts["exit"].add_box((x0, y1 + 0.2, -1.95), (x1, y1 + 0.8, -1.8))
-    return writer.mesh("geometry_" + name, [(materials[key], parts[key]) for key in sorted(parts)])
+    primitives = [writer.primitive(materials[key], parts[key].indices, **parts[key].attributes())
+                  for key in sorted(parts) if parts[key].indices]  # a look the room does not use has none
+    return writer.mesh("geometry_" + name, primitives)
 
 
 def in_room(entries, room, index=1):
@@ -154,7 +158,7 @@ def check_blood_atlas():
 
 def build():
     check_blood_atlas()
-    writer = GltfWriter(GENERATOR)
+    writer = GltfWriter(GENERATOR, scene_name="prison ship")
     materials = make_materials(writer)
     lights = [{"name": "ship_key_light", "type": "directional", "color": [0.8, 0.86, 1.0], "intensity": 1.2}]
     for room in layout.ROOMS:

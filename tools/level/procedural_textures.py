@@ -4,30 +4,13 @@ Every texture is a pure function of the texel coordinates, so the bytes are the 
 every run and every machine. Sizes are powers of two and tile seamlessly (all patterns
 repeat within the texture), because level geometry tiles them in world space.
 """
-import math
-import struct
-import zlib
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "common"))
+from gltf_writer import clamp_byte, height_to_normal, png  # noqa: E402
 
 SIZE = 64  # texels per side; at the game's camera distance more would not show
-
-
-def png(width, height, pixel):
-    """RGBA8 PNG bytes; pixel(x, y) -> (r, g, b, a) with 0..255 integers."""
-    raw = bytearray()
-    for y in range(height):
-        raw.append(0)  # filter type "none" per scanline: simple and deterministic
-        for x in range(width):
-            raw.extend(pixel(x, y))
-
-    def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
-
-    header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)
-    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(bytes(raw), 9)) + chunk(b"IEND", b"")
-
-
-def clamp_byte(value):
-    return max(0, min(255, int(round(value))))
 
 
 def noise(x, y, seed):
@@ -53,17 +36,6 @@ def panel_height(x, y):
     edge = min(u, 31 - u, v, 31 - v)
     rivet = any((u - cx) ** 2 + (v - cy) ** 2 < 4 for cx in (5, 26) for cy in (5, 26))
     return min(edge, 2) / 2.0 * 0.8 + (0.2 if rivet else 0.0)
-
-
-def height_to_normal(height, strength=2.0):
-    """Tangent-space normal map (OpenGL convention, +Y up as glTF expects) from a height field."""
-    def pixel(x, y):
-        dx = height((x + 1) % SIZE, y) - height((x - 1) % SIZE, y)
-        dy = height(x, (y - 1) % SIZE) - height(x, (y + 1) % SIZE)
-        n = (-dx * strength, -dy * strength, 1.0)
-        length = math.sqrt(sum(c * c for c in n))
-        return tuple(clamp_byte((c / length * 0.5 + 0.5) * 255) for c in n) + (255,)
-    return pixel
 
 
 def painted_metal(height, colour, seed, wear=0.12):
@@ -114,11 +86,11 @@ def textures():
     red = (215, 38, 30)          # bright primary: what invites a jump
     return [
         ("panel_diffuse", png(SIZE, SIZE, painted_metal(panel_height, steel, 1))),
-        ("panel_normal", png(SIZE, SIZE, height_to_normal(panel_height))),
+        ("panel_normal", png(SIZE, SIZE, height_to_normal(panel_height, SIZE))),
         ("panel_specular", png(SIZE, SIZE, specular_mask(panel_height, 0.8, 0.2, 2))),
         ("hull_diffuse", png(SIZE, SIZE, painted_metal(panel_height, dark_steel, 3, wear=0.2))),
         ("grating_diffuse", png(SIZE, SIZE, painted_metal(grating_height, steel, 4, wear=0.2))),
-        ("grating_normal", png(SIZE, SIZE, height_to_normal(grating_height, 3.0))),
+        ("grating_normal", png(SIZE, SIZE, height_to_normal(grating_height, SIZE, 3.0))),
         ("grating_specular", png(SIZE, SIZE, specular_mask(grating_height, 0.9, 0.05, 5))),
         ("red_paint_diffuse", png(SIZE, SIZE, painted_metal(panel_height, red, 6, wear=0.08))),
         ("hazard_diffuse", png(SIZE, SIZE, hazard_stripes)),

@@ -9,15 +9,17 @@ the front's top edge in the world, the atlas finds a seam (renderer/render/blood
 and links the two charts' edge texels, so blood that runs down the lid runs on down the
 front. A node with extras.blood_source aims the spray at the lid.
 
-Standard library only and deterministic, like make_courtyard.py (whose writer it uses).
+Standard library only and deterministic, like make_courtyard.py (whose helpers it uses).
 """
 import math
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "common"))
 from make_blood_wall import flat_mesh, grid, sun_and_camera  # noqa: E402
-from make_courtyard import Builder, height_to_normal, panel_height, png, solid_grey, turn_minus_z_onto  # noqa: E402
+from gltf_writer import GltfWriter, cross, dot, png  # noqa: E402
+from make_courtyard import box_mesh, normal_map, panel_height, solid_grey, turn_minus_z_onto  # noqa: E402
 
 WIDTH, DEPTH = 1.2, 1.0            # the crate's footprint (x, z), its front at z = FRONT_Z
 FRONT_HEIGHT, BACK_HEIGHT = 0.6, 1.4
@@ -29,9 +31,8 @@ def polygon(b, name, points, normal, material):
     tangent = tuple(points[1][k] - points[0][k] for k in range(3))
     length = math.sqrt(sum(c * c for c in tangent))
     tangent = tuple(c / length for c in tangent)
-    bitangent = (normal[1] * tangent[2] - normal[2] * tangent[1], normal[2] * tangent[0] - normal[0] * tangent[2],
-                 normal[0] * tangent[1] - normal[1] * tangent[0])
-    uv0 = [(sum(p[k] * tangent[k] for k in range(3)), sum(p[k] * bitangent[k] for k in range(3))) for p in points]
+    bitangent = cross(normal, tangent)
+    uv0 = [(dot(p, tangent), dot(p, bitangent)) for p in points]
     indices = []
     for i in range(1, len(points) - 1):
         indices += [0, i, i + 1]
@@ -39,17 +40,17 @@ def polygon(b, name, points, normal, material):
 
 
 def build():
-    b = Builder()
-    b.gltf["asset"]["generator"] = "sweetwater tools/scenes/make_blood_crate.py"
-    panel_normal = b.image("panel normal", png(64, 64, height_to_normal(64, panel_height)))
-    wood = b.image("crate grey", png(32, 32, solid_grey(150)))
+    b = GltfWriter("sweetwater tools/scenes/make_blood_crate.py")
+    panel_normal = b.texture("panel normal", normal_map(panel_height))
+    wood = b.texture("crate grey", png(32, 32, solid_grey(150)))
     # A plain lid: the panel map's grooves would pool the blood before it reaches the edge.
-    lid = b.material("crate lid", (0.62, 0.58, 0.52, 1), base=wood, specular=0.4, shininess=32)
-    front = b.material("crate front", (0.62, 0.58, 0.52, 1), normal=panel_normal, base=wood, specular=0.4, shininess=32)
+    lid = b.material("crate lid", (0.62, 0.58, 0.52, 1), diffuse=wood, specular_strength=0.4, shininess=32)
+    front = b.material("crate front", (0.62, 0.58, 0.52, 1), normal=panel_normal, diffuse=wood, specular_strength=0.4,
+                       shininess=32)
     for receiver in (lid, front):
         b.gltf["materials"][receiver]["extras"]["blood"] = True
-    side = b.material("crate side", (0.55, 0.52, 0.47, 1), specular=0.3, shininess=24)
-    ground = b.material("ground", (0.30, 0.31, 0.33, 1), specular=0.1, shininess=8)
+    side = b.material("crate side", (0.55, 0.52, 0.47, 1), specular_strength=0.3, shininess=24)
+    ground = b.material("ground", (0.30, 0.31, 0.33, 1), specular_strength=0.1, shininess=8)
 
     half = WIDTH / 2
     back_z = FRONT_Z - DEPTH
@@ -69,7 +70,7 @@ def build():
                                       (half, FRONT_HEIGHT, FRONT_Z)], (1.0, 0.0, 0.0), side)
     back = polygon(b, "back", [(half, 0, back_z), (-half, 0, back_z), (-half, BACK_HEIGHT, back_z), (half, BACK_HEIGHT, back_z)],
                    (0.0, 0.0, -1.0), side)
-    ground_mesh = b.box_mesh("ground", (6, 0.2, 5), ground, 0.25)
+    ground_mesh = box_mesh(b, "ground", (6, 0.2, 5), ground, 0.25)
     for name, mesh in (("lid", lid_mesh), ("front", front_mesh), ("left side", left), ("right side", right), ("back", back)):
         b.node({"name": name, "mesh": mesh})
     b.node({"name": "ground", "mesh": ground_mesh, "translation": [0, -0.1, 0.5]})

@@ -10,14 +10,16 @@ same on both (64 texels per metre in a 256-texel atlas). The atlas's axes follow
 TEXCOORD_0's, as blood_gloss.frag assumes. A node with extras.blood_source is where the
 spray comes from (its -Z axis aims at the wall).
 
-Standard library only and deterministic, like make_courtyard.py (whose writer it uses).
+Standard library only and deterministic, like make_courtyard.py (whose helpers it uses).
 """
 import math
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from make_courtyard import Builder, height_to_normal, panel_height, png, solid_grey, turn_minus_z_onto  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "common"))
+from gltf_writer import GltfWriter, png  # noqa: E402
+from make_courtyard import box_mesh, normal_map, panel_height, solid_grey, turn_minus_z_onto  # noqa: E402
 
 WALL_WIDTH, WALL_HEIGHT, FLOOR_DEPTH = 4.0, 3.0, 1.0
 ATLAS_METRES = 4.0  # the atlas spans 4 m on each side: the wall's 3 m, then the floor's 1 m
@@ -25,15 +27,10 @@ ATLAS_METRES = 4.0  # the atlas spans 4 m on each side: the wall's 3 m, then the
 
 def flat_mesh(b, name, positions, normals, tangents, uv0, indices, material, uv1=None):
     """A one-primitive mesh from its vertex lists (TEXCOORD_1 when given); returns its index."""
-    attributes = {"POSITION": b.accessor(positions, "VEC3", 3, 34962, True),
-                  "NORMAL": b.accessor(normals, "VEC3", 3, 34962),
-                  "TANGENT": b.accessor(tangents, "VEC4", 4, 34962),
-                  "TEXCOORD_0": b.accessor(uv0, "VEC2", 2, 34962)}
+    attributes = {"POSITION": positions, "NORMAL": normals, "TANGENT": tangents, "TEXCOORD_0": uv0}
     if uv1 is not None:
-        attributes["TEXCOORD_1"] = b.accessor(uv1, "VEC2", 2, 34962)
-    primitive = {"attributes": attributes, "indices": b.accessor(indices, "SCALAR", 1, 34963), "material": material}
-    b.gltf["meshes"].append({"name": name, "primitives": [primitive]})
-    return len(b.gltf["meshes"]) - 1
+        attributes["TEXCOORD_1"] = uv1
+    return b.mesh(name, [b.primitive(material, indices, **attributes)])
 
 
 def sun_and_camera(b, camera_translation, camera_pitch):
@@ -72,15 +69,16 @@ def grid(b, name, corner, along_u, along_v, normal, tangent, uv0_scale, atlas_or
 
 
 def build():
-    b = Builder()
-    b.gltf["asset"]["generator"] = "sweetwater tools/scenes/make_blood_wall.py"
-    panel_normal = b.image("panel normal", png(64, 64, height_to_normal(64, panel_height)))
-    steel = b.image("steel grey", png(32, 32, solid_grey(160)))
-    wall = b.material("wall panel", (0.66, 0.68, 0.72, 1), normal=panel_normal, base=steel, specular=0.5, shininess=40)
-    floor = b.material("floor plate", (0.52, 0.54, 0.57, 1), normal=panel_normal, base=steel, specular=0.4, shininess=32)
+    b = GltfWriter("sweetwater tools/scenes/make_blood_wall.py")
+    panel_normal = b.texture("panel normal", normal_map(panel_height))
+    steel = b.texture("steel grey", png(32, 32, solid_grey(160)))
+    wall = b.material("wall panel", (0.66, 0.68, 0.72, 1), normal=panel_normal, diffuse=steel, specular_strength=0.5,
+                      shininess=40)
+    floor = b.material("floor plate", (0.52, 0.54, 0.57, 1), normal=panel_normal, diffuse=steel, specular_strength=0.4,
+                       shininess=32)
     for receiver in (wall, floor):
         b.gltf["materials"][receiver]["extras"]["blood"] = True
-    ground = b.material("ground", (0.30, 0.31, 0.33, 1), specular=0.1, shininess=8)
+    ground = b.material("ground", (0.30, 0.31, 0.33, 1), specular_strength=0.1, shininess=8)
 
     half = WALL_WIDTH / 2
     # The wall, from its top edge down (the atlas's v grows downwards), facing +z.
@@ -89,7 +87,7 @@ def build():
     # The floor strip, from the wall's foot forwards, facing up; its atlas rows continue the wall's.
     floor_mesh = grid(b, "floor", (-half, 0.0, 0.0), (WALL_WIDTH, 0, 0), (0, 0, FLOOR_DEPTH), (0.0, 1.0, 0.0),
                       (1.0, 0.0, 0.0), 0.5, (0.0, WALL_HEIGHT / ATLAS_METRES), (8, 2), floor)
-    ground_mesh = b.box_mesh("ground", (10, 0.2, 6), ground, 0.25)
+    ground_mesh = box_mesh(b, "ground", (10, 0.2, 6), ground, 0.25)
     b.node({"name": "wall", "mesh": wall_mesh})
     b.node({"name": "floor", "mesh": floor_mesh, "translation": [0, 0.002, 0]})
     b.node({"name": "ground", "mesh": ground_mesh, "translation": [0, -0.1, 2.0]})

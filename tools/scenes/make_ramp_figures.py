@@ -4,14 +4,16 @@ on smooth shapes (a sphere, a capsule, a torus) over a plain floor, in the side 
 the game. The shapes' materials ask for it with extras.shading = "ramp"
 (docs/tiers.md, "Ramp shading"); the floor is lit as usual.
 
-Standard library only and deterministic, like make_courtyard.py (whose writer it uses).
+Standard library only and deterministic, like make_courtyard.py (whose helpers it uses).
 """
 import math
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from make_courtyard import Builder, turn_minus_z_onto  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "common"))
+from gltf_writer import GltfWriter  # noqa: E402
+from make_courtyard import box_mesh, turn_minus_z_onto, untangented_mesh  # noqa: E402
 
 
 def lathe(builder, name, profile, material, segments=48):
@@ -30,7 +32,7 @@ def lathe(builder, name, profile, material, segments=48):
         for j in range(rows - 1):
             a, b = i * rows + j, (i + 1) * rows + j
             indices += [a, b + 1, a + 1, a, b, b + 1]  # counter-clockwise seen from outside
-    return builder.mesh(name, positions, normals, uvs, indices, material)
+    return untangented_mesh(builder, name, positions, normals, uvs, indices, material)
 
 
 def sphere_profile(radius, rings=24):
@@ -58,17 +60,16 @@ def torus_profile(major, minor, rings=24):
 
 
 def build():
-    b = Builder()
-    b.gltf["asset"]["generator"] = "sweetwater tools/scenes/make_ramp_figures.py"
-    floor = b.material("floor", (0.45, 0.47, 0.50, 1), specular=0.2, shininess=16)
+    b = GltfWriter("sweetwater tools/scenes/make_ramp_figures.py")
+    floor = b.material("floor", (0.45, 0.47, 0.50, 1), specular_strength=0.2, shininess=16)
     figures = []
     for name, colour, shininess in (("orange ramp", (0.95, 0.45, 0.12, 1), 40.0),
                                     ("teal ramp", (0.15, 0.62, 0.66, 1), 24.0),
                                     ("ivory ramp", (0.92, 0.88, 0.78, 1), 64.0)):
-        index = b.material(name, colour, specular=0.6, shininess=shininess)
+        index = b.material(name, colour, specular_strength=0.6, shininess=shininess)
         b.gltf["materials"][index]["extras"]["shading"] = "ramp"
         figures.append(index)
-    ground = b.box_mesh("floor", (14, 0.2, 8), floor, 0.25)
+    ground = box_mesh(b, "floor", (14, 0.2, 8), floor, 0.25)
     sphere = lathe(b, "sphere", sphere_profile(1.1), figures[0])
     capsule = lathe(b, "capsule", capsule_profile(0.6, 0.7), figures[1])
     torus = lathe(b, "torus", torus_profile(0.9, 0.35), figures[2])

@@ -6,14 +6,16 @@ TEXCOORD_0's v is the sway's weight: 0 stays put (a banner's top edge, a blade's
 1 swings fully. One banner is normal-mapped and a lamp lights them, so ps1.1's highlight
 and light passes sway as well.
 
-Standard library only and deterministic, like make_courtyard.py (whose writer it uses).
+Standard library only and deterministic, like make_courtyard.py (whose helpers it uses).
 """
 import math
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from make_courtyard import Builder, height_to_normal, panel_height, png, turn_minus_z_onto  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "common"))
+from gltf_writer import GltfWriter  # noqa: E402
+from make_courtyard import box_mesh, normal_map, panel_height, turn_minus_z_onto, untangented_mesh  # noqa: E402
 
 
 def strip(b, name, x, top, width, height, z, material, rows=8):
@@ -28,7 +30,7 @@ def strip(b, name, x, top, width, height, z, material, rows=8):
     for j in range(rows):
         a = 2 * j
         indices += [a, a + 2, a + 1, a + 1, a + 2, a + 3]
-    return b.mesh(name, positions, normals, uvs, indices, material)
+    return untangented_mesh(b, name, positions, normals, uvs, indices, material)
 
 
 def tuft(b, name, material, blades=6, height=0.6):
@@ -49,30 +51,29 @@ def tuft(b, name, material, blades=6, height=0.6):
         for j in range(3):
             a = base + 2 * j
             indices += [a, a + 2, a + 1, a + 1, a + 2, a + 3]
-    return b.mesh(name, positions, normals, uvs, indices, material)
+    return untangented_mesh(b, name, positions, normals, uvs, indices, material)
 
 
 def build():
-    b = Builder()
-    b.gltf["asset"]["generator"] = "sweetwater tools/scenes/make_sway_banners.py"
-    panel_normal = b.image("panel normal", png(64, 64, height_to_normal(64, panel_height)))
-    floor = b.material("floor", (0.42, 0.44, 0.47, 1), specular=0.2, shininess=16)
-    wall = b.material("back wall", (0.55, 0.57, 0.6, 1), normal=panel_normal, specular=0.3, shininess=24)
-    bar = b.material("gantry bar", (0.3, 0.32, 0.35, 1), specular=0.8, shininess=64)
+    b = GltfWriter("sweetwater tools/scenes/make_sway_banners.py")
+    panel_normal = b.texture("panel normal", normal_map(panel_height))
+    floor = b.material("floor", (0.42, 0.44, 0.47, 1), specular_strength=0.2, shininess=16)
+    wall = b.material("back wall", (0.55, 0.57, 0.6, 1), normal=panel_normal, specular_strength=0.3, shininess=24)
+    bar = b.material("gantry bar", (0.3, 0.32, 0.35, 1), specular_strength=0.8, shininess=64)
     banners = []
     for name, colour, normal in (("red banner", (0.75, 0.1, 0.08, 1), None), ("ochre banner", (0.85, 0.6, 0.15, 1), None),
                                  ("steel banner", (0.6, 0.65, 0.72, 1), panel_normal), ("teal banner", (0.1, 0.5, 0.55, 1), None)):
-        index = b.material(name, colour, normal=normal, specular=0.3, shininess=20)
+        index = b.material(name, colour, normal=normal, specular_strength=0.3, shininess=20)
         b.gltf["materials"][index]["doubleSided"] = True
         b.gltf["materials"][index]["extras"]["sway"] = 0.25
         banners.append(index)
-    grass = b.material("grass", (0.25, 0.5, 0.18, 1), specular=0.1, shininess=8)
+    grass = b.material("grass", (0.25, 0.5, 0.18, 1), specular_strength=0.1, shininess=8)
     b.gltf["materials"][grass]["doubleSided"] = True
     b.gltf["materials"][grass]["extras"]["sway"] = 0.12
 
-    b.node({"name": "floor", "mesh": b.box_mesh("floor", (12, 0.2, 6), floor, 0.25), "translation": [0, -0.1, 0]})
-    b.node({"name": "back wall", "mesh": b.box_mesh("back wall", (12, 5, 0.3), wall, 0.25), "translation": [0, 2.5, -2.2]})
-    b.node({"name": "gantry bar", "mesh": b.box_mesh("gantry bar", (7, 0.12, 0.12), bar), "translation": [0, 3.3, -0.4]})
+    b.node({"name": "floor", "mesh": box_mesh(b, "floor", (12, 0.2, 6), floor, 0.25), "translation": [0, -0.1, 0]})
+    b.node({"name": "back wall", "mesh": box_mesh(b, "back wall", (12, 5, 0.3), wall, 0.25), "translation": [0, 2.5, -2.2]})
+    b.node({"name": "gantry bar", "mesh": box_mesh(b, "gantry bar", (7, 0.12, 0.12), bar), "translation": [0, 3.3, -0.4]})
     for k, material in enumerate(banners):
         x = -2.4 + 1.6 * k
         b.node({"name": f"banner {k}", "mesh": strip(b, f"banner {k}", x, 3.24, 0.8, 2.4, -0.4, material)})
