@@ -5,7 +5,7 @@
 #include "shader_library.hpp"
 #include "blood_runner.hpp"
 #include "effect_runner.hpp"
-#include "windowed.hpp"
+#include "view_loop.hpp"
 
 
 #include <cstdio>
@@ -129,8 +129,7 @@ int runView(const ViewOptions& options) {
         render::SceneRenderer renderer(context, shaders, world, settings);
         const auto effect = startEffect(options, context, shaders, renderer, scene);
         const auto blood = startBlood(options, context, shaders, renderer, scene);
-        const auto result = render::runWindowLoop(windows, window, context, renderer,
-                                                  {options.frames, settings.vsync, options.resizeCycles, settings.framesInFlight});
+        const auto result = runViewLoop(windows, window, context, renderer, settings, {options.frames, options.resizeCycles});
         std::printf("%s: presented %u frame(s), recreated the swapchain %u time(s)\n", options.file.c_str(),
                     result.framesPresented, result.swapchainRecreations);
         return reportValidation(context);

@@ -11,6 +11,7 @@
 #include "blood_atlas.hpp"
 #include "frame_state.hpp"
 #include "particle_system.hpp"
+#include "render_settings.hpp"
 
 #include "blood_gpu.hpp"
 
@@ -66,7 +67,7 @@ private:
     bool mayBeWet_ = false;     // until a readback recorded after the last splatter says no tile is wet
     uint64_t splatters_ = 0;
     uint64_t framesSimulated_ = 0, dryingPasses_ = 0;
-    uint32_t framesInFlight_ = 2; // the renderer's: a frame declared that many frames ago has finished
+    uint32_t framesInFlight_ = render::RenderSettings{}.framesInFlight; // setFramesInFlight: the renderer's
     // What each activity slot's readback was recorded after.
     struct SlotRecord {
         bool pending = false;     // a readback waits in the slot

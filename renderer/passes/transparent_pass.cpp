@@ -4,7 +4,7 @@
 
 namespace sw::render {
 
-void TransparentPass::declare(FrameState& frame) const {
+void declareTransparentPass(FrameState& frame) {
     if (frame.transparent.empty()) return;
     graph::PassBuilder pass = frame.graph.addPass("transparent", graph::PassKind::Graphics);
     frame.color = pass.color(frame.color);

@@ -8,9 +8,6 @@
 
 namespace sw::render {
 
-class TransparentPass {
-public:
-    void declare(FrameState& frame) const;
-};
+void declareTransparentPass(FrameState& frame);
 
 } // namespace sw::render

@@ -13,7 +13,7 @@ namespace sw::render {
 
 class HeadlessPresenter {
 public:
-    HeadlessPresenter(vk::Context& context, VkExtent2D extent, uint32_t framesInFlight = 2);
+    HeadlessPresenter(vk::Context& context, VkExtent2D extent, uint32_t framesInFlight);
     ~HeadlessPresenter();
     HeadlessPresenter(const HeadlessPresenter&) = delete;
     HeadlessPresenter& operator=(const HeadlessPresenter&) = delete;

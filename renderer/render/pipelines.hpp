@@ -49,6 +49,7 @@ public:
         return it == specular_.end() ? VK_NULL_HANDLE : it->second.get();
     }
     size_t litCount() const { return lit_.size(); }
+    const TargetFormats& formats() const { return formats_; }
     // ps1.1's additive pass per point light; VK_NULL_HANDLE at tiers that light in one pass.
     VkPipeline lightPass(const LitVariant& variant) const {
         const auto it = lightPass_.find(variant);

@@ -40,22 +40,22 @@ std::set<LitVariant> usedLitVariants(const GpuScene& scene) {
 
 SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const RenderWorld& world,
                              const RenderSettings& options)
-    : context_(context), world_(world), options_(options), formats_(pickFormats(context.device())),
-      layouts_(context.device()), gpuScene_(context, layouts_, world.scene(), options.framesInFlight),
-      pipelines_(context, shaders, layouts_, formats_, options.tier, usedLitVariants(gpuScene_)),
-      shadow_(context, formats_, options.shadowMapSize),
-      uniforms_(context, layouts_, shadow_.map(), formats_.shadow, options.framesInFlight),
-      passContext_{context, shaders, gpuScene_, layouts_, pipelines_, uniforms_, formats_, options.tier, options.framesInFlight},
-      lit_(options.tier) {
+    : context_(context), options_(options), layouts_(context.device()),
+      gpuScene_(context, layouts_, world.scene(), options.framesInFlight),
+      pipelines_(context, shaders, layouts_, pickFormats(context.device()), options.tier, usedLitVariants(gpuScene_)),
+      shadow_(context, pipelines_.formats(), options.shadowMapSize),
+      uniforms_(context, layouts_, shadow_.map(), pipelines_.formats().shadow, options.framesInFlight),
+      passContext_{context, shaders, gpuScene_, layouts_, pipelines_, uniforms_, pipelines_.formats(), options.tier,
+                   options.framesInFlight},
+      lit_(options.tier), world_(world) {
     for (const PostEffectKind& kind : postEffectKinds()) {
         const auto chosen = std::find_if(options.post.begin(), options.post.end(),
                                          [&](const PostEffectChoice& choice) { return choice.name == kind.name; });
         if (chosen == options.post.end() || !kind.availableAt(options.tier)) continue;
-        post_.push_back(kind.create({context, shaders, options.tier, formats_.color, options.framesInFlight, chosen->argument}));
+        post_.push_back(kind.create({context, shaders, options.tier, formats().color, options.framesInFlight, chosen->argument}));
     }
     for (const PostEffectChoice& choice : options.post)
         if (!findPostEffect(choice.name)) throw std::invalid_argument("no post effect is named '" + choice.name + "'");
-    seenVersions_.assign(world.nodeCount(), 0); // version 0: where the scene put it, as the draws are
 }
 
 SceneRenderer::~SceneRenderer() = default;
@@ -65,44 +65,21 @@ void SceneRenderer::resize(uint32_t width, uint32_t height) {
     options_.height = height; // the frame graph's transients follow the output's size
 }
 
-void SceneRenderer::followWorld() {
-    bool moved = false;
-    for (size_t node = 0; node < seenVersions_.size(); ++node) {
-        const int index = static_cast<int>(node);
-        if (world_.nodeVersion(index) == seenVersions_[node]) continue;
-        seenVersions_[node] = world_.nodeVersion(index);
-        moved = true;
-        if (const auto* pose = world_.skinPose(index)) gpuScene_.setSkinPose(index, *pose);
-        gpuScene_.setNodeWorld(index, world_.nodeWorld(index));
-        gpuScene_.setNodeVisible(index, world_.visible(index));
-    }
-    if (moved) shadow_.markDirty(); // what moved may cast; a light may have moved
-}
-
 void SceneRenderer::addContributor(FrameContributor* contributor) { contributors_.push_back(contributor); }
 
 void SceneRenderer::removeContributor(FrameContributor* contributor) { std::erase(contributors_, contributor); }
 
-View SceneRenderer::frameView() const {
-    const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
-    if (const auto& camera = world_.camera())
-        return applicationView(camera->view, camera->yfov, aspect, camera->znear, camera->zfar);
-    return sceneView(world_, gpuScene_.bounds(), aspect);
-}
-
 graph::ImageRef SceneRenderer::declareFrame(graph::GraphBuilder& graph, uint32_t slot) {
     stats_ = {};
-    followWorld();
+    if (world_.follow(gpuScene_)) shadow_.markDirty(); // what moved may cast; a light may have moved
     gpuScene_.prepareFrame(slot);
-    const View view = frameView();
-    FrameState frame{graph, slot, outputExtent(), view, frameUniforms(world_, gpuScene_.bounds(), view), {}, stats_};
+    const View view = world_.view(gpuScene_, outputExtent());
+    FrameState frame{graph, slot, outputExtent(), view, frameUniforms(world_.world(), gpuScene_.bounds(), view), {}, stats_};
     frame.visible = visibleFrontToBack(gpuScene_.draws(), frame.lighting.frame.viewProjection, view.position, stats_.drawsCulled);
     for (FrameContributor* contributor : contributors_) contributor->beforeScene(frame);
 
     gpu::FrameUniforms& uniforms = frame.lighting.frame;
-    // The time the swaying vertices follow: the application's, or 60 Hz per declared frame.
-    uniforms.time.x = static_cast<float>(world_.time().value_or(static_cast<double>(framesDeclared_) / 60.0));
-    ++framesDeclared_;
+    uniforms.time.x = static_cast<float>(world_.nextFrameTime()); // what swaying vertices follow
     if (frame.bloodFilm)
         uniforms.bloodAtlasTexel = glm::vec4(1.0f / static_cast<float>(frame.bloodFilm->size.width),
                                              1.0f / static_cast<float>(frame.bloodFilm->size.height), 0.0f, 0.0f);
@@ -113,11 +90,11 @@ graph::ImageRef SceneRenderer::declareFrame(graph::GraphBuilder& graph, uint32_t
     lit_.declare(frame, passContext_);
     if (frame.bloodFilm) {
         if (!film_)
-            film_ = std::make_unique<BloodFilmPass>(context_, passContext_.shaders, options_.tier, layouts_, formats_,
+            film_ = std::make_unique<BloodFilmPass>(context_, passContext_.shaders, options_.tier, layouts_, formats(),
                                                     options_.framesInFlight);
         film_->declare(frame, passContext_);
     }
-    transparent_.declare(frame);
+    declareTransparentPass(frame);
     for (const auto& effect : post_) effect->declare(frame);
     for (FrameContributor* contributor : contributors_) contributor->afterPost(frame);
     return frame.color;

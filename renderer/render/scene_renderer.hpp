@@ -10,6 +10,7 @@
 #include "render_settings.hpp"
 #include "shadow_pass.hpp"
 #include "transparent_pass.hpp"
+#include "world_follower.hpp"
 
 #include <memory>
 #include <optional>
@@ -36,21 +37,15 @@ public:
     void removeContributor(FrameContributor* contributor);
 
     const FrameStatistics& statistics() const { return stats_; }
-    const TargetFormats& formats() const { return formats_; }
+    const TargetFormats& formats() const { return passContext_.formats; }
     size_t litVariantCount() const { return pipelines_.litCount(); }
     tiers::Tier tier() const { return options_.tier; }
     uint32_t framesInFlight() const { return options_.framesInFlight; }
     ShaderLibrary& shaders() const { return passContext_.shaders; }
 
 private:
-    // Takes what changed in the world since the last frame: draws moved, shown or posed.
-    void followWorld();
-    View frameView() const;
-
     vk::Context& context_;
-    const RenderWorld& world_;
     RenderSettings options_;
-    TargetFormats formats_;
     SceneLayouts layouts_;
     GpuScene gpuScene_;
     ScenePipelines pipelines_;
@@ -59,12 +54,10 @@ private:
     ScenePassContext passContext_;
     LitPass lit_;
     std::unique_ptr<BloodFilmPass> film_; // made the first time a frame shows a blood field
-    TransparentPass transparent_;
     std::vector<std::unique_ptr<PostEffect>> post_;
     std::vector<FrameContributor*> contributors_;
+    WorldFollower world_;
     FrameStatistics stats_;
-    std::vector<uint64_t> seenVersions_; // per node, the RenderWorld version the draws follow
-    uint64_t framesDeclared_ = 0;
 };
 
 } // namespace sw::render

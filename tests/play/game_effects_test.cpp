@@ -19,7 +19,7 @@ TEST(GameEffects, AShotStepsParticlesUntilTheyDieAndIdleFramesRecordNothing) {
     render::RenderWorld view(level.scene);
     render::SceneRenderer renderer(gpu.context, gpu.shaders, view, test::smallSettings(tiers::Tier::PS30));
     GameEffects effects(gpu.context, gpu.shaders, renderer, world, nullptr);
-    render::HeadlessPresenter presenter(gpu.context, renderer.outputExtent());
+    render::HeadlessPresenter presenter(gpu.context, renderer.outputExtent(), renderer.framesInFlight());
     const auto frame = [&](float seconds) {
         effects.beginFrame(seconds);
         presenter.frame(renderer, false);

@@ -22,7 +22,7 @@ uint64_t play(test::PlayGpu& gpu, size_t switchAt, uint32_t* pickupsHidden = nul
     const Replay& replay = testReplay();
     GameSession session(gpu.context, gpu.shaders, replay.levelId, replay.seed);
     session.applySettings(test::smallSettings(tiers::Tier::PS20));
-    render::HeadlessPresenter presenter(gpu.context, session.renderer().outputExtent());
+    render::HeadlessPresenter presenter(gpu.context, session.renderer().outputExtent(), session.renderer().framesInFlight());
     for (size_t input = 0; input < replay.frames.size();) {
         for (int step = 0; step < 2 && input < replay.frames.size(); ++step) session.step(replay.frames[input++]);
         if (switchAt && input >= switchAt && input < switchAt + 2) {

@@ -33,7 +33,7 @@ TEST(ShadowCache, MovingCasterLeavesNoTrail) {
     sw::render::RenderWorld movingWorld(scene);
 
     sw::render::SceneRenderer moving(context, shaders, movingWorld, rendererOptions);
-    sw::render::HeadlessPresenter presenter(context, moving.outputExtent());
+    sw::render::HeadlessPresenter presenter(context, moving.outputExtent(), moving.framesInFlight());
     std::optional<sw::render::Rgba8Image> last;
     uint32_t partialFrames = 0;
     // Frame 0 leaves the crate where the scene has it (no change for the world); frame 1

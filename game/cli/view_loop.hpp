@@ -3,21 +3,21 @@
 // `frames` are shown), following resizes; the game runs its own loop (game/play).
 #include "window_presenter.hpp"
 
-namespace sw::render {
+namespace sw::game {
 
-struct WindowedOptions {
+struct ViewLoopOptions {
     uint32_t frames = 0;       // 0: until the window is closed
-    bool vsync = true;
     uint32_t resizeCycles = 0; // test aid: resize the window this many times while rendering
-    uint32_t framesInFlight = 2;
 };
 
-struct WindowedResult {
+struct ViewLoopResult {
     uint32_t framesPresented = 0;
     uint32_t swapchainRecreations = 0;
 };
 
-WindowedResult runWindowLoop(const WindowSystem& windows, Window& window, vk::Context& context, SceneRenderer& renderer,
-                             const WindowedOptions& options);
+// Presents with `settings`' vsync and frames in flight.
+ViewLoopResult runViewLoop(const render::WindowSystem& windows, render::Window& window, vk::Context& context,
+                           render::SceneRenderer& renderer, const render::RenderSettings& settings,
+                           const ViewLoopOptions& options);
 
-} // namespace sw::render
+} // namespace sw::game

@@ -1,10 +1,11 @@
-#include "windowed.hpp"
+#include "view_loop.hpp"
 
-namespace sw::render {
+namespace sw::game {
 
-WindowedResult runWindowLoop(const WindowSystem& windows, Window& window, vk::Context& context, SceneRenderer& renderer,
-                             const WindowedOptions& options) {
-    WindowPresenter presenter(context, window, options.vsync, options.framesInFlight);
+ViewLoopResult runViewLoop(const render::WindowSystem& windows, render::Window& window, vk::Context& context,
+                           render::SceneRenderer& renderer, const render::RenderSettings& settings,
+                           const ViewLoopOptions& options) {
+    render::WindowPresenter presenter(context, window, settings.vsync, settings.framesInFlight);
     uint32_t resizesDone = 0;
     while (!window.shouldClose() && (options.frames == 0 || presenter.framesPresented() < options.frames)) {
         windows.poll();
@@ -23,4 +24,4 @@ WindowedResult runWindowLoop(const WindowSystem& windows, Window& window, vk::Co
     return {presenter.framesPresented(), presenter.swapchainRecreations()};
 }
 
-} // namespace sw::render
+} // namespace sw::game
