@@ -62,13 +62,11 @@ struct Requests {
     bool newSwapchain = false;       // vsync changed
 };
 
-// The test aid's cycle: every tier, each with another set of post effects.
+// The test aid's cycle: the next tier, with the next set of post effects the menu switches.
 void cycleSettings(Requests& requests, uint32_t turn) {
     static const std::array<std::string, 3> tiers = {"ps1.1", "ps2.0", "ps3.0"};
-    static const std::array<std::vector<std::string>, 4> posts = {
-        std::vector<std::string>{}, {"edges"}, {"glow"}, {"edges", "glow"}};
     requests.tier = tiers[turn % tiers.size()];
-    requests.post = posts[turn % posts.size()];
+    requests.post = render::stepSwitchedPostEffects(requests.post, +1);
     requests.newPresentation = true;
 }
 

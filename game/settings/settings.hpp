@@ -23,7 +23,7 @@ struct VideoSettings {
     uint32_t width = 1280, height = 720;
     std::string tier = "auto"; // ps1.1 | ps2.0 | ps3.0 | auto
     bool vsync = true;
-    std::vector<std::string> post; // post effects switched on (the plain switches: "edges", "glow")
+    std::vector<std::string> post; // post effects switched on (those without a file: post_effect.hpp)
 };
 
 struct AudioSettings {

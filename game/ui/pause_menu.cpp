@@ -33,28 +33,6 @@ float stepVolume(float volume, int direction) {
 
 std::string percent(float volume) { return std::to_string(static_cast<int>(std::lround(volume * 100.0f))) + "%"; }
 
-// The post effects the menu switches (those without a file), as a bit set in the table's order.
-std::vector<std::string> switchable() {
-    std::vector<std::string> names;
-    for (const render::PostEffectKind& kind : render::postEffectKinds())
-        if (kind.argument.empty()) names.emplace_back(kind.name);
-    return names;
-}
-
-// The next of the 2^n sets of them, in counting order: none, the first, the second, both, ...
-std::vector<std::string> stepPost(const std::vector<std::string>& on, int direction) {
-    const std::vector<std::string> names = switchable();
-    uint32_t bits = 0;
-    for (size_t i = 0; i < names.size(); ++i)
-        if (std::find(on.begin(), on.end(), names[i]) != on.end()) bits |= 1u << i;
-    const uint32_t count = 1u << names.size();
-    bits = (bits + count + static_cast<uint32_t>(direction)) % count;
-    std::vector<std::string> next;
-    for (size_t i = 0; i < names.size(); ++i)
-        if (bits & (1u << i)) next.push_back(names[i]);
-    return next;
-}
-
 std::string postLabel(const std::vector<std::string>& on) {
     std::string text;
     for (const std::string& name : on) text += (text.empty() ? "" : " + ") + name;
@@ -87,7 +65,7 @@ void PauseMenu::adjust(int direction) {
     case Item::Tier:
         video.tier = kTiers[cycleIndex(kTiers, [&](std::string_view t) { return t == video.tier; }, direction)];
         break;
-    case Item::Post: video.post = stepPost(video.post, direction); break;
+    case Item::Post: video.post = render::stepSwitchedPostEffects(video.post, direction); break;
     case Item::Resolution: {
         const Resolution next = kResolutions[cycleIndex(
             kResolutions, [&](Resolution r) { return r.width == video.width && r.height == video.height; }, direction)];

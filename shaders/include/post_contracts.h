@@ -10,6 +10,9 @@
 #define SW_GLOW_BINDING_SOURCE 0 // what the step reads (post_glow_*.frag)
 #define SW_GLOW_BINDING_GLOW 1   // the combine step: the blurred glow
 
+#define SW_GRADE_BINDING_FRAME 0 // the frame (post_grade.frag)
+#define SW_GRADE_BINDING_LUT 1   // ps2.0 and ps3.0: the 3D table, on a square-root grid of linear light
+
 SW_CONTRACT_BEGIN
 
 SW_STRUCT(EdgePush) {
@@ -20,6 +23,13 @@ SW_STRUCT(EdgePush) {
 SW_STRUCT(GlowPush) {
     vec4 step;     // xy: the uv distance between blur taps
     vec4 settings; // x threshold (linear luminance), y strength (glow_pass.hpp)
+};
+
+SW_STRUCT(GradePush) {
+    vec4 lutScaleOffset; // x, y: a [0, 1] coordinate to the table's texel centres (ps2.0, ps3.0)
+    vec4 curve0;         // rgb: ps1.1's per-channel quadratic Bezier, its control points
+    vec4 curve1;
+    vec4 curve2;
 };
 
 SW_CONTRACT_END

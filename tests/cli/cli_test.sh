@@ -128,7 +128,16 @@ glow)
   grep -q "ps1.1 has no glow" "$work/out" || fail "no note about ps1.1: $(cat "$work/out")"
   python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert not any(p.startswith('glow') for p in s['gpu_ms']), s" "$work/glow11.json" \
     || fail "ps1.1 ran a glow pass: $(cat "$work/glow11.json")"
-  echo "ok: glow and edges chain; ps1.1 has none and says so" ;;
+  # The colour grade takes a .cube file: a missing or broken one is refused by name.
+  "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --grade "$source_root/assets/luts/warm_contrast.cube" \
+    --tier ps1.1 --frames 2 --headless --width 160 --height 90 --validation --summary "$work/grade.json" >"$work/out" \
+    2>"$work/err" || fail "--grade exited $?: $(cat "$work/err")"
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert 'grade' in s['gpu_ms'] and s['validation_messages'] == 0, s" \
+    "$work/grade.json" || fail "summary: $(cat "$work/grade.json")"
+  expect_error 1 "nothing.cube: cannot read" view "$samples/Box.gltf" --headless --grade "$work/nothing.cube"
+  printf 'LUT_3D_SIZE 2\n0 0 0\n1 1\n' >"$work/broken.cube"
+  expect_error 1 "broken.cube:3: expected 3 numbers" view "$samples/Box.gltf" --headless --grade "$work/broken.cube"
+  echo "ok: glow and edges chain; ps1.1 has none and says so; the grade reads .cube files" ;;
 blood)
   # Spray into the blood field on the wall's receivers; the summary counts the film's draws.
   "$sweetwater" view "$source_root/assets/scenes/blood_wall.gltf" --blood --frames 60 --headless --width 160 --height 90 \

@@ -39,7 +39,9 @@ if(Python3_FOUND)
                          "ramp_figures_reproducible;scenes/make_ramp_figures.py;assets/scenes/ramp_figures.gltf"
                          "blood_wall_reproducible;scenes/make_blood_wall.py;assets/scenes/blood_wall.gltf"
                          "blood_crate_reproducible;scenes/make_blood_crate.py;assets/scenes/blood_crate.gltf"
-                         "sway_banners_reproducible;scenes/make_sway_banners.py;assets/scenes/sway_banners.gltf")
+                         "sway_banners_reproducible;scenes/make_sway_banners.py;assets/scenes/sway_banners.gltf"
+                         "warm_lut_reproducible;luts/make_luts.py;assets/luts/warm_contrast.cube"
+                         "identity_lut_reproducible;luts/make_luts.py;assets/luts/identity.cube")
     list(GET check 0 name)
     list(GET check 1 script)
     list(GET check 2 committed)

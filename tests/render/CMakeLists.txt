@@ -7,6 +7,13 @@ target_compile_definitions(sw_render_tests PRIVATE
   SW_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 sw_discover_tests(sw_render_tests render)
 
+# The .cube reader parses files a user hands over: sanitized too (ci/test).
+add_executable(sw_cube_lut_tests cube_lut_test.cpp)
+target_link_libraries(sw_cube_lut_tests PRIVATE sw_renderer GTest::gtest_main)
+target_compile_definitions(sw_cube_lut_tests PRIVATE SW_SOURCE_DIR="${SW_SOURCE_ROOT}")
+sw_discover_tests(sw_cube_lut_tests render PROPERTIES LABELS sanitized)
+add_dependencies(sw_sanitized_tests sw_cube_lut_tests)
+
 # swbench raster's quick run with validation on: every probe prints a JSON line, and a
 # full-screen triangle shades each pixel about once (docs/performance.md, "The floor").
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

@@ -150,6 +150,45 @@ TEST_P(GlowRender, BrightPartsBloomAbovePs11AndMatchTheGolden) {
 
 INSTANTIATE_TEST_SUITE_P(Tiers, GlowRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);
 
+class GradeRender : public ::testing::TestWithParam<sw::tiers::Tier> {};
+
+// The colour grade at every tier on the courtyard: the identity table changes nothing,
+// the warm one warms (more red, less blue) and matches its golden.
+TEST_P(GradeRender, TheIdentityChangesNothingAndAWarmTableWarmsAndMatchesTheGolden) {
+    const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
+    const fs::path luts = fs::path(SW_SOURCE_DIR) / "assets" / "luts";
+    sw::render::test::TestGpu gpu;
+    sw::render::RenderSettings options;
+    options.width = 160;
+    options.height = 120;
+    options.tier = GetParam();
+    sw::render::RenderWorld world(scene);
+    const auto render = [&](const std::vector<sw::render::PostEffectChoice>& post) {
+        options.post = post;
+        sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, world, options);
+        return sw::render::renderHeadless(gpu.context, renderer, 2);
+    };
+    const auto plain = render({});
+    const auto identity = render({{"grade", (luts / "identity.cube").string()}});
+    const auto warm = render({{"grade", (luts / "warm_contrast.cube").string()}});
+    EXPECT_EQ(warm.statistics.postPasses, 1u);
+    EXPECT_EQ(gpu.context.validationMessages(), 0);
+    int worst = 0;
+    double redGain = 0.0, blueGain = 0.0;
+    for (size_t i = 0; i < plain.image.pixels.size(); i += 4)
+        for (int c = 0; c < 3; ++c) {
+            worst = std::max(worst, std::abs(int(identity.image.pixels[i + c]) - int(plain.image.pixels[i + c])));
+            const double gain = double(warm.image.pixels[i + c]) - double(plain.image.pixels[i + c]);
+            if (c == 0) redGain += gain;
+            if (c == 2) blueGain += gain;
+        }
+    EXPECT_LE(worst, 2) << "the identity table, resampled and interpolated, keeps every pixel";
+    EXPECT_GT(redGain, blueGain + double(plain.image.pixels.size()) / 4.0) << "warmer: red up against blue";
+    EXPECT_TRUE(sw::render::test::matchesTierGolden(warm.image, "courtyard_grade", GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Tiers, GradeRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);
+
 // Both post effects at once: the glow reads the edge effect's output, with every hazard
 // between them and the next frame covered (synchronization validation is on).
 TEST(PostEffects, EdgesThenGlowChainWithoutHazards) {

@@ -59,8 +59,8 @@ def specular_mask(height, raised, recessed, seed):
 def light_strip(x, y):
     """Self-illumination: a bright tube across the middle with a soft falloff, and a dark frame."""
     distance = abs(y - SIZE / 2 + 0.5) / (SIZE / 2)
-    glow = max(0.0, 1.0 - distance * 3.0) ** 1.5
-    return (clamp_byte(230 * glow), clamp_byte(240 * glow), clamp_byte(255 * glow), 255)
+    light = max(0.0, 1.0 - distance * 3.0) ** 1.5
+    return (clamp_byte(230 * light), clamp_byte(240 * light), clamp_byte(255 * light), 255)
 
 
 def exit_sign(x, y):

@@ -4,7 +4,7 @@
 // (the scene's blood receivers get spray and a running field, blood_runner.hpp), "smoke"
 // (assets/effects/smoke.json rising from the floor under the scene's centre: additive at
 // ps1.1 and ps2.0, sorted and soft at ps3.0), and the name of any post effect
-// (post_effect.hpp: "edges", "glow", or NAME=FILE for one that takes a file, the file
+// (post_effect.hpp's table: NAME, or NAME=FILE for one that takes a file, the file
 // relative to the list's folder); '#' starts a comment.
 #include "post_effect.hpp"
 

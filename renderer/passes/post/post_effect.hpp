@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace sw::render {
 
@@ -40,6 +41,9 @@ struct PostEffectKind {
 // Every post effect, in the order they apply.
 std::span<const PostEffectKind> postEffectKinds();
 const PostEffectKind* findPostEffect(std::string_view name);
+// The plain switches (effects without a file) as a set a menu steps through: the 2^n
+// sets in counting order (none, the first, the second, both, ...), `direction` steps on.
+std::vector<std::string> stepSwitchedPostEffects(const std::vector<std::string>& on, int direction);
 
 // One effect a renderer is asked to run.
 struct PostEffectChoice {

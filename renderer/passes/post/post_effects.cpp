@@ -2,7 +2,9 @@
 
 #include "edge_pass.hpp"
 #include "glow_pass.hpp"
+#include "grade_pass.hpp"
 
+#include <algorithm>
 #include <array>
 
 namespace sw::render {
@@ -15,15 +17,32 @@ template <typename Effect> std::unique_ptr<PostEffect> make(const PostEffectSetu
 }
 
 // The post effects, in the order they apply: one line each.
-const std::array<PostEffectKind, 2> kPostEffects{{
+const std::array<PostEffectKind, 3> kPostEffects{{
     {"edges", "darken the edges: a post effect through render-to-texture, per tier", "", everyTier, make<EdgePass>},
     {"glow", "make what is bright glow: a post effect through render-to-texture (ps2.0 and ps3.0)", "", tierHasGlow,
      make<GlowPass>},
+    {"grade", "colour-grade the frame through a .cube table (Resolve, Photoshop, OCIO): 3D at ps2.0 and ps3.0, "
+              "per-channel curves at ps1.1", "FILE", everyTier, make<GradePass>},
 }};
 
 } // namespace
 
 std::span<const PostEffectKind> postEffectKinds() { return kPostEffects; }
+
+std::vector<std::string> stepSwitchedPostEffects(const std::vector<std::string>& on, int direction) {
+    std::vector<std::string> names;
+    for (const PostEffectKind& kind : kPostEffects)
+        if (kind.argument.empty()) names.emplace_back(kind.name);
+    uint32_t bits = 0;
+    for (size_t i = 0; i < names.size(); ++i)
+        if (std::find(on.begin(), on.end(), names[i]) != on.end()) bits |= 1u << i;
+    const uint32_t count = 1u << names.size();
+    bits = (bits + count + static_cast<uint32_t>(direction % static_cast<int>(count) + static_cast<int>(count))) % count;
+    std::vector<std::string> next;
+    for (size_t i = 0; i < names.size(); ++i)
+        if (bits & (1u << i)) next.push_back(names[i]);
+    return next;
+}
 
 const PostEffectKind* findPostEffect(std::string_view name) {
     for (const PostEffectKind& kind : kPostEffects)
