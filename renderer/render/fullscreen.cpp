@@ -1,5 +1,6 @@
 #include "fullscreen.hpp"
 
+#include "graphics_pipeline.hpp"
 #include "upload.hpp"
 
 namespace sw::render {
@@ -13,6 +14,23 @@ FullScreenTriangle::FullScreenTriangle(vk::Context& context) : device_(context.d
                               "full-screen triangle");
     context.uploader().toBuffer(vertices_, std::as_bytes(std::span(kFullScreenTriangle)));
     context.uploader().flush();
+}
+
+vk::Pipeline FullScreenTriangle::pipeline(vk::Context& context, VkPipelineLayout layout, VkShaderModule vertex,
+                                          VkShaderModule fragment, VkFormat color, const char* name) {
+    const VkVertexInputBindingDescription vertices = binding();
+    const VkVertexInputAttributeDescription position = attribute();
+    vk::GraphicsPipelineDesc desc;
+    desc.layout = layout;
+    desc.vertex = vertex;
+    desc.fragment = fragment;
+    desc.bindings = {&vertices, 1};
+    desc.attributes = {&position, 1};
+    desc.cull = VK_CULL_MODE_NONE;
+    desc.depthTest = desc.depthWrite = false;
+    desc.color = color;
+    desc.name = name;
+    return vk::createGraphicsPipeline(context, desc);
 }
 
 void FullScreenTriangle::bind(VkCommandBuffer cmd) const {

@@ -1,6 +1,5 @@
 #include "edge_pass.hpp"
 
-#include "graphics_pipeline.hpp"
 #include "post_contracts.h"
 #include "sampler.hpp"
 
@@ -18,19 +17,11 @@ EdgePass::EdgePass(const PostEffectSetup& setup)
     const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::EdgePush)};
     set_ = vk::SingleSet(device, bindings, range, "edge pass set", {}, setup.framesInFlight);
 
-    const VkVertexInputBindingDescription binding = FullScreenTriangle::binding();
-    const VkVertexInputAttributeDescription attribute = FullScreenTriangle::attribute();
-    vk::GraphicsPipelineDesc desc;
-    desc.layout = set_.pipelineLayout.get();
-    desc.vertex = setup.shaders.get({"post_edges.vert", shader::Stage::Vertex, {}, setup.tier}).module.get();
-    desc.fragment = setup.shaders.get({"post_edges.frag", shader::Stage::Fragment, {}, setup.tier}).module.get();
-    desc.bindings = {&binding, 1};
-    desc.attributes = {&attribute, 1};
-    desc.cull = VK_CULL_MODE_NONE;
-    desc.depthTest = desc.depthWrite = false;
-    desc.color = colorFormat_;
-    desc.name = "edge post effect";
-    pipeline_ = vk::createGraphicsPipeline(context_, desc);
+    pipeline_ = FullScreenTriangle::pipeline(
+        context_, set_.pipelineLayout.get(),
+        setup.shaders.get({"post_edges.vert", shader::Stage::Vertex, {}, setup.tier}).module.get(),
+        setup.shaders.get({"post_edges.frag", shader::Stage::Fragment, {}, setup.tier}).module.get(), colorFormat_,
+        "edge post effect");
 }
 
 void EdgePass::declare(FrameState& frame) {

@@ -1,6 +1,5 @@
 #include "glow_pass.hpp"
 
-#include "graphics_pipeline.hpp"
 #include "post_contracts.h"
 #include "sampler.hpp"
 
@@ -26,22 +25,12 @@ GlowPass::GlowPass(const PostEffectSetup& setup)
         {SW_GLOW_BINDING_SOURCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {SW_GLOW_BINDING_GLOW, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
     const VkShaderModule vertex = setup.shaders.get({"post_fullscreen.vert", shader::Stage::Vertex, {}, setup.tier}).module.get();
-    const VkVertexInputBindingDescription binding = FullScreenTriangle::binding();
-    const VkVertexInputAttributeDescription attribute = FullScreenTriangle::attribute();
     for (int s = 0; s < kSteps; ++s) {
         // The combine pass reads the frame and the glow; the others one image.
         sets_[s] = vk::SingleSet(device, {two, s == Combine ? 2u : 1u}, range, kNames[s], {}, setup.framesInFlight);
-        vk::GraphicsPipelineDesc desc;
-        desc.layout = sets_[s].pipelineLayout.get();
-        desc.vertex = vertex;
-        desc.fragment = setup.shaders.get({kFragments[s], shader::Stage::Fragment, {}, setup.tier}).module.get();
-        desc.bindings = {&binding, 1};
-        desc.attributes = {&attribute, 1};
-        desc.cull = VK_CULL_MODE_NONE;
-        desc.depthTest = desc.depthWrite = false;
-        desc.color = colorFormat_;
-        desc.name = kNames[s];
-        pipelines_[s] = vk::createGraphicsPipeline(context_, desc);
+        pipelines_[s] = FullScreenTriangle::pipeline(
+            context_, sets_[s].pipelineLayout.get(), vertex,
+            setup.shaders.get({kFragments[s], shader::Stage::Fragment, {}, setup.tier}).module.get(), colorFormat_, kNames[s]);
     }
 }
 

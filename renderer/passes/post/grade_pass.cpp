@@ -1,6 +1,5 @@
 #include "grade_pass.hpp"
 
-#include "graphics_pipeline.hpp"
 #include "half_float.hpp"
 #include "post_contracts.h"
 #include "sampler.hpp"
@@ -108,19 +107,11 @@ GradePass::GradePass(const PostEffectSetup& setup)
         {SW_GRADE_BINDING_LUT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
     const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::GradePush)};
     set_ = vk::SingleSet(device, {bindings, usesTable(tier_) ? 2u : 1u}, range, "colour grade set", {}, setup.framesInFlight);
-    const VkVertexInputBindingDescription binding = FullScreenTriangle::binding();
-    const VkVertexInputAttributeDescription attribute = FullScreenTriangle::attribute();
-    vk::GraphicsPipelineDesc desc;
-    desc.layout = set_.pipelineLayout.get();
-    desc.vertex = setup.shaders.get({"post_fullscreen.vert", shader::Stage::Vertex, {}, tier_}).module.get();
-    desc.fragment = setup.shaders.get({"post_grade.frag", shader::Stage::Fragment, {}, tier_}).module.get();
-    desc.bindings = {&binding, 1};
-    desc.attributes = {&attribute, 1};
-    desc.cull = VK_CULL_MODE_NONE;
-    desc.depthTest = desc.depthWrite = false;
-    desc.color = colorFormat_;
-    desc.name = "colour grade";
-    pipeline_ = vk::createGraphicsPipeline(context_, desc);
+    pipeline_ = FullScreenTriangle::pipeline(
+        context_, set_.pipelineLayout.get(),
+        setup.shaders.get({"post_fullscreen.vert", shader::Stage::Vertex, {}, tier_}).module.get(),
+        setup.shaders.get({"post_grade.frag", shader::Stage::Fragment, {}, tier_}).module.get(), colorFormat_,
+        "colour grade");
 }
 
 void GradePass::declare(FrameState& frame) {
