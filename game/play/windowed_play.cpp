@@ -55,12 +55,23 @@ Volumes volumesOf(const Settings& settings) {
 
 // What the pause menu and the test aids ask of the presentation, taken before a frame.
 struct Requests {
-    std::string tier;                // as the menu has it; a change switches the tier
-    std::vector<std::string> post;   // the post effects switched on
+    std::string tier;                // the tier asked for (a change switches it)
+    std::vector<std::string> post;   // the switched post effects asked for (those without a file)
     bool vsync = true;
     bool newPresentation = false;    // the tier or the post effects changed
     bool newSwapchain = false;       // vsync changed
 };
+
+// The settings' post effects with the switched ones as asked, those that take a file
+// (a --grade table) as the command line gave them.
+std::vector<render::PostEffectChoice> postEffects(const std::vector<render::PostEffectChoice>& given,
+                                                  const std::vector<std::string>& switched) {
+    std::vector<render::PostEffectChoice> post;
+    for (const std::string& name : switched) post.push_back({name, ""});
+    for (const render::PostEffectChoice& choice : given)
+        if (!choice.argument.empty()) post.push_back(choice);
+    return post;
+}
 
 // The test aid's cycle: the next tier, with the next set of post effects the menu switches.
 void cycleSettings(Requests& requests, uint32_t turn) {
@@ -101,8 +112,12 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
     FixedStepClock clock;
     PauseMenu menu(options.settings);
     Requests requests{menu.settings().video.tier, {}, settings.vsync};
-    for (const auto& choice : settings.post) requests.post.push_back(choice.name);
+    for (const auto& choice : settings.post)
+        if (choice.argument.empty()) requests.post.push_back(choice.name);
+    // The menu's own values: a change of one of them is a request (a flag may have set the
+    // running value apart from the file's; an unrelated change in the menu keeps it).
     VkExtent2D menuSize{menu.settings().video.width, menu.settings().video.height}; // a change resizes the window
+    std::vector<std::string> menuPost = menu.settings().video.post;
     bool vsyncToggled = false;                    // the test aid's flip happened
     bool paused = false, pauseWasHeld = true, quit = false, captured = false;
     uint64_t cycledAtStep = 0;
@@ -129,9 +144,10 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
                 if (video.width != menuSize.width || video.height != menuSize.height)
                     window.requestSize(video.width, video.height); // the presenter follows the window
                 menuSize = {video.width, video.height};
-                requests.newPresentation = video.tier != requests.tier || video.post != requests.post;
+                if (video.tier != requests.tier || video.post != menuPost) requests.newPresentation = true;
                 requests.tier = video.tier;
-                requests.post = video.post;
+                if (video.post != menuPost) requests.post = video.post;
+                menuPost = video.post;
                 requests.newSwapchain = video.vsync != requests.vsync;
                 requests.vsync = video.vsync;
                 if (!options.settingsFile.empty()) saveSettings(options.settingsFile, menu.settings());
@@ -183,13 +199,13 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
             presenter.setVsync(requests.vsync);
             std::printf("sweetwater: vsync %s\n", requests.vsync ? "on" : "off");
             requests.newSwapchain = false;
+            last = std::chrono::steady_clock::now(); // the switch's own time is no game time
         }
         if (requests.newPresentation) { // a new renderer; the window, swapchain and frames in flight stay
             requests.newPresentation = false;
             presenter.waitIdle();
             ++switches;
-            settings.post.clear();
-            for (const std::string& name : requests.post) settings.post.push_back({name, ""});
+            settings.post = postEffects(options.render.post, requests.post);
             try {
                 present(requests.tier);
             } catch (const std::runtime_error& refused) { // above the hardware profile: stay
@@ -197,6 +213,7 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
                             std::string(tiers::tierName(settings.tier)).c_str());
                 present(std::string(tiers::tierName(settings.tier)));
             }
+            last = std::chrono::steady_clock::now();
         }
         if (!presenter.ready()) { // minimised
             windows.waitEvents();

@@ -1,6 +1,7 @@
 #include "graph_builder.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace sw::graph {
@@ -17,7 +18,11 @@ VkImageAspectFlags aspectOf(VkFormat format) {
     }
 }
 
-GraphBuilder::GraphBuilder(VkExtent2D output) { decl_.output = output; }
+GraphBuilder::GraphBuilder(VkExtent2D output) {
+    static std::atomic<uint64_t> builders{0};
+    serial_ = ++builders;
+    decl_.output = output;
+}
 
 VkExtent2D GraphBuilder::extentOf(const ImageInfo& info) const {
     if (info.fixed.width && info.fixed.height) return info.fixed;

@@ -61,6 +61,8 @@ public:
     explicit GraphBuilder(VkExtent2D output = {0, 0});
 
     VkExtent2D output() const { return decl_.output; }
+    // Different for every builder made: what was declared in one frame is not another's.
+    uint64_t serial() const { return serial_; }
     ImageRef createImage(std::string name, const ImageInfo& info);
     BufferRef createBuffer(std::string name, VkDeviceSize size);
     ImageRef importImage(std::string name, const ImportedImage& image);
@@ -81,6 +83,7 @@ private:
     friend class PassBuilder;
     uint32_t addResource(ResourceDecl resource);
     GraphDecl decl_;
+    uint64_t serial_;
 };
 
 } // namespace sw::graph

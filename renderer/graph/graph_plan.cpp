@@ -62,20 +62,27 @@ std::string cullReason(const GraphDecl& decl, const PassDecl& pass) {
 
 using Edges = std::vector<std::set<uint32_t>>; // edges[a]: the passes that must run after a
 
-// Writer before reader, reader before the next writer, writer before the next writer.
+// Writer before reader, reader before the next writer, writer before the next writer,
+// among the passes that run: a culled writer in between orders nothing, so each access
+// is tied to the nearest writer that runs on either side of it.
 Edges orderEdges(const GraphDecl& decl, const std::vector<bool>& needed) {
     Edges after(decl.passes.size());
     for (uint32_t p = 0; p < decl.passes.size(); ++p) {
         if (!needed[p]) continue;
         for (const AccessDecl& access : decl.passes[p].accesses) {
-            const ResourceDecl& resource = decl.resources[access.resource];
-            if (access.version > 0) {
-                const uint32_t writer = resource.writers[access.version - 1];
-                if (writer != p && needed[writer]) after[writer].insert(p);
+            const std::vector<uint32_t>& writers = decl.resources[access.resource].writers; // writers[v - 1] left v
+            for (uint32_t v = access.version; v > 0; --v) { // the last writer that runs, up to this version
+                const uint32_t writer = writers[v - 1];
+                if (writer == p || !needed[writer]) continue;
+                after[writer].insert(p);
+                break;
             }
-            if (!access.writes() && access.version < resource.latest()) {
-                const uint32_t nextWriter = resource.writers[access.version];
-                if (nextWriter != p && needed[nextWriter]) after[p].insert(nextWriter);
+            if (access.writes()) continue;
+            for (uint32_t v = access.version + 1; v <= writers.size(); ++v) { // the next writer that runs
+                const uint32_t writer = writers[v - 1];
+                if (writer == p || !needed[writer]) continue;
+                after[p].insert(writer);
+                break;
             }
         }
     }

@@ -112,6 +112,7 @@ void BloodFilmPass::declare(FrameState& frame, const ScenePassContext& scene) {
     frame.color = pass.color(frame.color);
     pass.depthReadOnly(frame.depth);
     pass.sample(film.display);
+    pass.sample(frame.shadowMap); // the gloss is shadowed
     frame.stats.bloodFilmDraws += static_cast<uint32_t>(receivers.size() * (gloss_.get() ? 2 : 1));
     pass.record([this, &scene, receivers = std::move(receivers), scissor, display = film.display](graph::PassContext& context) {
         const VkCommandBuffer cmd = context.cmd();

@@ -5,18 +5,25 @@
 namespace sw::render {
 
 ParticleSystem::ParticleSystem(vk::Context& context, ShaderLibrary& shaders, tiers::Tier tier, const TargetFormats& formats,
-                               uint32_t capacity, uint32_t framesInFlight)
-    : pool_(context, capacity), pass_(context, shaders, tier, formats.color, formats.depth, pool_, framesInFlight) {}
+                               uint32_t capacity, uint32_t framesInFlight, std::string name)
+    : pool_(context, capacity), pass_(context, shaders, tier, formats.color, formats.depth, pool_, framesInFlight),
+      name_(std::move(name)) {}
 
 void ParticleSystem::declare(FrameState& frame, std::vector<sims::gpu::ParticleEmitter> emitters, float seconds) {
     graph::GraphBuilder& graph = frame.graph;
-    declaredIn_ = &graph;
+    declaredIn_ = graph.serial();
     const VkDeviceSize countersSize = sizeof(sims::gpu::ParticleCounters);
-    counters_ = graph.importBuffer("particle counters", {pool_.countersBuffer(), countersSize, &countersHistory_});
-    deposits_ = graph.importBuffer("particle deposits", {pool_.depositBuffer(), VK_WHOLE_SIZE, &depositsHistory_});
-    graph::BufferRef instances = graph.importBuffer("particle instances", {pass_.instanceBuffer(), pass_.instances().size(),
+    counters_ = graph.importBuffer(name_ + " counters", {pool_.countersBuffer(), countersSize, &countersHistory_});
+    deposits_ = graph.importBuffer(name_ + " deposits", {pool_.depositBuffer(), VK_WHOLE_SIZE, &depositsHistory_});
+    graph::BufferRef emitterTable = graph.importBuffer(name_ + " emitters", {pool_.emitterBuffer(), VK_WHOLE_SIZE, &emittersHistory_});
+    graph::BufferRef instances = graph.importBuffer(name_ + " instances", {pass_.instanceBuffer(), pass_.instances().size(),
                                                                            &pass_.instances().history()});
-    graph::PassBuilder step = graph.addPass("particles", graph::PassKind::Compute);
+    graph::PassBuilder step = graph.addPass(name_, graph::PassKind::Compute);
+    // The step writes the frame's emitters by a transfer, the simulation and the expand read
+    // them; the counters hold the indirect dispatches of the simulation, sort and expand.
+    emitterTable = step.write(emitterTable, graph::Use::TransferDestination);
+    step.read(emitterTable, graph::Use::StorageRead);
+    step.read(counters_, graph::Use::IndirectArguments);
     counters_ = step.write(counters_, graph::Use::StorageReadWrite);
     deposits_ = step.write(deposits_, graph::Use::StorageReadWrite);
     instances = step.write(instances, graph::Use::StorageWrite);
@@ -40,7 +47,7 @@ void ParticleSystem::declare(FrameState& frame, std::vector<sims::gpu::ParticleE
 }
 
 sims::BloodDepositSource ParticleSystem::takeDeposits(graph::PassBuilder& pass) {
-    if (declaredIn_ != &pass.graph())
+    if (declaredIn_ != pass.graph().serial())
         throw std::logic_error("ParticleSystem::takeDeposits: the particles did not step in this frame");
     pass.read(deposits_, graph::Use::TransferSource);
     pass.read(counters_, graph::Use::TransferSource);

@@ -13,8 +13,10 @@ namespace sw::render {
 
 class ParticleSystem {
 public:
+    // `name` names its pass and its buffers in the frame ("particles", "particle counters"):
+    // each system in one renderer needs its own.
     ParticleSystem(vk::Context& context, ShaderLibrary& shaders, tiers::Tier tier, const TargetFormats& formats,
-                   uint32_t capacity, uint32_t framesInFlight);
+                   uint32_t capacity, uint32_t framesInFlight, std::string name = "particles");
 
     sims::GpuParticles& pool() { return pool_; }
     ParticlePass& billboards() { return pass_; }
@@ -28,9 +30,10 @@ private:
     sims::GpuParticles pool_;
     ParticlePass pass_;
     // The buffers other passes share, as the frame leaves them.
-    vk::ResourceHistory countersHistory_, depositsHistory_;
+    std::string name_;
+    vk::ResourceHistory countersHistory_, depositsHistory_, emittersHistory_;
     graph::BufferRef counters_, deposits_;
-    const graph::GraphBuilder* declaredIn_ = nullptr; // the frame the refs above belong to
+    uint64_t declaredIn_ = 0; // GraphBuilder::serial() of the frame the refs above belong to
 };
 
 } // namespace sw::render

@@ -32,7 +32,7 @@ BloodRunner::BloodRunner(vk::Context& context, ShaderLibrary& shaders, SceneRend
                          const std::filesystem::path& sprayEffect, double stepSeconds)
     : renderer_(renderer), atlas_(buildBloodAtlas(scene, kViewBloodSettings.atlasSize, kViewBloodSettings.atlasSize)),
       particles_(context, shaders, renderer.tier(), renderer.formats(), kViewBloodSettings.particleCapacity,
-                 renderer.framesInFlight()),
+                 renderer.framesInFlight(), "blood spray"),
       spray_(sims::loadParticleEffect(sprayEffect)), stepSeconds_(stepSeconds) {
     if (spray_.depositBlood <= 0.0f)
         throw std::runtime_error(sprayEffect.string() + ": a blood spray needs deposit_blood > 0");

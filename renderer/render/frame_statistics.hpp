@@ -6,7 +6,7 @@ namespace sw::render {
 
 struct FrameStatistics {
     uint32_t drawsSubmitted = 0;
-    uint32_t drawsCulled = 0;
+    uint32_t drawsCulled = 0;  // outside the view's frustum (hidden draws are not counted)
     uint32_t shadowDraws = 0;
     bool shadowPassRun = false; // false when the map from an earlier frame still holds
     bool staticShadowsReused = false; // the pass copied the cached map of what never moves
@@ -16,7 +16,7 @@ struct FrameStatistics {
     uint32_t drawLights = 0;    // point lights bound to the lit draws, summed (light_sets.hpp)
     uint32_t postPasses = 0;    // post effects run (0 when all are off)
     uint32_t bloodFilmDraws = 0; // receivers drawn by the blood film's passes (0 without a field)
-    bool transparentPassRun = false; // blended draws (particles) had a pass this frame
+    bool transparentPassRun = false; // blended draws (particles) had their pass this frame, at any tier
 };
 
 } // namespace sw::render

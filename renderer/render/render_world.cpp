@@ -6,7 +6,7 @@
 namespace sw::render {
 
 RenderWorld::RenderWorld(const scene::Scene& scene)
-    : scene_(scene), visible_(scene.nodes.size(), 1), versions_(scene.nodes.size(), 0) {
+    : scene_(scene), visible_(scene.nodes.size(), 1), shown_(scene.nodes.size(), 1), versions_(scene.nodes.size(), 0) {
     worlds_.reserve(scene.nodes.size());
     for (const scene::Node& node : scene.nodes) worlds_.push_back(node.world);
 }
@@ -32,7 +32,17 @@ void RenderWorld::setNodeWorld(int node, const glm::mat4& world) {
 void RenderWorld::setVisible(int node, bool visible) {
     if ((visible_[index(node)] != 0) == visible) return;
     visible_[index(node)] = visible ? 1 : 0;
-    versions_[index(node)] = ++changes_;
+    const int parent = scene_.nodes[index(node)].parent;
+    show(node, parent < 0 || shown_[index(parent)] != 0);
+}
+
+void RenderWorld::show(int node, bool ancestorsShown) {
+    const uint8_t shown = ancestorsShown && visible_[index(node)] ? 1 : 0;
+    if (shown != shown_[index(node)]) {
+        shown_[index(node)] = shown;
+        versions_[index(node)] = ++changes_;
+    }
+    for (int child : scene_.nodes[index(node)].children) show(child, shown != 0);
 }
 
 void RenderWorld::setSkinPose(int node, std::span<const glm::mat4> jointMatrices) {

@@ -25,12 +25,14 @@ public:
 
     const scene::Scene& scene() const { return scene_; }
 
-    // Places a node; its children keep their place relative to it.
+    // Places a node; its descendants go with it, each where the scene puts it relative to its
+    // parent (a descendant placed on its own keeps that place until an ancestor moves).
     void setNodeWorld(int node, const glm::mat4& world);
     const glm::mat4& nodeWorld(int node) const { return worlds_.at(index(node)); }
-    // A hidden node is neither drawn nor casts a shadow, and its light is off.
+    // A hidden node, and everything below it, is neither drawn nor casts a shadow, and its
+    // light is off.
     void setVisible(int node, bool visible);
-    bool visible(int node) const { return visible_.at(index(node)) != 0; }
+    bool visible(int node) const { return shown_.at(index(node)) != 0; } // as drawn: it and its ancestors shown
     // One world-space matrix per joint of the node's skin (scene::jointMatrices).
     void setSkinPose(int node, std::span<const glm::mat4> jointMatrices);
     const std::vector<glm::mat4>* skinPose(int node) const;
@@ -50,10 +52,12 @@ public:
 private:
     size_t index(int node) const;
     void place(int node, const glm::mat4& world);
+    void show(int node, bool ancestorsShown); // the node's and its descendants' visibility as drawn
 
     const scene::Scene& scene_;
     std::vector<glm::mat4> worlds_;
-    std::vector<uint8_t> visible_;
+    std::vector<uint8_t> visible_; // as the application set it
+    std::vector<uint8_t> shown_;   // as drawn
     std::vector<uint64_t> versions_;
     std::map<int, std::vector<glm::mat4>> poses_;
     std::optional<WorldCamera> camera_;

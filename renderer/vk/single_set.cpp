@@ -37,7 +37,6 @@ SingleSet::SingleSet(const Device& device, std::span<const VkDescriptorSetLayout
     for (uint32_t c = 0; c < copies; ++c)
         device.setName(copies_[c], copies == 1 ? std::string(name) : std::string(name) + " " + std::to_string(c));
     set = copies_[0];
-    written_.resize(copies);
     std::vector<VkDescriptorSetLayout> sets(before.begin(), before.end());
     sets.push_back(layout);
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -53,18 +52,11 @@ SingleSet::SingleSet(const Device& device, std::span<const VkDescriptorSetLayout
 VkDescriptorSet SingleSet::images(const Device& device, uint32_t copy, std::span<const VkDescriptorImageInfo> images) {
     if (copy >= copies_.size()) throw std::out_of_range("SingleSet: copy " + std::to_string(copy) + " of " +
                                                         std::to_string(copies_.size()));
-    std::vector<VkDescriptorImageInfo>& written = written_[copy];
-    const auto same = [](const VkDescriptorImageInfo& a, const VkDescriptorImageInfo& b) {
-        return a.sampler == b.sampler && a.imageView == b.imageView && a.imageLayout == b.imageLayout;
-    };
-    if (written.size() == images.size() && std::equal(written.begin(), written.end(), images.begin(), same))
-        return copies_[copy];
     std::vector<VkWriteDescriptorSet> writes(images.size());
     for (uint32_t i = 0; i < images.size(); ++i)
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, copies_[copy], i, 0, 1,
                      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[i], nullptr, nullptr};
     vkUpdateDescriptorSets(device.get(), static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
-    written.assign(images.begin(), images.end());
     return copies_[copy];
 }
 

@@ -24,14 +24,15 @@ struct SingleSet {
               const VkPushConstantRange& push, const char* name, std::span<const VkDescriptorSetLayout> before = {},
               uint32_t copies = 1);
 
-    // Copy `copy` naming `images` at bindings 0, 1, ...: rewritten only when they changed.
-    // A frame in flight's copy is free to rewrite once that frame's fence has signalled,
-    // so images that are re-created (a resize) or differ per frame need no other tracking.
+    // Copy `copy` rewritten to name `images` at bindings 0, 1, ..., every time: a frame in
+    // flight's copy is free to rewrite once that frame's fence has signalled, so images
+    // that are re-created (a resize) or differ per frame need no other tracking. (Skipping
+    // the write when the handles look the same would trust a handle value that a destroyed
+    // view's successor may reuse.)
     VkDescriptorSet images(const Device& device, uint32_t copy, std::span<const VkDescriptorImageInfo> images);
 
 private:
     std::vector<VkDescriptorSet> copies_;
-    std::vector<std::vector<VkDescriptorImageInfo>> written_;
 };
 
 } // namespace sw::vk

@@ -281,7 +281,9 @@ window-settings-cycle)
   run_window
   plain=$(sed -n 's/.*quit after 246 steps (state \([0-9a-f]*\)).*/\1/p' "$work/out")
   [ -n "$plain" ] || fail "no final state reported: $(cat "$work/out")"
-  run_window --cycle-settings 12
+  # With a colour-grade table too: the switches keep it (it takes a file, the menu does not switch it).
+  run_window --cycle-settings 12 --grade "$source_root/assets/luts/identity.cube" --frame-graph
+  grep -q "^  [0-9]*\. grade (graphics)" "$work/out" || fail "the grade was lost in the switches: $(cat "$work/out")"
   switches=$(sed -n 's/.*: \([0-9]*\) settings switch(es).*/\1/p' "$work/out")
   [ -n "$switches" ] && [ "$switches" -ge 20 ] || fail "fewer than 20 switches: $(cat "$work/out")"
   grep -q "swapchains created 1, frame rings created 1," "$work/out" ||

@@ -293,6 +293,31 @@ TEST(GraphPlan, CullingFollowsChainsButKeepsSideEffects) {
     EXPECT_EQ(plan.culled.size(), 2u);
 }
 
+TEST(GraphPlan, ACulledWriterInBetweenStillLeavesTheOthersInOrder) {
+    // A writes v1, B reads it; C writes v2, which nothing reads (culled); D clears over v2
+    // and is kept (the image outlives the frame). D must still follow A and B.
+    ResourceHistory kept;
+    GraphBuilder graph({8, 8});
+    ImageRef map = graph.importImage("map", {reinterpret_cast<VkImage>(uintptr_t{1}), VK_NULL_HANDLE, VK_FORMAT_D32_SFLOAT,
+                                             {8, 8}, &kept});
+    PassBuilder d = graph.addPass("d", PassKind::Graphics); // declared first: only the edges put it last
+    PassBuilder a = graph.addPass("a", PassKind::Graphics);
+    const ImageRef v1 = a.depth(map, Load::Clear);
+    PassBuilder b = graph.addPass("b", PassKind::Graphics);
+    b.sample(v1);
+    b.hasSideEffects();
+    ImageRef colour = graph.createImage("colour", kColor);
+    b.color(colour, Load::Clear);
+    PassBuilder c = graph.addPass("c", PassKind::Graphics);
+    const ImageRef v2 = c.depth(v1, Load::Keep);
+    d.depth(v2, Load::Clear);
+    // c is needed by nothing once d clears over its output.
+    const FramePlan plan = planFrame(graph.decl());
+    EXPECT_EQ(order(graph.decl(), plan), (std::vector<std::string>{"a", "b", "d"}));
+    ASSERT_EQ(plan.culled.size(), 1u);
+    EXPECT_EQ(graph.decl().passes[plan.culled[0].pass].name, "c");
+}
+
 TEST(GraphPlan, RefusesAReadOfWhatNothingWrites) {
     expectRefused(
         [] {

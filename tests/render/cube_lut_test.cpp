@@ -89,6 +89,16 @@ TEST(CubeLut, MalformedFilesNameTheLineAndTheProblem) {
     EXPECT_NE(errorOf(std::string("LUT_1D_SIZE 2\n0 0 0\0\n", 22)).find("a NUL byte"), std::string::npos);
 }
 
+TEST(CubeLut, ADomainIsTheInputRange) {
+    // Inputs over 0..2: the colour 1 reads the table's middle entry, which gradedLinear must
+    // see too (white through this table comes out as its middle value, one half).
+    const CubeLut lut = parseCubeLut("\xEF\xBB\xBFLUT_3D_INPUT_RANGE 0 2\nLUT_1D_SIZE 3\n0 0 0\n+0.5 0.5 0.5\n1 1 1\n", "test.cube");
+    const Rgb white = gradedLinear(lut, {1.0f, 1.0f, 1.0f});
+    EXPECT_NEAR(white[0], 0.21404f, 1e-4f) << "0.5 encoded is 0.214 of linear light";
+    EXPECT_NE(errorOf("DOMAIN_MIN -3e38 0 0\nDOMAIN_MAX 3e38 1 1\nLUT_1D_SIZE 2\n0 0 0\n1 1 1\n").find("by a finite amount"),
+              std::string::npos);
+}
+
 TEST(CubeLut, AMissingFileIsNamed) {
     try {
         loadCubeLut("/nonexistent/look.cube");

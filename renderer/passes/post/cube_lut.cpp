@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 namespace sw::render {
 namespace {
@@ -27,8 +26,9 @@ std::vector<std::string_view> words(std::string_view line) {
 
 float number(std::string_view word, const std::string& source, size_t line) {
     float value = 0.0f;
-    const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
-    if (error != std::errc() || end != word.data() + word.size() || !std::isfinite(value))
+    const std::string_view digits = word.size() > 1 && word[0] == '+' ? word.substr(1) : word; // from_chars takes no '+'
+    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (error != std::errc() || end != digits.data() + digits.size() || !std::isfinite(value))
         fail(source, line, "'" + std::string(word) + "' is not a finite number");
     return value;
 }
@@ -51,6 +51,7 @@ Rgb triple(const std::vector<std::string_view>& w, size_t first, const std::stri
 
 CubeLut parseCubeLut(std::string_view text, const std::string& source) {
     CubeLut lut;
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3); // a UTF-8 byte order mark
     bool sized = false;
     size_t expected = 0, lineNumber = 0, lastLine = 0;
     for (size_t start = 0; start <= text.size();) {
@@ -85,7 +86,8 @@ CubeLut parseCubeLut(std::string_view text, const std::string& source) {
             lut.threeD = key == "LUT_3D_SIZE";
             lut.size = tableSize(w, lut.threeD ? CubeLutLimits::max3dSize : CubeLutLimits::max1dSize, source, lineNumber);
             expected = lut.threeD ? size_t{lut.size} * lut.size * lut.size : lut.size;
-            lut.table.reserve(expected);
+            // The header's claim is checked against the file: each entry takes at least 6 bytes.
+            lut.table.reserve(std::min(expected, text.size() / 6 + 1));
             sized = true;
         } else if (key == "DOMAIN_MIN") {
             lut.domainMin = triple(w, 1, source, lineNumber);
@@ -108,8 +110,8 @@ CubeLut parseCubeLut(std::string_view text, const std::string& source) {
         fail(source, lastLine, "the table has " + std::to_string(lut.table.size()) + " entries, the size gives " +
                                    std::to_string(expected));
     for (int c = 0; c < 3; ++c)
-        if (!(lut.domainMin[c] < lut.domainMax[c]))
-            throw CubeLutError(source + ": DOMAIN_MIN must be below DOMAIN_MAX in every channel");
+        if (!(lut.domainMin[c] < lut.domainMax[c]) || !std::isfinite(lut.domainMax[c] - lut.domainMin[c]))
+            throw CubeLutError(source + ": DOMAIN_MIN must be below DOMAIN_MAX in every channel, by a finite amount");
     return lut;
 }
 
@@ -122,9 +124,10 @@ CubeLut loadCubeLut(const std::filesystem::path& file) {
                            std::to_string(CubeLutLimits::maxFileBytes >> 20) + " MiB a .cube file may have here");
     std::ifstream in(file, std::ios::binary);
     if (!in) throw CubeLutError(file.string() + ": cannot open the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseCubeLut(text.str(), file.string());
+    std::string text(static_cast<size_t>(bytes), '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    if (!in) throw CubeLutError(file.string() + ": cannot read the file");
+    return parseCubeLut(text, file.string());
 }
 
 Rgb CubeLut::sample(const Rgb& rgb) const {

@@ -57,11 +57,8 @@ vk::GpuImage createTable(vk::Context& context, const CubeLut& lut) {
 } // namespace
 
 Rgb gradedLinear(const CubeLut& lut, const Rgb& linear) {
-    // The table maps display-encoded colour, over its domain, to display-encoded colour.
-    Rgb encoded{};
-    for (int c = 0; c < 3; ++c)
-        encoded[c] = lut.domainMin[c] + encodeSrgb(linear[c]) * (lut.domainMax[c] - lut.domainMin[c]);
-    Rgb out = lut.sample(encoded);
+    // The table maps display-encoded colour (its domain the input range) to display-encoded colour.
+    Rgb out = lut.sample({encodeSrgb(linear[0]), encodeSrgb(linear[1]), encodeSrgb(linear[2])});
     for (float& c : out) c = decodeSrgb(c);
     return out;
 }
