@@ -1,7 +1,9 @@
 #include "frame_graph.hpp"
 
 #include "barrier.hpp"
+#include "graph_error.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace sw::graph {
@@ -91,6 +93,13 @@ void recordBarriers(const vk::Device& device, VkCommandBuffer cmd, const GraphDe
     device.fn().cmdPipelineBarrier2(cmd, &dependency);
 }
 
+void setFullViewport(VkCommandBuffer cmd, VkExtent2D area) {
+    const VkViewport viewport{0, 0, static_cast<float>(area.width), static_cast<float>(area.height), 0, 1};
+    const VkRect2D scissor{{0, 0}, area};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
 VkRenderingAttachmentInfo renderingAttachment(const GraphDecl& decl, const PlannedAttachment& planned) {
     VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     attachment.imageView = decl.resources[planned.resource].view;
@@ -113,10 +122,7 @@ void beginRendering(const vk::Device& device, VkCommandBuffer cmd, const GraphDe
     rendering.pColorAttachments = colors.data();
     rendering.pDepthAttachment = pass.depth ? &depth : nullptr;
     device.fn().cmdBeginRendering(cmd, &rendering);
-    const VkViewport viewport{0, 0, static_cast<float>(pass.area.width), static_cast<float>(pass.area.height), 0, 1};
-    const VkRect2D scissor{{0, 0}, pass.area};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    setFullViewport(cmd, pass.area);
 }
 
 } // namespace
@@ -124,21 +130,38 @@ void beginRendering(const vk::Device& device, VkCommandBuffer cmd, const GraphDe
 void FrameGraph::record(VkCommandBuffer cmd, uint32_t frameSlot, vk::GpuTimer* timer) {
     const vk::Device& device = context_.device();
     const GraphDecl& decl = builder_.decl();
-    for (const PlannedPass& planned : plan_.passes) {
+    // Query resets cannot go inside a rendering, where a merged pass begins its timing.
+    if (timer) timer->reserve(cmd, plan_.passes.size());
+    for (size_t i = 0; i < plan_.passes.size(); ++i) {
+        const PlannedPass& planned = plan_.passes[i];
         const PassDecl& pass = decl.passes[planned.pass];
-        if (timer) timer->begin(cmd, pass.name);
+        const bool graphics = pass.kind == PassKind::Graphics;
+        const bool continued = i + 1 < plan_.passes.size() && plan_.passes[i + 1].continuesRendering;
+        const bool shared = planned.continuesRendering || continued;
+        // A pass's time covers its barriers and its rendering's begin and end, where it
+        // has them; its fragment count and debug label sit inside a shared rendering.
+        if (timer) timer->beginTime(cmd, pass.name);
         {
-            vk::DebugLabel label(device, cmd, pass.name.c_str());
-            recordBarriers(device, cmd, decl, planned.barriers);
-            const bool graphics = pass.kind == PassKind::Graphics;
-            if (graphics) beginRendering(device, cmd, decl, planned);
+            std::optional<vk::DebugLabel> label;
+            if (!shared) label.emplace(device, cmd, pass.name.c_str());
+            if (planned.continuesRendering) {
+                if (!planned.barriers.empty()) throw GraphError("pass '" + pass.name + "' has barriers inside a rendering");
+                setFullViewport(cmd, planned.area); // as a rendering of its own would begin
+            } else {
+                recordBarriers(device, cmd, decl, planned.barriers);
+                if (graphics) beginRendering(device, cmd, decl, planned);
+            }
+            if (shared) label.emplace(device, cmd, pass.name.c_str());
+            if (timer) timer->beginFragments(cmd);
             if (pass.record) {
                 PassContext context(cmd, frameSlot, decl, planned);
                 pass.record(context);
             }
-            if (graphics) device.fn().cmdEndRendering(cmd);
+            if (timer) timer->endFragments(cmd);
+            if (shared) label.reset();
+            if (graphics && !continued) device.fn().cmdEndRendering(cmd);
         }
-        if (timer) timer->end(cmd);
+        if (timer) timer->endTime(cmd);
     }
     recordBarriers(device, cmd, decl, plan_.exits);
 }

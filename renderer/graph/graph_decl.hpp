@@ -71,6 +71,16 @@ struct ResourceDecl {
     uint32_t latest() const { return static_cast<uint32_t>(writers.size()); }
 };
 
+// Whether a version holds anything: a pass wrote it, or earlier frames left it.
+inline bool hasContents(const ResourceDecl& resource, uint32_t version) {
+    return version > 0 || resource.importedContents;
+}
+
+// Whether the writer of the version an access names must run before it, for what it holds.
+inline bool dependsOnContents(const ResourceDecl& resource, const AccessDecl& access) {
+    return access.version > 0 && access.load == Load::Keep && hasContents(resource, access.version);
+}
+
 struct GraphDecl {
     VkExtent2D output{0, 0};
     std::vector<ResourceDecl> resources;
@@ -78,5 +88,9 @@ struct GraphDecl {
 };
 
 VkImageAspectFlags aspectOf(VkFormat format);
+
+// Whether one of `readers` (a flag per pass) needs what `version` holds, or the frame
+// keeps it: an export, or the last version of a resource that outlives the frame.
+bool versionWanted(const GraphDecl& decl, const std::vector<bool>& readers, uint32_t resource, uint32_t version);
 
 } // namespace sw::graph

@@ -52,15 +52,20 @@ std::string describeFrame(const GraphDecl& decl, const FramePlan& plan) {
     std::ostringstream out;
     out << "frame graph: " << plan.passes.size() << " passes, " << plan.culled.size() << " culled\n";
     int number = 0;
+    const std::string* rendering = nullptr; // the pass that began the rendering now open
     for (const PlannedPass& planned : plan.passes) {
         const PassDecl& pass = decl.passes[planned.pass];
         out << "  " << ++number << ". " << pass.name << " (" << kindName(pass.kind) << ")\n";
+        if (planned.continuesRendering && rendering) out << "       continues the rendering '" << *rendering << "' began\n";
+        else rendering = &pass.name;
         for (const PlannedBarrier& barrier : planned.barriers) describeBarrier(out, decl, barrier);
         for (const AccessDecl& access : pass.accesses) {
             const ResourceDecl& resource = decl.resources[access.resource];
             out << (access.writes() ? "       writes  " : "       reads   ") << resource.name << ": "
                 << useInfo(access.use).name;
-            if (const PlannedAttachment* attachment = attachmentOf(planned, access.resource))
+            const PlannedAttachment* attachment = attachmentOf(planned, access.resource);
+            // (A shared rendering's ops are those of the pass that began it.)
+            if (attachment && useInfo(access.use).attachment && !planned.continuesRendering)
                 out << ", " << loadName(attachment->load) << ", " << storeName(attachment->store);
             out << "\n";
         }

@@ -1,6 +1,7 @@
 #include "graph_plan.hpp"
 
 #include "graph_error.hpp"
+#include "rendering_merge.hpp"
 
 #include <algorithm>
 #include <map>
@@ -14,13 +15,6 @@ constexpr VkAccessFlags2 kWriteAccess = VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS
                                         VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
                                         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT |
                                         VK_ACCESS_2_HOST_WRITE_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
-
-bool hasContents(const ResourceDecl& resource, uint32_t version) { return version > 0 || resource.importedContents; }
-
-// Whether the writer of `version` must run before the access, for what it holds.
-bool dependsOnContents(const ResourceDecl& resource, const AccessDecl& access) {
-    return access.version > 0 && access.load == Load::Keep && hasContents(resource, access.version);
-}
 
 // The passes the frame needs: those with side effects, those that leave an export or the
 // last version of a resource that outlives the frame, and every writer of what a needed
@@ -224,20 +218,6 @@ std::optional<PlannedBarrier> transition(uint32_t resource, bool image, Resource
     return result;
 }
 
-// Whether a needed pass after `pass` reads the version it leaves, or the frame keeps it.
-bool outputWanted(const GraphDecl& decl, const std::vector<bool>& needed, uint32_t resourceIndex, uint32_t version) {
-    const ResourceDecl& resource = decl.resources[resourceIndex];
-    if (resource.exportUse && resource.exportVersion == version) return true;
-    if (resource.imported && resource.importedContents && version == resource.latest()) return true;
-    for (uint32_t p = 0; p < decl.passes.size(); ++p) {
-        if (!needed[p]) continue;
-        for (const AccessDecl& access : decl.passes[p].accesses)
-            if (access.resource == resourceIndex && access.version == version && dependsOnContents(resource, access))
-                return true;
-    }
-    return false;
-}
-
 PlannedAttachment plannedAttachment(const GraphDecl& decl, const std::vector<bool>& needed, const AccessDecl& access,
                                     VkImageLayout layout) {
     PlannedAttachment attachment;
@@ -248,7 +228,7 @@ PlannedAttachment plannedAttachment(const GraphDecl& decl, const std::vector<boo
                       : access.load == Load::Discard ? VK_ATTACHMENT_LOAD_OP_DONT_CARE
                                                      : VK_ATTACHMENT_LOAD_OP_LOAD;
     if (!access.writes()) attachment.store = VK_ATTACHMENT_STORE_OP_NONE;
-    else attachment.store = outputWanted(decl, needed, access.resource, access.version + 1) ? VK_ATTACHMENT_STORE_OP_STORE
+    else attachment.store = versionWanted(decl, needed, access.resource, access.version + 1) ? VK_ATTACHMENT_STORE_OP_STORE
                                                                                              : VK_ATTACHMENT_STORE_OP_DONT_CARE;
     return attachment;
 }
@@ -258,7 +238,16 @@ PlannedPass planPass(const GraphDecl& decl, const std::vector<bool>& needed, uin
     const PassDecl& pass = decl.passes[index];
     PlannedPass planned;
     planned.pass = index;
-    const std::map<uint32_t, MergedUse> merged = mergeUses(decl, pass);
+    std::map<uint32_t, MergedUse> merged = mergeUses(decl, pass);
+    for (auto& [resource, use] : merged) {
+        // Depth tested but not written stays in the layout it was drawn in: a pass that
+        // follows the one that drew it can then continue the same rendering.
+        const VkImageLayout found = states[resource].layout;
+        const bool onlyTested = std::all_of(use.uses.begin(), use.uses.end(), [](Use u) { return u == Use::DepthReadOnly; });
+        if (onlyTested && use.keeps &&
+            (found == VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL || found == VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL))
+            use.layout = found;
+    }
     for (const auto& [resource, use] : merged) {
         const bool image = decl.resources[resource].image;
         if (auto barrier = transition(resource, image, states[resource], use)) planned.barriers.push_back(*barrier);
@@ -283,6 +272,19 @@ PlannedPass planPass(const GraphDecl& decl, const std::vector<bool>& needed, uin
 
 } // namespace
 
+bool versionWanted(const GraphDecl& decl, const std::vector<bool>& readers, uint32_t resourceIndex, uint32_t version) {
+    const ResourceDecl& resource = decl.resources[resourceIndex];
+    if (resource.exportUse && resource.exportVersion == version) return true;
+    if (resource.imported && resource.importedContents && version == resource.latest()) return true;
+    for (uint32_t p = 0; p < decl.passes.size(); ++p) {
+        if (!readers[p]) continue;
+        for (const AccessDecl& access : decl.passes[p].accesses)
+            if (access.resource == resourceIndex && access.version == version && dependsOnContents(resource, access))
+                return true;
+    }
+    return false;
+}
+
 FramePlan planFrame(const GraphDecl& decl) {
     FramePlan plan;
     const std::vector<bool> needed = neededPasses(decl);
@@ -290,7 +292,13 @@ FramePlan planFrame(const GraphDecl& decl) {
         if (!needed[p]) plan.culled.push_back({p, cullReason(decl, decl.passes[p])});
     std::vector<ResourceHistory> states;
     for (const ResourceDecl& resource : decl.resources) states.push_back(resource.initial);
-    for (uint32_t pass : executionOrder(decl, needed)) plan.passes.push_back(planPass(decl, needed, pass, states));
+    RenderingMerger merger(decl, needed, plan);
+    for (uint32_t pass : executionOrder(decl, needed)) {
+        const std::vector<ResourceHistory> before = states;
+        plan.passes.push_back(planPass(decl, needed, pass, states));
+        merger.add(states, before);
+    }
+    merger.finish();
     for (uint32_t r = 0; r < decl.resources.size(); ++r) {
         const ResourceDecl& resource = decl.resources[r];
         if (!resource.exportUse) continue;

@@ -37,6 +37,10 @@ struct PlannedPass {
     std::optional<PlannedAttachment> depth;
     VkExtent2D area{0, 0}; // graphics passes: the attachments' size
     std::vector<std::pair<uint32_t, VkImageLayout>> layouts; // every image the pass uses, as it finds it
+    // Drawn inside the rendering an earlier pass began (rendering_merge.hpp): no barriers
+    // of its own, and its attachments' load and store ops unused: the rendering's are
+    // those of the pass that began it.
+    bool continuesRendering = false;
 };
 
 struct CulledPass {
@@ -53,8 +57,9 @@ struct FramePlan {
     std::vector<VkBufferUsageFlags> bufferUsage;
 };
 
-// Throws GraphError for a cycle, a pass whose attachments differ in size, or a resource
-// used in two ways that one pass cannot have at once.
+// Consecutive graphics passes over the same attachments share one rendering
+// (rendering_merge.hpp). Throws GraphError for a cycle, a pass whose attachments differ
+// in size, or a resource used in two ways that one pass cannot have at once.
 FramePlan planFrame(const GraphDecl& decl);
 
 } // namespace sw::graph

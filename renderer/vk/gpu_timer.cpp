@@ -33,36 +33,70 @@ void GpuTimer::addBlock() {
     blocks_.push_back(std::move(block));
 }
 
+void GpuTimer::resetBlock(VkCommandBuffer cmd, size_t block) {
+    if (block >= blocks_.size()) addBlock();
+    vkCmdResetQueryPool(cmd, blocks_[block].timestamps.get(), 0, kPassesPerBlock * 2);
+    if (blocks_[block].statistics.get()) vkCmdResetQueryPool(cmd, blocks_[block].statistics.get(), 0, kPassesPerBlock);
+    resetBlocks_ = block + 1;
+}
+
 void GpuTimer::reset(VkCommandBuffer cmd) {
-    // Only the first block: the others are reset when a frame first reaches them.
-    vkCmdResetQueryPool(cmd, blocks_[0].timestamps.get(), 0, kPassesPerBlock * 2);
-    if (blocks_[0].statistics.get()) vkCmdResetQueryPool(cmd, blocks_[0].statistics.get(), 0, kPassesPerBlock);
+    // The first block; the others when reserve() or a frame's pass first needs them.
+    resetBlock(cmd, 0);
     names_.clear();
-    open_ = false;
+    counted_.clear();
+    open_ = counting_ = false;
+}
+
+void GpuTimer::reserve(VkCommandBuffer cmd, size_t passes) {
+    const size_t needed = (names_.size() + passes + kPassesPerBlock - 1) / kPassesPerBlock;
+    while (resetBlocks_ < needed) resetBlock(cmd, resetBlocks_);
 }
 
 void GpuTimer::begin(VkCommandBuffer cmd, const std::string& pass) {
-    if (open_) end(cmd);
-    const auto index = static_cast<uint32_t>(names_.size());
-    const uint32_t block = index / kPassesPerBlock, slot = index % kPassesPerBlock;
-    if (block >= blocks_.size()) addBlock();
-    if (slot == 0 && block > 0) {
-        vkCmdResetQueryPool(cmd, blocks_[block].timestamps.get(), 0, kPassesPerBlock * 2);
-        if (blocks_[block].statistics.get()) vkCmdResetQueryPool(cmd, blocks_[block].statistics.get(), 0, kPassesPerBlock);
-    }
-    device_.fn().cmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, blocks_[block].timestamps.get(), slot * 2);
-    if (blocks_[block].statistics.get()) vkCmdBeginQuery(cmd, blocks_[block].statistics.get(), slot, 0);
-    names_.push_back(pass);
-    open_ = true;
+    beginTime(cmd, pass);
+    beginFragments(cmd);
 }
 
 void GpuTimer::end(VkCommandBuffer cmd) {
-    if (!open_) return;
+    endFragments(cmd);
+    endTime(cmd);
+}
+
+void GpuTimer::beginTime(VkCommandBuffer cmd, const std::string& pass) {
+    if (open_) end(cmd);
+    const auto index = static_cast<uint32_t>(names_.size());
+    const uint32_t block = index / kPassesPerBlock, slot = index % kPassesPerBlock;
+    if (block >= resetBlocks_) resetBlock(cmd, block);
+    device_.fn().cmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, blocks_[block].timestamps.get(), slot * 2);
+    names_.push_back(pass);
+    counted_.push_back(false);
+    open_ = true;
+}
+
+void GpuTimer::beginFragments(VkCommandBuffer cmd) {
+    if (!open_ || counting_ || counted_.back()) return;
     const auto index = static_cast<uint32_t>(names_.size() - 1);
     const Block& block = blocks_[index / kPassesPerBlock];
-    const uint32_t slot = index % kPassesPerBlock;
-    if (block.statistics.get()) vkCmdEndQuery(cmd, block.statistics.get(), slot);
-    device_.fn().cmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, block.timestamps.get(), slot * 2 + 1);
+    if (!block.statistics.get()) return;
+    vkCmdBeginQuery(cmd, block.statistics.get(), index % kPassesPerBlock, 0);
+    counting_ = true;
+    counted_.back() = true;
+}
+
+void GpuTimer::endFragments(VkCommandBuffer cmd) {
+    if (!counting_) return;
+    const auto index = static_cast<uint32_t>(names_.size() - 1);
+    vkCmdEndQuery(cmd, blocks_[index / kPassesPerBlock].statistics.get(), index % kPassesPerBlock);
+    counting_ = false;
+}
+
+void GpuTimer::endTime(VkCommandBuffer cmd) {
+    if (!open_) return;
+    endFragments(cmd);
+    const auto index = static_cast<uint32_t>(names_.size() - 1);
+    device_.fn().cmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, blocks_[index / kPassesPerBlock].timestamps.get(),
+                                    (index % kPassesPerBlock) * 2 + 1);
     open_ = false;
 }
 
@@ -77,14 +111,18 @@ std::vector<PassTime> GpuTimer::read() {
                                                       VK_QUERY_RESULT_64_BIT);
         if (result == VK_NOT_READY) return {}; // the frame has not run: nothing to report yet
         check(result, "vkGetQueryPoolResults");
-        std::vector<uint64_t> fragments(count, 0);
-        if (block.statistics.get())
-            check(vkGetQueryPoolResults(device_.get(), block.statistics.get(), 0, count, fragments.size() * sizeof(uint64_t),
-                                        fragments.data(), sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
-                  "vkGetQueryPoolResults (pipeline statistics)");
-        for (uint32_t i = 0; i < count; ++i)
-            times.push_back({names_[first + i], static_cast<double>(ticks[2 * i + 1] - ticks[2 * i]) * periodMs_,
-                             block.statistics.get() ? static_cast<int64_t>(fragments[i]) : -1});
+        for (uint32_t i = 0; i < count; ++i) {
+            int64_t fragments = -1;
+            // Only a query that was begun: waiting on one that never ran would never end.
+            if (counted_[first + i]) {
+                uint64_t value = 0;
+                check(vkGetQueryPoolResults(device_.get(), block.statistics.get(), i, 1, sizeof value, &value, sizeof value,
+                                            VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+                      "vkGetQueryPoolResults (pipeline statistics)");
+                fragments = static_cast<int64_t>(value);
+            }
+            times.push_back({names_[first + i], static_cast<double>(ticks[2 * i + 1] - ticks[2 * i]) * periodMs_, fragments});
+        }
     }
     return times;
 }

@@ -23,9 +23,20 @@ public:
     GpuTimer(const Device& device, const std::string& name);
 
     void reset(VkCommandBuffer cmd); // at the start of the frame's commands, outside any rendering
-    // Outside any rendering: a new block's queries are reset where it is first needed.
+    // Outside any rendering: resets the queries of `passes` more passes now, so that they
+    // can begin inside one.
+    void reserve(VkCommandBuffer cmd, size_t passes);
+    // A timestamp, then counting fragments. Outside any rendering, unless reserve()
+    // covered the pass: a new block's queries are reset where it is first needed.
     void begin(VkCommandBuffer cmd, const std::string& pass);
     void end(VkCommandBuffer cmd);
+    // The same in halves, for a pass whose rendering begins or ends between them: a
+    // timestamp may sit on either side of a rendering's edge, a statistics query must
+    // begin and end on the same side.
+    void beginTime(VkCommandBuffer cmd, const std::string& pass);
+    void beginFragments(VkCommandBuffer cmd);
+    void endFragments(VkCommandBuffer cmd);
+    void endTime(VkCommandBuffer cmd);
     // Call after the frame's fence: the times of the passes recorded in that frame.
     std::vector<PassTime> read();
     size_t blocks() const { return blocks_.size(); }
@@ -36,11 +47,15 @@ private:
         QueryPool statistics; // null without pipelineStatisticsQuery
     };
     void addBlock();
+    void resetBlock(VkCommandBuffer cmd, size_t block);
     const Device& device_;
     std::string name_;
     std::vector<Block> blocks_;
     std::vector<std::string> names_;
-    bool open_ = false;
+    std::vector<bool> counted_; // per pass: its fragments were counted
+    size_t resetBlocks_ = 0; // this frame's blocks whose queries are reset
+    bool open_ = false;     // a pass's first timestamp is written, its second not yet
+    bool counting_ = false; // its statistics query is active
     double periodMs_;
 };
 
