@@ -3,7 +3,6 @@
 #include "include/bindings.glsl"
 #include "include/features.glsl"
 
-layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_LIGHT_VOLUME) uniform sampler3D lightFalloff; // light_volume.hpp
 
 layout(location = 0) in vec3 inToLight;
 layout(location = 1) in vec3 inFalloffCoord;

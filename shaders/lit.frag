@@ -3,11 +3,12 @@
 //   TIER 30: per-pixel Blinn-Phong with a normal map, a 4-tap shadow and point/spot lights.
 //   TIER 20: the same for the sun alone, without branches (ps2.0 has no flow control).
 //   TIER 11: the sun lit per vertex, or by one dp3 with the normal map (dot3 bump), one
-//            hardware shadow compare, base texture (8 slots).
+//            hardware shadow compare, base texture (8 slots); in its one-pass lighting
+//            the nearest point light per pixel from the falloff volume (POINT_LIGHTS 1).
 // Output is linear; the sRGB target encodes it.
 // Optional material features (HAS_BASE_COLOR_MAP, HAS_NORMAL_MAP, HAS_EMISSIVE_MAP,
-// ALPHA_MASK) compile in only for the materials that have them. POINT_LIGHTS (ps2.0 and
-// ps3.0) is how many point lights reach the draw: compiled in, never a uniform branch
+// ALPHA_MASK) compile in only for the materials that have them. POINT_LIGHTS is how many
+// point lights reach the draw: compiled in, never a uniform branch
 // (renderer/render/variant_key.hpp says why). SPOT_LIGHTS (ps3.0): some of them are
 // spots, so the loop applies their cones; without it the loop skips the cone's cost.
 #include "include/bindings.glsl"
@@ -25,7 +26,12 @@ layout(location = 3) in vec2 inUv;
 #endif
 layout(location = 4) in vec4 inShadowCoord;   // shadow map uv and biased depth
 #if TIER == 11
+#ifdef PS11_PIXEL_POINT_LIGHT
+layout(location = 6) in vec3 inFalloffCoord; // the nearest point light's falloff volume coordinate
+layout(location = 7) in vec3 inPointLight;   // its colour times N.(offset / radius), scaled for the volume
+#else
 layout(location = 5) in vec3 inSpecularEmissive;
+#endif
 #elif TIER == 20
 layout(location = 5) in vec3 inVertexLights; // the draw's other point lights, diffuse
 // Half vectors from the vertex, the ps2.0 way of affording highlights: for the sun
@@ -69,7 +75,19 @@ void main() {
     vec3 n = texture(normalTexture, inUv).xyz * 2.0 - 1.0; // _bx2
     lit *= clamp(dot(n, inTangent.xyz), 0.0, 1.0);        // dp3_sat
 #endif
+#ifdef PS11_PIXEL_POINT_LIGHT
+    float falloff = texture(lightFalloff, inFalloffCoord).g; // times N.L * distance: see lit.vert
+    // With a normal map the sun's radiance is a constant: its interpolant carries the
+    // point light. That light's N.L comes from the vertex: no slot is left to bump it.
+#ifdef HAS_NORMAL_MAP
+    vec3 light = inNormal + frame.sunRadiance.rgb * lit + inPointLight * falloff;
+#else
+    vec3 light = inNormal + inWorldPosition * lit + inPointLight * falloff;
+#endif
+    outColor = vec4(base.rgb * light, base.a);
+#else
     outColor = vec4(base.rgb * (inNormal + inWorldPosition * lit) + inSpecularEmissive, base.a);
+#endif
 }
 #else
 

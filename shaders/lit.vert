@@ -1,6 +1,8 @@
 #version 460
 // TIER 30 and 20 pass what the fragment shader lights per pixel. TIER 11 (vs1.1) also
-// lights per vertex, because a ps1.1 pixel shader cannot normalize or divide.
+// lights per vertex, because a ps1.1 pixel shader cannot normalize or divide; with
+// PS11_MULTIPASS (ps1.1's multipass lighting) it leaves the nearest point lights and a
+// normal map's highlight to passes of their own.
 #include "include/bindings.glsl"
 #include "include/features.glsl"
 #include "include/sway.glsl"
@@ -26,9 +28,14 @@ layout(location = 3) out vec2 outUv;
 #endif
 layout(location = 4) out vec4 outShadowCoord;
 #if TIER == 11
+#ifdef PS11_PIXEL_POINT_LIGHT
+layout(location = 6) out vec3 outFalloffCoord; // offset / (2 radius) + 0.5: the volume's coordinate
+layout(location = 7) out vec3 outPointLight;   // its colour (scaled for the volume) times N.(offset / radius)
+#else
 // The sun's Blinn-Phong highlight per vertex, plus the emissive factor: ps1.1 adds it in
 // the slot the emissive term used.
 layout(location = 5) out vec3 outSpecularEmissive;
+#endif
 #elif TIER == 20
 // The point lights past the one ps2.0 lights per pixel, diffuse, lit here.
 layout(location = 5) out vec3 outVertexLights;
@@ -41,13 +48,14 @@ layout(location = 7) out vec3 outLightHalf;
 
 #if TIER <= 20
 // The diffuse light of the draw's point lights from `first` on, per vertex, as
-// fixed-function hardware lit. Unrolled (vs1.x/vs2.0 have no loops): a light outside
-// [first, count) weighs 0, a step rather than a branch.
+// fixed-function hardware lit. Unrolled (vs1.x/vs2.0 have no loops): a light before
+// `first` weighs 0, a step rather than a branch, folded away where `first` is a constant;
+// a slot the light block leaves empty holds a black light (light_sets.hpp) and adds 0.
 vec3 vertexPointLights(vec3 n, vec3 world, float first) {
     vec3 sum = vec3(0.0);
     for (int i = 0; i < SW_MAX_POINT_LIGHTS; ++i) {
         PointLight light = lights.pointLights[i];
-        float weight = step(first, float(i)) * step(float(i) + 0.5, lights.lightCount.x);
+        float weight = step(first, float(i));
         vec3 toLight = light.positionRange.xyz - world;
         float distance2 = max(dot(toLight, toLight), 1e-4);
         // A quadratic window, one slot cheaper than the quartic per pixel: vs1.1's 128 are tight.
@@ -77,29 +85,60 @@ void main() {
 #ifdef USES_TANGENT
     // Dot3 bump mapping, as ps1.1 hardware did it: the pixel shader takes one dp3 of the
     // normal map with this vector, so the vertex passes the sun's radiance undimmed.
-    vec3 t = normalize(mat3(draw.model) * inTangent.xyz);
+    // Gram-Schmidt against n, normalized once: the model's scale needs no normalize before.
+    vec3 t = mat3(draw.model) * inTangent.xyz;
     t = normalize(t - n * dot(n, t));
     vec3 b = cross(n, t) * inTangent.w;
     vec3 l = frame.sunDirection.xyz;
     outTangent = vec4(dot(l, t), dot(l, b), dot(l, n), 0.0);
+#ifdef PASSES_LOCATION_0
     outWorldPosition = frame.sunColor.rgb * frame.sunDirection.w;
+#endif
 #else
     float diffuse = max(dot(n, frame.sunDirection.xyz), 0.0) * frame.sunDirection.w;
     outWorldPosition = frame.sunColor.rgb * diffuse;
 #endif
-    // The nearest point lights come in passes of their own (light_pass.vert); the rest are
-    // lit here per vertex.
-    outNormal = frame.ambientColor.rgb + vertexPointLights(n, world.xyz, lights.lightCount.y);
-#ifdef HAS_NORMAL_MAP
-    // The normal map's highlight comes per pixel, shadowed, in a pass of its own
-    // (specular_pass.frag): here only the emissive factor.
-    outSpecularEmissive = material.emissiveNormalScale.rgb;
+#if defined(PS11_MULTIPASS)
+    // The first lightCount.y point lights come in passes of their own (light_pass.vert);
+    // the rest are lit here.
+    vec3 ambient = frame.ambientColor.rgb + vertexPointLights(n, world.xyz, lights.lightCount.y);
+#elif defined(PS11_PIXEL_POINT_LIGHT)
+    // The nearest point light per pixel (its falloff from the volume, as light_pass.vert
+    // does), the rest here.
+    vec3 ambient = frame.ambientColor.rgb + vertexPointLights(n, world.xyz, 1.0);
+    PointLight nearest = lights.pointLights[0];
+    vec3 toPoint = nearest.positionRange.xyz - world.xyz;
+    outFalloffCoord = -toPoint * nearest.passParams.w + 0.5;
+    // N.(offset / radius), linear in the position: exact across a large floor, where N.L
+    // at its far corners would be nothing like N.L under the light. The volume's second
+    // channel divides by the distance again (light_volume.hpp).
+    outPointLight = nearest.passParams.rgb *
+                    (max(dot(n, toPoint), 0.0) * (2.0 * nearest.passParams.w / SW_LIGHT_VOLUME_NEAR_FRACTION));
 #else
+    vec3 ambient = frame.ambientColor.rgb + vertexPointLights(n, world.xyz, 0.0);
+#endif
+#if defined(HAS_NORMAL_MAP) && defined(PS11_MULTIPASS)
+    // The multipass lighting adds the normal map's highlight per pixel, shadowed, in a pass
+    // of its own (specular_pass.frag): here only the emissive factor.
+    outSpecularEmissive = material.emissiveNormalScale.rgb;
+    outNormal = ambient;
+#elif defined(HAS_NORMAL_MAP) && defined(PS11_PIXEL_POINT_LIGHT)
+    // No interpolant is left for a highlight: the emissive factor joins the ambient light.
+    outNormal = ambient + material.emissiveNormalScale.rgb;
+#else
+    // The sun's highlight at the vertex.
     vec3 v = normalize(frame.cameraPosition.xyz - world.xyz);
     vec3 h = normalize(frame.sunDirection.xyz + v);
     float highlight = pow(max(dot(n, h), 0.0), material.params.y) * material.params.x *
                       step(0.0, dot(n, frame.sunDirection.xyz));
-    outSpecularEmissive = frame.sunColor.rgb * (frame.sunDirection.w * highlight) + material.emissiveNormalScale.rgb;
+    vec3 specularEmissive = frame.sunColor.rgb * (frame.sunDirection.w * highlight) + material.emissiveNormalScale.rgb;
+#ifdef PS11_PIXEL_POINT_LIGHT
+    // No interpolant is left for it: it joins the ambient light, tinted by the base colour.
+    outNormal = ambient + specularEmissive;
+#else
+    outSpecularEmissive = specularEmissive;
+    outNormal = ambient;
+#endif
 #endif
 #else
 #ifdef PASSES_LOCATION_0

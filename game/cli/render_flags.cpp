@@ -2,6 +2,8 @@
 
 #include "spirv_cache.hpp"
 
+#include <map>
+
 namespace sw::game {
 
 void addRenderFlags(CLI::App& command, RenderFlags& flags) {
@@ -13,6 +15,12 @@ void addRenderFlags(CLI::App& command, RenderFlags& flags) {
     command.add_option("--frames-in-flight", flags.settings.framesInFlight,
                        "frames the CPU records ahead of the GPU (default 2)")
         ->check(CLI::Range(1u, 4u));
+    std::map<std::string, render::Ps11Lighting> ps11Lightings;
+    for (const render::Ps11LightingName& entry : render::kPs11LightingNames) ps11Lightings[entry.name] = entry.lighting;
+    command.add_option("--ps11-lighting", flags.settings.ps11Lighting,
+                       "how ps1.1 lights: single (one pass, point lights and highlight per vertex; the default) or "
+                       "multipass (the highlight and the nearest point light per pixel, in passes of their own)")
+        ->transform(CLI::CheckedTransformer(ps11Lightings));
     addPostEffectOptions(command, flags.post);
     command.add_option("--device", flags.device, "use the first Vulkan device whose name contains this text");
     command.add_flag("--validation,!--no-validation", flags.validation,

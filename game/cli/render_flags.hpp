@@ -1,7 +1,7 @@
 #pragma once
 // The flags every command that renders takes, added by one helper: the output size, the
-// tier (--tier, --profile, --target-fps), a flag per post effect, vsync, the frames in
-// flight, the device, validation, the cache folder and --frame-graph.
+// tier (--tier, --profile, --target-fps), --ps11-lighting, a flag per post effect, vsync,
+// the frames in flight, the device, validation, the cache folder and --frame-graph.
 #include "post_effect_options.hpp"
 #include "tier_selection.hpp"
 

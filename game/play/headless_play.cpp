@@ -78,6 +78,7 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
 void writePlaySummary(const std::filesystem::path& file, const PlayResult& result, int validationMessages) {
     nlohmann::json summary;
     summary["tier"] = result.tier;
+    summary["ps11_lighting"] = render::ps11LightingName(result.settings.ps11Lighting);
     summary["result"] = result.result;
     summary["frames"] = result.frames;
     summary["steps"] = result.steps;

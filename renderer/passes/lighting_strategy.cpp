@@ -2,17 +2,26 @@
 
 #include "light_sets.hpp"
 
+#include <algorithm>
+
 namespace sw::render {
 namespace {
 
-// ps2.0 and ps3.0: every light is summed in the lit pass's own shader.
+// ps1.1's multipass lighting adds a pass per point light it lights per pixel; on a CPU
+// rasteriser each costs about a frame's fill, so only the nearest gets one and the others
+// are lit per vertex (a quality/cost choice).
+constexpr uint32_t kLightsInPassesPs11 = 1;
+
+// Every light is summed in the lit pass's own shader.
 class SinglePassLighting : public LightingStrategy {
 public:
+    uint32_t lightsInPasses(uint32_t) const override { return 0; }
     void recordExtraPasses(LitRecording&) const override {}
 };
 
 class MultipassLighting : public LightingStrategy {
 public:
+    uint32_t lightsInPasses(uint32_t pointLights) const override { return std::min(pointLights, kLightsInPassesPs11); }
     void recordExtraPasses(LitRecording& lit) const override {
         recordHighlights(lit);
         recordLightPasses(lit);
@@ -72,8 +81,8 @@ private:
 
 } // namespace
 
-std::unique_ptr<LightingStrategy> lightingStrategyFor(tiers::Tier tier) {
-    if (tier == tiers::Tier::PS11) return std::make_unique<MultipassLighting>();
+std::unique_ptr<LightingStrategy> lightingStrategyFor(tiers::Tier tier, Ps11Lighting ps11Lighting) {
+    if (tier == tiers::Tier::PS11 && ps11Lighting == Ps11Lighting::Multipass) return std::make_unique<MultipassLighting>();
     return std::make_unique<SinglePassLighting>();
 }
 

@@ -1,6 +1,7 @@
 #include "lit_pass.hpp"
 
 #include "light_sets.hpp"
+#include "variant_key.hpp"
 
 #include <bit>
 
@@ -12,14 +13,15 @@ void LitPass::declare(FrameState& frame, const ScenePassContext& scene) {
     frame.color = pass.color(graph.createImage("scene colour", {scene.formats.color}), graph::Load::Clear, kBackground);
     frame.depth = pass.depth(graph.createImage("scene depth", {scene.formats.depth}), graph::Load::Clear, 1.0f);
     pass.sample(frame.shadowMap);
-    // The lights that reach each visible draw. ps2.0 lights the first of them per pixel and
-    // the rest per vertex: it takes the lights of the draw's whole surface, so that choice
-    // does not change between the cells of one wall. Elsewhere a light a cell's mask leaves
-    // out adds nothing there.
+    // The lights that reach each visible draw. Where the tier lights the first of them per
+    // pixel and the rest per vertex (ps2.0, ps1.1 in one pass), it takes the lights of the
+    // draw's whole surface, so that choice does not change between the cells of one wall.
+    // Elsewhere a light a cell's mask leaves out adds nothing there.
+    const bool perSurface = pointLightSlots(scene.tier, 0, ps11Multipass_) == 1;
     std::vector<uint32_t> masks(frame.visible.size());
     for (size_t i = 0; i < frame.visible.size(); ++i)
-        masks[i] = lightMaskFor(frame.lighting.lights, scene.tier == tiers::Tier::PS20 ? frame.visible[i]->surfaceWorldBounds
-                                                                                       : frame.visible[i]->worldBounds);
+        masks[i] = lightMaskFor(frame.lighting.lights,
+                                perSurface ? frame.visible[i]->surfaceWorldBounds : frame.visible[i]->worldBounds);
     FrameStatistics* stats = &frame.stats;
     pass.record([this, &scene, visible = frame.visible, masks = std::move(masks), lighting = frame.lighting, stats,
                  extent = frame.extent](graph::PassContext& context) {

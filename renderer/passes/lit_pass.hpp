@@ -13,13 +13,21 @@ inline constexpr VkClearColorValue kBackground{{0.020f, 0.024f, 0.030f, 1.0f}};
 
 class LitPass {
 public:
-    explicit LitPass(tiers::Tier tier) : lighting_(lightingStrategyFor(tier)) {}
+    LitPass(tiers::Tier tier, Ps11Lighting ps11Lighting)
+        : lighting_(lightingStrategyFor(tier, ps11Lighting)), ps11Multipass_(ps11Lighting == Ps11Lighting::Multipass) {}
+
+    // Sets how many of the frame's point lights the lighting's extra passes light per
+    // pixel, before the light blocks are written.
+    void prepareLights(gpu::LightUniforms& lights) const {
+        lights.lightCount.y = static_cast<float>(lighting_->lightsInPasses(static_cast<uint32_t>(lights.lightCount.x)));
+    }
 
     // Creates the scene's colour and depth and sets frame.color and frame.depth.
     void declare(FrameState& frame, const ScenePassContext& scene);
 
 private:
     std::unique_ptr<LightingStrategy> lighting_;
+    bool ps11Multipass_;
 };
 
 } // namespace sw::render

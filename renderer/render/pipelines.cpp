@@ -56,12 +56,11 @@ vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const Pipe
 } // namespace
 
 VkPipeline ScenePipelines::lit(LitVariant variant) {
-    // The ramp shader lights with the sun alone.
-    variant.pointLights = (variant.features & kRampShading) ? 0 : std::min(variant.pointLights, pointLightSlots(tier_));
+    variant.pointLights = std::min(variant.pointLights, pointLightSlots(tier_, variant.features, extraPasses_));
     // Only ps3.0 applies cones: elsewhere a draw lit by spots shares its point-lit pipeline.
     variant.spotLights = variant.spotLights && variant.pointLights > 0 && tier_ == tiers::Tier::PS30;
     if (const auto it = lit_.find(variant); it != lit_.end()) return it->second.get();
-    const VariantKey key{tier_, variant.features, variant.pointLights, variant.spotLights};
+    const VariantKey key{tier_, variant.features, variant.pointLights, variant.spotLights, extraPasses_};
     const bool ramp = (variant.features & kRampShading) != 0;
     const VkShaderModule vertex = shaders_.get({ramp ? "ramp.vert" : "lit.vert", shader::Stage::Vertex,
                                                 key.defines(shader::Stage::Vertex), tier_})
@@ -81,16 +80,18 @@ VkPipeline ScenePipelines::lit(LitVariant variant) {
 }
 
 ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
-                               const TargetFormats& formats, tiers::Tier tier, const std::set<LitVariant>& used)
-    : context_(context), shaders_(shaders), layouts_(layouts), formats_(formats), tier_(tier) {
+                               const TargetFormats& formats, tiers::Tier tier, Ps11Lighting ps11Lighting,
+                               const std::set<LitVariant>& used)
+    : context_(context), shaders_(shaders), layouts_(layouts), formats_(formats), tier_(tier),
+      extraPasses_(tier == tiers::Tier::PS11 && ps11Lighting == Ps11Lighting::Multipass) {
     for (const LitVariant& variant : used) {
         // Ready before the first frame: the variant for as many lights as the tier has slots.
-        lit({variant.features, variant.doubleSided, pointLightSlots(tier)});
+        lit({variant.features, variant.doubleSided, pointLightSlots(tier, variant.features, extraPasses_)});
         const VariantKey key{tier, variant.features};
         const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
                                  (variant.doubleSided ? " double-sided" : "");
         // ps1.1 adds point lights in passes of their own, except to ramp-shaded surfaces.
-        if (tier == tiers::Tier::PS11 && !(variant.features & kRampShading)) {
+        if (extraPasses_ && !(variant.features & kRampShading)) {
             const VkShaderModule lightVertex =
                 shaders.get({"light_pass.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier}).module.get();
             const VkShaderModule lightFragment =
@@ -102,7 +103,7 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
         }
         // ps1.1 spends its 8 slots on diffuse light: the normal map's highlight is a second pass.
         const bool sways = (variant.features & kVertexSway) != 0;
-        if (tier == tiers::Tier::PS11 && (key.featuresFor(shader::Stage::Fragment) & kNormalMap) &&
+        if (extraPasses_ && (key.featuresFor(shader::Stage::Fragment) & kNormalMap) &&
             !specular_.contains({variant.doubleSided, sways})) {
             const std::vector<shader::Define> swayDefine = sways ? std::vector<shader::Define>{{"VERTEX_SWAY", "1"}}
                                                                  : std::vector<shader::Define>{};

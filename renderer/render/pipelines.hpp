@@ -3,6 +3,7 @@
 // target formats, through the on-disk pipeline cache.
 #include "graphics_pipeline.hpp"
 #include "layouts.hpp"
+#include "render_settings.hpp"
 #include "shader_library.hpp"
 #include "variant_key.hpp"
 
@@ -32,25 +33,27 @@ struct LitVariant {
 };
 
 // The scene's pipelines: the lit pipelines of the (features, sidedness) the scene's
-// draws use, each built the first time a draw asks for its light count, the tier's
-// extra passes, and the shadow pipeline. Only these variants are compiled, each proven
+// draws use, each built the first time a draw asks for its light count, ps1.1's extra
+// passes where it lights in several, and the shadow pipeline. Only these variants are compiled, each proven
 // to fit the tier before its pipeline exists.
 class ScenePipelines {
 public:
     ScenePipelines(vk::Context& context, ShaderLibrary& shaders, const SceneLayouts& layouts,
-                   const TargetFormats& formats, tiers::Tier tier, const std::set<LitVariant>& used);
+                   const TargetFormats& formats, tiers::Tier tier, Ps11Lighting ps11Lighting,
+                   const std::set<LitVariant>& used);
 
     // The light count is clamped to what the tier's shader has slots for.
     VkPipeline lit(LitVariant variant);
     VkPipeline shadow(bool sways = false) const { return sways ? shadowSway_.get() : shadow_.get(); }
-    // ps1.1's additive highlight pass for normal-mapped draws; VK_NULL_HANDLE at other tiers.
+    // ps1.1's additive highlight pass for normal-mapped draws; VK_NULL_HANDLE unless ps1.1
+    // lights in several passes.
     VkPipeline specularPass(bool doubleSided, bool sways) const {
         const auto it = specular_.find({doubleSided, sways});
         return it == specular_.end() ? VK_NULL_HANDLE : it->second.get();
     }
     size_t litCount() const { return lit_.size(); }
     const TargetFormats& formats() const { return formats_; }
-    // ps1.1's additive pass per point light; VK_NULL_HANDLE at tiers that light in one pass.
+    // ps1.1's additive pass per point light; VK_NULL_HANDLE where the tier lights in one pass.
     VkPipeline lightPass(const LitVariant& variant) const {
         const auto it = lightPass_.find(variant);
         return it == lightPass_.end() ? VK_NULL_HANDLE : it->second.get();
@@ -62,6 +65,7 @@ private:
     const SceneLayouts& layouts_;
     TargetFormats formats_;
     tiers::Tier tier_;
+    bool extraPasses_; // ps1.1's multipass lighting
     std::map<LitVariant, vk::Pipeline> lit_;
     vk::Pipeline shadow_; // depth only, slope-scaled bias
     vk::Pipeline shadowSway_; // the same for swaying casters; only when the scene has them

@@ -42,12 +42,13 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
                              const RenderSettings& options)
     : context_(context), options_(options), layouts_(context.device()),
       gpuScene_(context, layouts_, world.scene(), options.framesInFlight),
-      pipelines_(context, shaders, layouts_, pickFormats(context.device()), options.tier, usedLitVariants(gpuScene_)),
+      pipelines_(context, shaders, layouts_, pickFormats(context.device()), options.tier, options.ps11Lighting,
+                 usedLitVariants(gpuScene_)),
       shadow_(context, pipelines_.formats(), options.shadowMapSize),
       uniforms_(context, layouts_, shadow_.map(), pipelines_.formats().shadow, options.framesInFlight),
       passContext_{context, shaders, gpuScene_, layouts_, pipelines_, uniforms_, pipelines_.formats(), options.tier,
                    options.framesInFlight},
-      lit_(options.tier), world_(world) {
+      lit_(options.tier, options.ps11Lighting), world_(world) {
     for (const PostEffectKind& kind : postEffectKinds()) {
         const auto chosen = std::find_if(options.post.begin(), options.post.end(),
                                          [&](const PostEffectChoice& choice) { return choice.name == kind.name; });
@@ -84,6 +85,7 @@ graph::ImageRef SceneRenderer::declareFrame(graph::GraphBuilder& graph, uint32_t
         uniforms.bloodAtlasTexel = glm::vec4(1.0f / static_cast<float>(frame.bloodFilm->size.width),
                                              1.0f / static_cast<float>(frame.bloodFilm->size.height), 0.0f, 0.0f);
     uniforms.shadowBias = glm::vec4(kShadowDepthBias, 1.0f / static_cast<float>(options_.shadowMapSize), 0.0f, 0.0f);
+    lit_.prepareLights(frame.lighting.lights);
     uniforms_.write(slot, uniforms, frame.lighting.lights);
 
     shadow_.declare(frame, passContext_);

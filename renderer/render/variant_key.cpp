@@ -6,9 +6,12 @@
 
 namespace sw::render {
 
-uint32_t pointLightSlots(tiers::Tier tier) {
+uint32_t pointLightSlots(tiers::Tier tier, uint32_t features, bool ps11Multipass) {
+    if (features & kRampShading) return 0; // the ramp lights with the sun alone
     switch (tier) {
-    case tiers::Tier::PS11: return 0;
+    case tiers::Tier::PS11:
+        // The base, shadow and normal map reads and the texkill take all four texture slots.
+        return ps11Multipass || ((features & kNormalMap) && (features & kAlphaMask)) ? 0 : 1;
     case tiers::Tier::PS20: return 1;
     case tiers::Tier::PS30: return SW_MAX_POINT_LIGHTS;
     }
@@ -31,14 +34,16 @@ std::vector<shader::Define> VariantKey::defines(shader::Stage stage) const {
     const uint32_t seen = featuresFor(stage);
     for (const FeatureInfo& feature : kFeatures)
         if (seen & feature.bit) result.push_back({feature.define, "1"});
-    // ps2.0's vertex stage passes the per-pixel light's half vector; ps3.0's passes the same
-    // for any count.
-    const bool stageSeesLights = stage == shader::Stage::Fragment || tier == tiers::Tier::PS20;
-    if (stageSeesLights && pointLightSlots(tier) > 0 && !(features & kRampShading))
-        result.push_back({"POINT_LIGHTS", std::to_string(std::min(pointLights, pointLightSlots(tier)))});
+    // ps2.0's vertex stage passes the per-pixel light's half vector, ps1.1's its falloff
+    // coordinate; ps3.0's passes the same for any count.
+    const bool stageSeesLights = stage == shader::Stage::Fragment || tier != tiers::Tier::PS30;
+    const uint32_t slots = pointLightSlots(tier, features, ps11Multipass);
+    if (stageSeesLights && slots > 0) result.push_back({"POINT_LIGHTS", std::to_string(std::min(pointLights, slots))});
     if (spotLights && tier == tiers::Tier::PS30 && stage == shader::Stage::Fragment && pointLights > 0 &&
         !(features & kRampShading))
         result.push_back({"SPOT_LIGHTS", "1"});
+    if (ps11Multipass && tier == tiers::Tier::PS11 && stage == shader::Stage::Vertex && !(features & kRampShading))
+        result.push_back({"PS11_MULTIPASS", "1"});
     return result;
 }
 

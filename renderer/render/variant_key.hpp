@@ -42,20 +42,26 @@ inline constexpr FeatureInfo kFeatures[] = {
 };
 
 // How many point lights the lit fragment shader of a tier adds per pixel: ps3.0 loops
-// over a fixed count, ps2.0 has slots for one, ps1.1 none (it adds them in passes of
-// their own and per vertex). A draw's variant takes the count of lights that reach it
-// (light_sets.hpp), clamped to this: the count is compiled in, not read from a uniform,
-// because a branch on a uniform value makes lavapipe recompile the shader whenever the
-// value changes (its uniform inlining).
-uint32_t pointLightSlots(tiers::Tier tier);
+// over a fixed count, ps2.0 has slots for one, ps1.1 one from its falloff volume in its
+// one-pass lighting (none where an alpha-masked normal map leaves it no texture read) and
+// none in its multipass lighting (it adds them in passes of their own); the ramp shader
+// none. A draw's variant takes the count of lights that reach it (light_sets.hpp),
+// clamped to this: the count is compiled in, not read from a uniform, because a branch on
+// a uniform value makes lavapipe recompile the shader whenever the value changes (its
+// uniform inlining).
+uint32_t pointLightSlots(tiers::Tier tier, uint32_t features = 0, bool ps11Multipass = false);
 
 struct VariantKey {
     tiers::Tier tier = tiers::Tier::PS30;
     uint32_t features = 0;
-    uint32_t pointLights = 0; // POINT_LIGHTS, clamped to pointLightSlots(tier); ps3.0's vertex stage ignores it
+    uint32_t pointLights = 0; // POINT_LIGHTS, clamped to pointLightSlots; ps3.0's vertex stage ignores it
     // SPOT_LIGHTS: some of those lights are spots. Only ps3.0's fragment stage applies
     // cones (ps2.0 lights a spot as a point), so every other stage drops the bit.
     bool spotLights = false;
+    // PS11_MULTIPASS: ps1.1's multipass lighting adds the nearest point lights and a normal
+    // map's highlight in passes of their own, so the lit vertex stage leaves them out.
+    // Only that stage of ps1.1's Blinn-Phong sees it.
+    bool ps11Multipass = false;
 
     // The features `stage` sees at this tier; the rest are dropped from its key.
     uint32_t featuresFor(shader::Stage stage) const;

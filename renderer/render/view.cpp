@@ -123,10 +123,11 @@ FrameLighting frameUniforms(const RenderWorld& world, const scene::Bounds& bound
             p.coneScale = glm::vec4(1, inverseRange2, 0, 0); // the cone test passes everything
         }
     }
-    // ps1.1 lights the nearest kPerPixelLightsPs11 per pixel, in passes, and the rest per vertex.
-    result.lights.lightCount = glm::vec4(static_cast<float>(points), static_cast<float>(std::min(points, kPerPixelLightsPs11)), 0, 0);
+    // y, the lights lit in passes of their own, is the lighting strategy's (LitPass::prepareLights).
+    result.lights.lightCount = glm::vec4(static_cast<float>(points), 0, 0, 0);
     u.sunDirection = glm::vec4(towardsSun, sunIntensity);
     u.sunColor = glm::vec4(sunColor, 1.0f);
+    u.sunRadiance = glm::vec4(sunColor * sunIntensity, 1.0f);
     u.ambientColor = glm::vec4(0.16f, 0.17f, 0.19f, 1.0f);
     u.lightViewProjection = sunViewProjection(towardsSun, bounds);
     return result;

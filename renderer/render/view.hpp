@@ -7,10 +7,6 @@
 
 namespace sw::render {
 
-// ps1.1 adds a pass per point light; on a CPU rasteriser each costs about a frame's fill,
-// so only the nearest get one and the others are lit per vertex (a quality/cost choice).
-inline constexpr uint32_t kPerPixelLightsPs11 = 1;
-
 struct View {
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f}; // Vulkan clip space: depth 0..1, Y down

@@ -9,6 +9,7 @@ layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_SHADOW_MAP) uniform sample
 layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_LIGHTS, std140) uniform LightBlock { LightUniforms lights; };
 layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_NORMALIZATION_CUBE) uniform samplerCube normalizationCube; // ps1.1 (normalization_cube.hpp)
 layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_FALLOFF_RAMP) uniform sampler2D falloffRamp;        // ramp.frag (falloff_ramp.hpp)
+layout(set = SW_SET_FRAME, binding = SW_FRAME_BINDING_LIGHT_VOLUME) uniform sampler3D lightFalloff;      // ps1.1 (light_volume.hpp)
 
 layout(set = SW_SET_MATERIAL, binding = SW_MATERIAL_BINDING_UNIFORMS, std140) uniform MaterialBlock { MaterialUniforms material; };
 layout(set = SW_SET_MATERIAL, binding = SW_MATERIAL_BINDING_BASE_COLOR) uniform sampler2D baseColorTexture;

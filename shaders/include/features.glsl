@@ -16,9 +16,23 @@
 #if TIER == 20 && !defined(POINT_LIGHTS) && !defined(RAMP_SHADING)
 #error "POINT_LIGHTS must be defined at ps2.0: both stages change with the per-pixel light"
 #endif
+// ps1.1's one-pass lighting with the nearest point light per pixel (POINT_LIGHTS 1): its
+// falloff coordinate and colour take two of ps1.1's six interpolants, so the sun's
+// highlight and the emissive factor join the ambient light (times the base colour), and
+// with a normal map the sun's radiance is a constant (frame.sunRadiance).
+#if TIER == 11 && defined(POINT_LIGHTS)
+#if POINT_LIGHTS >= 1
+#define PS11_PIXEL_POINT_LIGHT 1
+#endif
+#endif
 // Location 0: the world position, except at ps2.0 without a per-pixel point light (its
-// half vectors come from the vertex); at ps1.1 it carries the sun's light instead.
-#if TIER != 20 || POINT_LIGHTS >= 1
+// half vectors come from the vertex); at ps1.1 it carries the sun's light instead, except
+// where that is the constant above.
+#if TIER == 20
+#if POINT_LIGHTS >= 1
+#define PASSES_LOCATION_0 1
+#endif
+#elif !(defined(PS11_PIXEL_POINT_LIGHT) && defined(HAS_NORMAL_MAP))
 #define PASSES_LOCATION_0 1
 #endif
 #endif

@@ -7,6 +7,9 @@
 SW_CONTRACT_BEGIN
 
 #define SW_MAX_POINT_LIGHTS 4
+// The ps1.1 falloff volume lights distances below this fraction of a light's radius as
+// if at it (renderer/render/light_volume.hpp).
+#define SW_LIGHT_VOLUME_NEAR_FRACTION 0.05
 
 // The ramp shader (shaders/ramp.frag, renderer/render/falloff_ramp.hpp): the ramp is read
 // at min(half-Lambert, N.V * sharpness), so the outline (the ramp below its second band,
@@ -30,6 +33,7 @@ SW_STRUCT(FrameUniforms) {
     vec4 cameraPosition;       // xyz; w 1
     vec4 sunDirection;         // xyz unit vector towards the light, w intensity
     vec4 sunColor;             // rgb linear
+    vec4 sunRadiance;          // rgb sunColor times the intensity: a constant where ps1.1 has no slot to multiply
     vec4 ambientColor;         // rgb linear
     vec4 shadowBias;           // x depth bias, y one shadow-map texel (1/size)
     vec4 bloodAtlasTexel;      // xy one texel of the blood field's atlas (1/size), for the film's gradient
@@ -39,7 +43,7 @@ SW_STRUCT(FrameUniforms) {
 // Apart from FrameUniforms, so the tiers that light only with the sun do not spend
 // their uniform constants on lights they never read.
 SW_STRUCT(LightUniforms) {
-    vec4 lightCount; // x number of point lights in use, y how many of them ps1.1 lights per pixel (the first)
+    vec4 lightCount; // x number of point lights in use, y how many of them ps1.1's multipass lighting adds in passes (the first)
     PointLight pointLights[SW_MAX_POINT_LIGHTS];
 };
 

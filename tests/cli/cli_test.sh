@@ -34,7 +34,8 @@ help)
 bad-flags)
   expect_error 2 "bogus" view "$samples/Box.gltf" --bogus
   expect_error 2 "width" view "$samples/Box.gltf" --width 3
-  expect_error 2 "file is required|file" view ;;
+  expect_error 2 "file is required|file" view
+  expect_error 2 "ps11-lighting" view "$samples/Box.gltf" --ps11-lighting twice ;;
 bad-files)
   printf '{"asset": {"version": "2.0"}, "meshes": [' >"$work/truncated.gltf"
   printf 'glTX\x02\x00\x00\x00\x0c\x00\x00\x00' >"$work/bad-magic.glb"
@@ -65,6 +66,9 @@ screenshot)
   grep -q "gpu shadow" "$work/one" || fail "the first frame must render the shadow pass: $(cat "$work/one")"
   echo "ok: $(head -n1 "$work/out")" ;;
 tiers)
+  "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --tier ps1.1 --ps11-lighting multipass --headless \
+    --width 160 --height 120 --summary "$work/multipass.json" >"$work/out" 2>"$work/err" ||
+    fail "--ps11-lighting multipass exited $?: $(cat "$work/err")"
   for tier in ps1.1 ps2.0 ps3.0 auto; do
     "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --tier "$tier" --headless --width 160 --height 120 \
       --summary "$work/$tier.json" >"$work/out" 2>"$work/err" || fail "--tier $tier exited $?: $(cat "$work/err")"
@@ -73,15 +77,17 @@ tiers)
     [ "$tier" = auto ] || grep -q "\"tier\": \"$tier\"" "$work/$tier.json" || fail "--tier $tier rendered $(cat "$work/$tier.json")"
     echo "ok: --tier $tier"
   done
-  # Light work per tier, from the summaries: ps1.1 adds the courtyard's lamp in a pass of
-  # its own inside its scissor; the other tiers add it in the lit pass, bound to the draws it reaches.
-  python3 - "$work" <<'PY' || fail "light statistics: $(cat "$work/ps1.1.json" "$work/ps3.0.json")"
+  # Light work per tier, from the summaries: ps1.1's multipass lighting adds the courtyard's
+  # lamp in a pass of its own inside its scissor; ps1.1 in one pass and the other tiers add
+  # it in the lit pass, bound to the draws it reaches.
+  python3 - "$work" <<'PY' || fail "light statistics: $(cat "$work/multipass.json" "$work/ps1.1.json" "$work/ps3.0.json")"
 import json, sys
-ps11 = json.load(open(f"{sys.argv[1]}/ps1.1.json"))
-ps30 = json.load(open(f"{sys.argv[1]}/ps3.0.json"))
-assert ps11["light_passes"] == 1 and 0 < ps11["light_pass_pixels"] <= 160 * 120, ps11
-assert ps30["light_passes"] == 0 and ps30["light_pass_pixels"] == 0, ps30
-assert 0 < ps30["draw_lights"] <= ps30["draws"], ps30
+multipass = json.load(open(f"{sys.argv[1]}/multipass.json"))
+assert multipass["light_passes"] == 1 and 0 < multipass["light_pass_pixels"] <= 160 * 120, multipass
+for tier in ("ps1.1", "ps3.0"):
+    s = json.load(open(f"{sys.argv[1]}/{tier}.json"))
+    assert s["light_passes"] == 0 and s["light_pass_pixels"] == 0, s
+    assert 0 < s["draw_lights"] <= s["draws"], s
 PY
   expect_error 1 "above what --profile geforce4.*at most ps1.1" view "$samples/Box.gltf" --profile geforce4 --tier ps3.0 --headless
   expect_error 1 "above what --profile geforcefx.*at most ps2.0" view "$samples/Box.gltf" --profile geforcefx --tier ps3.0 --headless
@@ -166,17 +172,21 @@ blood)
     --effect "$source_root/assets/effects/sparks.json"
   echo "ok: blood runs on the receivers; no receivers or no deposit is refused" ;;
 play)
-  # The bundled demo completes at every tier with the same state hash, twice in a row.
+  # The bundled demo completes at every tier (ps1.1 in each lighting) with the same state
+  # hash, twice in a row.
   hashes=""
-  for tier in ps1.1 ps2.0 ps3.0 ps3.0; do
-    "$sweetwater" --headless --tier "$tier" --width 160 --height 90 --summary "$work/play-$tier.json" \
-      --screenshot-every 200 "$work/shots-$tier" >"$work/out" 2>"$work/err" || fail "--tier $tier exited $?: $(cat "$work/err")"
-    python3 - "$work/play-$tier.json" "$tier" <<'PY' || fail "summary at $tier: $(cat "$work/play-$tier.json")"
+  for config in ps1.1/single ps1.1/multipass ps2.0/single ps3.0/single ps3.0/single; do
+    tier=${config%/*} lighting=${config#*/}
+    "$sweetwater" --headless --tier "$tier" --ps11-lighting "$lighting" --width 160 --height 90 \
+      --summary "$work/play-$tier.json" --screenshot-every 200 "$work/shots-$tier" >"$work/out" 2>"$work/err" ||
+      fail "--tier $tier --ps11-lighting $lighting exited $?: $(cat "$work/err")"
+    python3 - "$work/play-$tier.json" "$tier" "$lighting" <<'PY' || fail "summary at $config: $(cat "$work/play-$tier.json")"
 import json, sys
 s = json.load(open(sys.argv[1]))
-for key in ("tier", "result", "frames", "steps", "state_hash", "ms_per_frame", "screenshots"):
+for key in ("tier", "ps11_lighting", "result", "frames", "steps", "state_hash", "ms_per_frame", "screenshots"):
     assert key in s, key
-assert s["tier"] == sys.argv[2] and s["result"] == "complete" and s["validation_messages"] == 0, s
+assert s["tier"] == sys.argv[2] and s["ps11_lighting"] == sys.argv[3], s
+assert s["result"] == "complete" and s["validation_messages"] == 0, s
 assert s["steps"] > 0 and s["frames"] > 0 and len(s["screenshots"]) >= 1, s
 # Shots, impacts and wounds emit particles; frames with nothing alive simulate nothing.
 assert s["particles_emitted"] > 0 and 0 < s["particle_frames"] < s["frames"], s
@@ -187,7 +197,7 @@ assert s["blood_units"] > 0 and 0 < s["blood_frames"] < s["frames"], s
 assert 0 < s["blood_drying_passes"] < (s["frames"] - s["blood_frames"]) / 10, s
 assert set(s["gpu_ms_per_pass"]) >= {"lit", "shadow", "shadow restore", "overlay", "particles", "blood field"}, s
 # lavapipe counts fragments: the level fills the frame, so the lit pass shades every pixel
-# at least once (ps1.1 several times).
+# at least once (ps1.1's multipass lighting several times).
 f = s["fragments_per_pass"]
 assert f["lit"] >= s["width"] * s["height"], f
 PY

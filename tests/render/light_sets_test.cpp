@@ -66,7 +66,13 @@ TEST(LightSets, TheLitVariantCompilesTheLightCountInClampedToTheTier) {
     EXPECT_EQ(pointLightsDefine(Tier::PS30, 9), std::to_string(SW_MAX_POINT_LIGHTS));
     EXPECT_EQ(pointLightsDefine(Tier::PS20, 3), "1") << "ps2.0 has slots for one";
     EXPECT_EQ(pointLightsDefine(Tier::PS20, 0), "0");
-    EXPECT_EQ(pointLightsDefine(Tier::PS11, 3), "absent") << "ps1.1 adds its lights in passes and per vertex";
+    EXPECT_EQ(pointLightsDefine(Tier::PS11, 3), "1") << "ps1.1 in one pass lights the nearest from its falloff volume";
+    VariantKey multipass{Tier::PS11, 0, 3};
+    multipass.ps11Multipass = true;
+    for (const auto& define : multipass.defines(sw::shader::Stage::Fragment))
+        EXPECT_NE(define.name, "POINT_LIGHTS") << "the multipass lighting adds its lights in passes and per vertex";
+    for (const auto& define : VariantKey{Tier::PS11, kNormalMap | kAlphaMask, 3}.defines(sw::shader::Stage::Fragment))
+        EXPECT_NE(define.name, "POINT_LIGHTS") << "a masked normal map leaves ps1.1 no texture read for the falloff";
     for (const auto& define : VariantKey{Tier::PS30, 0, 3}.defines(sw::shader::Stage::Vertex))
         EXPECT_NE(define.name, "POINT_LIGHTS") << "ps3.0's vertex stage ignores the count";
     bool ps20VertexSeesIt = false;

@@ -43,8 +43,10 @@ TEST(NormalizationCube, FaceOrientationFollowsVulkan) {
 TEST(LightVolume, FalloffMatchesTheWindowedInverseSquare) {
     const uint32_t size = 32;
     const auto texels = lightVolumeTexels(size);
-    ASSERT_EQ(texels.size(), size_t{size} * size * size);
-    auto at = [&](uint32_t x, uint32_t y, uint32_t z) { return texels[(size_t{z} * size + y) * size + x] / 65535.0f; };
+    ASSERT_EQ(texels.size(), size_t{size} * size * size * 2);
+    auto at = [&](uint32_t x, uint32_t y, uint32_t z, int channel = 0) {
+        return texels[((size_t{z} * size + y) * size + x) * 2 + channel] / 65535.0f;
+    };
     // Next to the centre (the texel centres sit half a texel off it, just past the near
     // distance): almost full.
     EXPECT_GT(at(16, 16, 16), 0.8f);
@@ -59,6 +61,9 @@ TEST(LightVolume, FalloffMatchesTheWindowedInverseSquare) {
         const float u2 = u * u + 2.0f * uy * uy;
         const float expected = std::clamp(1.0f - u2 * u2, 0.0f, 1.0f) * near2 / std::max(u2, near2);
         EXPECT_NEAR(at(x, 16, 16), expected, 2e-5f) << x;
+        // The second channel divides by u/near, for a shader whose N.L comes times u.
+        const float u1 = std::sqrt(std::max(u2, near2));
+        EXPECT_NEAR(at(x, 16, 16, 1), expected * kLightVolumeNearFraction / u1, 2e-5f) << x;
         EXPECT_LE(at(x, 16, 16), previous);
         previous = at(x, 16, 16);
     }

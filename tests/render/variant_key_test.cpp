@@ -48,6 +48,21 @@ TEST(VariantKey, Ps11DropsTheEmissiveMapItHasNoRegistersFor) {
     EXPECT_EQ((VariantKey{Tier::PS30, 0}.litVertexAttributes()), 0x3u) << "no map: no uv";
 }
 
+TEST(VariantKey, OnlyPs11sLitVertexStageSeesItsMultipassLighting) {
+    VariantKey key{Tier::PS11, kBaseColorMap};
+    key.ps11Multipass = true;
+    EXPECT_TRUE(hasDefine(key.defines(Stage::Vertex), "PS11_MULTIPASS"));
+    EXPECT_FALSE(hasDefine(key.defines(Stage::Fragment), "PS11_MULTIPASS")) << "the lit pixel shader is the same";
+    key.ps11Multipass = false;
+    EXPECT_FALSE(hasDefine(key.defines(Stage::Vertex), "PS11_MULTIPASS"));
+    VariantKey ramp{Tier::PS11, kRampShading};
+    ramp.ps11Multipass = true;
+    EXPECT_FALSE(hasDefine(ramp.defines(Stage::Vertex), "PS11_MULTIPASS")) << "the ramp lights with the sun alone";
+    VariantKey above{Tier::PS20, kBaseColorMap, 1};
+    above.ps11Multipass = true;
+    EXPECT_FALSE(hasDefine(above.defines(Stage::Vertex), "PS11_MULTIPASS"));
+}
+
 TEST(VariantKey, MaterialFeaturesFollowTheMaterial) {
     const auto scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
     std::set<uint32_t> seen;

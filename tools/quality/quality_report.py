@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Fallback quality of each tier against ps3.0, from a tier-matrix run.
+"""Fallback quality of each configuration against ps3.0, from a tier-matrix run.
 
-Reads OUT/summary.json and OUT/<scene>/<tier>.png written by ci/tier-matrix, computes
-FLIP (NVIDIA's flip-evaluator: mean and 95th percentile) and PSNR of every lower tier
-against ps3.0, writes FLIP heat maps and a plot of GPU time against error, and
-docs/quality.md with the table. Usage: quality_report.py MATRIX_OUT DOCS_DIR COMMAND
+Reads OUT/summary.json and OUT/<scene>/<config>.png written by ci/tier-matrix (a
+configuration: a tier, and for ps1.1 how it lights), computes FLIP (NVIDIA's
+flip-evaluator: mean and 95th percentile) and PSNR of every other configuration against
+ps3.0, writes FLIP heat maps and a plot of GPU time against error with each scene's
+front (the configurations no other beats on both), and docs/quality.md with the table. Usage: quality_report.py MATRIX_OUT DOCS_DIR COMMAND
 """
 import json
 import math
@@ -16,7 +17,18 @@ import numpy as np
 from PIL import Image
 
 REFERENCE = "ps3.0"
-TIERS = ["ps1.1", "ps2.0", "ps3.0"]
+# The table's order: cheapest first as intended, the reference last.
+ORDER = ["ps1.1", "ps1.1-multipass", "ps2.0", "ps3.0"]
+
+
+def ordered(configs):
+    return sorted(configs, key=lambda name: (ORDER.index(name) if name in ORDER else len(ORDER), name))
+
+
+def front(points):
+    """The points (ms, error, name) that no other point beats on both time and error."""
+    return [p for p in points
+            if not any(q[0] <= p[0] and q[1] <= p[1] and (q[0] < p[0] or q[1] < p[1]) for q in points)]
 
 
 def load(path):
@@ -34,11 +46,11 @@ def main(matrix_out, docs_dir, command):
     images_dir = docs_dir / "quality"
     images_dir.mkdir(parents=True, exist_ok=True)
     rows, points = [], []
-    for scene, tiers in sorted(summary["scenes"].items()):
+    for scene, configs in sorted(summary["scenes"].items()):
         reference = load(matrix_out / scene / f"{REFERENCE}.png")
         Image.fromarray((reference * 255).astype(np.uint8)).save(images_dir / f"{scene}-{REFERENCE}.png")
-        for tier in TIERS:
-            cell = tiers[tier]
+        for tier in ordered(configs):
+            cell = configs[tier]
             test = load(matrix_out / scene / f"{tier}.png")
             error_map, mean, _ = flip.evaluate(reference, test, "LDR", applyMagma=False)
             error_map = np.asarray(error_map, dtype=np.float32).reshape(reference.shape[:2])
@@ -60,17 +72,18 @@ def main(matrix_out, docs_dir, command):
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig, ax = plt.subplots(figsize=(7, 5))
         for scene in sorted({p[0] for p in points}):
-            xs = [p[2] for p in points if p[0] == scene]
-            ys = [p[3] for p in points if p[0] == scene]
-            ax.plot(xs, ys, marker="o", label=scene)
-            for p in points:
-                if p[0] == scene:
-                    ax.annotate(p[1], (p[2], p[3]), textcoords="offset points", xytext=(4, 4), fontsize=8)
+            mine = [(p[2], p[3], p[1]) for p in points if p[0] == scene]
+            dots = ax.plot([p[0] for p in mine], [p[1] for p in mine], marker="o", linestyle="none", label=scene)
+            # The front: each scene's configurations that no other beats on both axes.
+            best = sorted(front(mine))
+            ax.plot([p[0] for p in best], [p[1] for p in best], color=dots[0].get_color(), linewidth=1)
+            for ms, error, name in mine:
+                ax.annotate(name, (ms, error), textcoords="offset points", xytext=(4, 4), fontsize=7)
         ax.set_xlabel("GPU ms per frame (steady state)")
         ax.set_ylabel(f"FLIP mean against {REFERENCE}")
-        ax.set_title(f"Time against error, {summary['device']}")
+        ax.set_title(f"Time against error, {summary['device']}\n(lines: each scene's front)", fontsize=10)
         ax.legend()
         fig.tight_layout()
         plot = images_dir / "time-vs-error.png"
@@ -88,33 +101,37 @@ def main(matrix_out, docs_dir, command):
         "indicative only: lavapipe's timestamps mark when a pass is handed to its rasteriser",
         "threads (docs/performance.md, \"The floor\"); the frame totals hold. Lit fragments per pixel",
         "(a pipeline statistics query, where the device has them) counts what the lit pass shaded:",
-        "its overdraw, and at ps1.1 its several passes.",
+        "its overdraw, and at ps1.1-multipass its several passes.",
         "",
-        f"Error of each tier against {REFERENCE}: FLIP (NVIDIA flip-evaluator, LDR, 67 pixels per degree)",
+        "A configuration is a tier and, for ps1.1, how it lights: `ps1.1` in one pass (the default),",
+        "`ps1.1-multipass` with its highlight and nearest point light in passes of their own.",
+        "",
+        f"Error of each configuration against {REFERENCE}: FLIP (NVIDIA flip-evaluator, LDR, 67 pixels per degree)",
         "mean and 95th percentile, 0 = identical; PSNR in dB over sRGB values.",
         "",
-        "| scene | tier | FLIP mean | FLIP p95 | PSNR dB | GPU ms/frame | lit fragments per pixel | passes (ms) |",
+        "| scene | configuration | FLIP mean | FLIP p95 | PSNR dB | GPU ms/frame | lit fragments per pixel | passes (ms) |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for scene, tier, mean, p95, value_psnr, gpu, shaded, passes in rows:
         shown_psnr = "inf" if math.isinf(value_psnr) else f"{value_psnr:.1f}"
         lines.append(f"| {scene} | {tier} | {mean:.4f} | {p95:.4f} | {shown_psnr} | {gpu:.3f} | {shaded} | {passes} |")
     lines += ["", "## Images", ""]
-    for scene in sorted(summary["scenes"]):
+    for scene, configs in sorted(summary["scenes"].items()):
+        others = [name for name in ordered(configs) if name != REFERENCE][::-1]
         lines.append(f"### {scene}")
         lines.append("")
-        lines.append(f"| {REFERENCE} | ps2.0 | ps2.0 FLIP | ps1.1 | ps1.1 FLIP |")
-        lines.append("|---|---|---|---|---|")
-        lines.append(f"| ![](quality/{scene}-{REFERENCE}.png) | ![](quality/{scene}-ps2.0.png) | "
-                     f"![](quality/{scene}-ps2.0-flip.png) | ![](quality/{scene}-ps1.1.png) | "
-                     f"![](quality/{scene}-ps1.1-flip.png) |")
+        lines.append("| " + " | ".join([REFERENCE] + [f"{name} | {name} FLIP" for name in others]) + " |")
+        lines.append("|---" * (1 + 2 * len(others)) + "|")
+        lines.append("| " + " | ".join([f"![](quality/{scene}-{REFERENCE}.png)"] +
+                                       [f"![](quality/{scene}-{name}.png) | ![](quality/{scene}-{name}-flip.png)"
+                                        for name in others]) + " |")
         lines.append("")
     if plot:
         lines += ["## Time against error", "", "![](quality/time-vs-error.png)", ""]
     (docs_dir / "quality.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {docs_dir / 'quality.md'}")
     for scene, tier, mean, p95, value_psnr, gpu, _, _ in rows:
-        print(f"{scene:14s} {tier:6s} FLIP mean {mean:.4f} p95 {p95:.4f} PSNR {value_psnr:6.1f} dB  gpu {gpu:.3f} ms")
+        print(f"{scene:14s} {tier:16s} FLIP mean {mean:.4f} p95 {p95:.4f} PSNR {value_psnr:6.1f} dB  gpu {gpu:.3f} ms")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,5 @@
-// tier-matrix: renders every comparison scene at every tier headless, writes
-// OUT/<scene>/<tier>.png and OUT/summary.json (GPU ms per frame and per pass), and,
+// tier-matrix: renders every comparison scene at every tier headless (and ps1.1 in each
+// of its lightings), writes OUT/<scene>/<configuration>.png and OUT/summary.json (GPU ms per frame and per pass), and,
 // with --goldens, compares each image with its golden (writing actual and diff images
 // and a table on failure). Exit 0 when every image matches and no validation message
 // was printed, 1 otherwise, 2 on bad usage or input.
@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
 
     try {
         const auto scenes = matrix::readSceneList(sceneList);
+        const std::vector<matrix::MatrixConfig> configs = matrix::matrixConfigs();
         vk::ContextOptions contextOptions;
         contextOptions.validation = true; // the matrix requires zero validation messages
         vk::Context context(contextOptions);
@@ -90,12 +91,13 @@ int main(int argc, char** argv) {
         std::vector<std::string> table;
         for (const auto& scene : scenes) {
             const scene::Scene loaded = scene::loadGltf(scene.file.string());
-            for (tiers::Tier tier : tiers::kAllTiers) {
-                const std::string tierName(tiers::tierName(tier));
+            for (const matrix::MatrixConfig& config : configs) {
+                const std::string& configName = config.name;
                 render::RenderSettings options;
                 options.width = width;
                 options.height = height;
-                options.tier = tier;
+                options.tier = config.tier;
+                options.ps11Lighting = config.ps11Lighting;
                 options.post = scene.post;
                 render::RenderWorld rendererWorld(loaded);
                 render::SceneRenderer renderer(context, shaders, rendererWorld, options);
@@ -119,17 +121,19 @@ int main(int argc, char** argv) {
                                             : scene.smoke ? std::max(frames, kSmokeFrames)
                                                           : frames;
                 const auto result = render::renderHeadless(context, renderer, cellFrames);
-                const fs::path image = fs::path(out) / scene.name / (tierName + ".png");
+                const fs::path image = fs::path(out) / scene.name / (configName + ".png");
                 render::writePng(image, result.image);
                 CellResult cell = measure(result);
                 if (!goldens.empty()) {
-                    const auto compare = render::compareWithGolden(result.image, fs::path(goldens) / scene.name / (tierName + ".png"),
+                    const auto compare = render::compareWithGolden(result.image, fs::path(goldens) / scene.name / (configName + ".png"),
                                                                    fs::path(out) / scene.name / "failures");
                     cell.goldenMatches = compare.matches;
                     cell.goldenMessage = compare.message;
                     allMatch = allMatch && compare.matches;
                 }
-                auto& entry = summary["scenes"][scene.name][tierName];
+                auto& entry = summary["scenes"][scene.name][configName];
+                entry["tier"] = tiers::tierName(config.tier);
+                entry["ps11_lighting"] = render::ps11LightingName(config.ps11Lighting);
                 entry["gpu_ms"] = cell.gpuMs;
                 entry["passes"] = cell.passMs;
                 if (!cell.passFragments.empty()) entry["fragments"] = cell.passFragments;
@@ -140,7 +144,7 @@ int main(int argc, char** argv) {
                     entry["golden"] = cell.goldenMessage;
                 }
                 char row[256];
-                std::snprintf(row, sizeof row, "%-14s %-6s %9.3f ms  %s", scene.name.c_str(), tierName.c_str(), cell.gpuMs,
+                std::snprintf(row, sizeof row, "%-14s %-16s %9.3f ms  %s", scene.name.c_str(), configName.c_str(), cell.gpuMs,
                               goldens.empty() ? "" : (cell.goldenMatches ? "matches golden" : "DIFFERS from golden"));
                 table.emplace_back(row);
                 std::printf("%s\n", row);
@@ -158,8 +162,8 @@ int main(int argc, char** argv) {
                          context.validationMessages(), (fs::path(out) / "failures.txt").c_str());
             return 1;
         }
-        std::printf("tier-matrix: %zu scenes x %zu tiers, all match, 0 validation messages; wrote %s\n", scenes.size(),
-                    tiers::kAllTiers.size(), (fs::path(out) / "summary.json").c_str());
+        std::printf("tier-matrix: %zu scenes x %zu configurations, all match, 0 validation messages; wrote %s\n",
+                    scenes.size(), configs.size(), (fs::path(out) / "summary.json").c_str());
         return 0;
     } catch (const std::exception& error) {
         std::fprintf(stderr, "tier-matrix: error: %s\n", error.what());

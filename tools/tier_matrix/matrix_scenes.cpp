@@ -53,4 +53,13 @@ std::vector<MatrixScene> readSceneList(const std::filesystem::path& listFile) {
     return scenes;
 }
 
+std::vector<MatrixConfig> matrixConfigs() {
+    std::vector<MatrixConfig> configs;
+    for (tiers::Tier tier : tiers::kAllTiers) configs.push_back({std::string(tiers::tierName(tier)), tier});
+    for (const render::Ps11LightingName& lighting : render::kPs11LightingNames)
+        if (lighting.lighting != render::Ps11Lighting::SinglePass)
+            configs.push_back({"ps1.1-" + std::string(lighting.name), tiers::Tier::PS11, lighting.lighting});
+    return configs;
+}
+
 } // namespace sw::matrix

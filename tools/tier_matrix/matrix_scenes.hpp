@@ -7,6 +7,9 @@
 // (post_effect.hpp's table: NAME, or NAME=FILE for one that takes a file, the file
 // relative to the list's folder); '#' starts a comment.
 #include "post_effect.hpp"
+#include "render_settings.hpp"
+
+#include "sw/tiers/tier.hpp"
 
 #include <filesystem>
 #include <string>
@@ -21,6 +24,16 @@ struct MatrixScene {
     bool smoke = false;
     std::vector<render::PostEffectChoice> post;
 };
+
+// A column of the matrix: a tier and how ps1.1 lights. Its name names the image.
+struct MatrixConfig {
+    std::string name;
+    tiers::Tier tier = tiers::Tier::PS30;
+    render::Ps11Lighting ps11Lighting = render::Ps11Lighting::SinglePass;
+};
+
+// Every tier as it renders by default, then ps1.1's other lighting ("ps1.1-multipass").
+std::vector<MatrixConfig> matrixConfigs();
 
 // Throws std::runtime_error naming the list file and line for a malformed entry.
 std::vector<MatrixScene> readSceneList(const std::filesystem::path& listFile);
