@@ -29,7 +29,8 @@ layout(location = 4) in vec4 inShadowCoord;   // shadow map uv and biased depth
 #ifdef PS11_PIXEL_POINT_LIGHT
 layout(location = 6) in vec3 inFalloffCoord; // the nearest point light's falloff volume coordinate
 layout(location = 7) in vec3 inPointLight;   // its colour times N.(offset / radius), scaled for the volume
-#else
+#endif
+#ifndef PS11_FOLDS_SPECULAR
 layout(location = 5) in vec3 inSpecularEmissive;
 #endif
 #elif TIER == 20
@@ -76,7 +77,9 @@ void main() {
     lit *= clamp(dot(n, inTangent.xyz), 0.0, 1.0);        // dp3_sat
 #endif
 #ifdef PS11_PIXEL_POINT_LIGHT
-    float falloff = texture(lightFalloff, inFalloffCoord).g; // times N.L * distance: see lit.vert
+    // The volume's second channel: the falloff over the distance, which the vertex's
+    // N.(offset / radius) carries (lit.vert).
+    float falloff = texture(lightFalloff, inFalloffCoord).g;
     // With a normal map the sun's radiance is a constant: its interpolant carries the
     // point light. That light's N.L comes from the vertex: no slot is left to bump it.
 #ifdef HAS_NORMAL_MAP
@@ -84,7 +87,11 @@ void main() {
 #else
     vec3 light = inNormal + inWorldPosition * lit + inPointLight * falloff;
 #endif
+#ifdef PS11_FOLDS_SPECULAR
     outColor = vec4(base.rgb * light, base.a);
+#else
+    outColor = vec4(base.rgb * light + inSpecularEmissive, base.a);
+#endif
 #else
     outColor = vec4(base.rgb * (inNormal + inWorldPosition * lit) + inSpecularEmissive, base.a);
 #endif

@@ -31,7 +31,8 @@ layout(location = 4) out vec4 outShadowCoord;
 #ifdef PS11_PIXEL_POINT_LIGHT
 layout(location = 6) out vec3 outFalloffCoord; // offset / (2 radius) + 0.5: the volume's coordinate
 layout(location = 7) out vec3 outPointLight;   // its colour (scaled for the volume) times N.(offset / radius)
-#else
+#endif
+#ifndef PS11_FOLDS_SPECULAR
 // The sun's Blinn-Phong highlight per vertex, plus the emissive factor: ps1.1 adds it in
 // the slot the emissive term used.
 layout(location = 5) out vec3 outSpecularEmissive;
@@ -122,7 +123,7 @@ void main() {
     // of its own (specular_pass.frag): here only the emissive factor.
     outSpecularEmissive = material.emissiveNormalScale.rgb;
     outNormal = ambient;
-#elif defined(HAS_NORMAL_MAP) && defined(PS11_PIXEL_POINT_LIGHT)
+#elif defined(HAS_NORMAL_MAP) && defined(PS11_FOLDS_SPECULAR)
     // No interpolant is left for a highlight: the emissive factor joins the ambient light.
     outNormal = ambient + material.emissiveNormalScale.rgb;
 #else
@@ -132,7 +133,7 @@ void main() {
     float highlight = pow(max(dot(n, h), 0.0), material.params.y) * material.params.x *
                       step(0.0, dot(n, frame.sunDirection.xyz));
     vec3 specularEmissive = frame.sunColor.rgb * (frame.sunDirection.w * highlight) + material.emissiveNormalScale.rgb;
-#ifdef PS11_PIXEL_POINT_LIGHT
+#ifdef PS11_FOLDS_SPECULAR
     // No interpolant is left for it: it joins the ambient light, tinted by the base colour.
     outNormal = ambient + specularEmissive;
 #else

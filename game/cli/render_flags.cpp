@@ -18,8 +18,9 @@ void addRenderFlags(CLI::App& command, RenderFlags& flags) {
     std::map<std::string, render::Ps11Lighting> ps11Lightings;
     for (const render::Ps11LightingName& entry : render::kPs11LightingNames) ps11Lightings[entry.name] = entry.lighting;
     command.add_option("--ps11-lighting", flags.settings.ps11Lighting,
-                       "how ps1.1 lights: single (one pass, point lights and highlight per vertex; the default) or "
-                       "multipass (the highlight and the nearest point light per pixel, in passes of their own)")
+                       "how ps1.1 lights: single (one pass, the default: the nearest point light per pixel without bumps, "
+                       "the highlight per vertex) or multipass (the highlight and the nearest point light per pixel "
+                       "through the normal map, each in a pass of its own)")
         ->transform(CLI::CheckedTransformer(ps11Lightings));
     addPostEffectOptions(command, flags.post);
     command.add_option("--device", flags.device, "use the first Vulkan device whose name contains this text");

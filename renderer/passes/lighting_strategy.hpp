@@ -1,10 +1,10 @@
 #pragma once
 // How a tier adds up its lights over what the lit pass drew. ps2.0 and ps3.0 light each
-// surface in the lit pass itself, and so does ps1.1 by default, its point lights and
-// highlight per vertex. ps1.1's multipass lighting (Ps11Lighting::Multipass) spends more
-// passes on a better image: the normal-mapped highlight in a pass of its own, and each
-// point light it lights per pixel in an additive pass scissored to the light's reach (the
-// rest are lit per vertex).
+// surface in the lit pass itself, and so does ps1.1 by default (render_settings.hpp).
+// ps1.1's multipass lighting (Ps11Lighting::Multipass) spends more passes on a better
+// image: the normal-mapped highlight in a pass of its own, and each point light it lights
+// per pixel in an additive pass scissored to the light's reach (the rest are lit per
+// vertex).
 #include "draw_recorder.hpp"
 #include "frame_statistics.hpp"
 #include "render_settings.hpp"

@@ -21,9 +21,14 @@ FrameUniformRing::FrameUniformRing(vk::Context& context, const SceneLayouts& lay
     normalizationCube_ = createNormalizationCube(context, 32);
     lightVolume_ = createLightVolume(context);
     falloffRamp_ = createFalloffRamp(context);
-    lookupSampler_ = createSampler(device, scene::Sampler{scene::Filter::Linear, scene::Filter::Linear, scene::Filter::Nearest,
-                                                          false, scene::Wrap::ClampToEdge, scene::Wrap::ClampToEdge},
-                                   0.0f, "cube map and light volume sampler");
+    lookupSampler_ = vk::createClampedSampler(device, VK_FILTER_LINEAR, "cube map and ramp sampler");
+    // Past the light's radius on any axis (the volume's faces) the falloff is zero, not
+    // the face's texels stretched on or repeated: a transparent black border.
+    VkSamplerCreateInfo volumeInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    volumeInfo.magFilter = volumeInfo.minFilter = VK_FILTER_LINEAR;
+    volumeInfo.addressModeU = volumeInfo.addressModeV = volumeInfo.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+    volumeInfo.borderColor = VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK;
+    volumeSampler_ = vk::createSampler(device, volumeInfo, "light volume sampler");
     const uint32_t count = framesInFlight;
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
                                           {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, count},
@@ -56,7 +61,7 @@ FrameUniformRing::FrameUniformRing(vk::Context& context, const SceneLayouts& lay
         const VkDescriptorImageInfo image{shadowSampler_.get(), shadowMap.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         const VkDescriptorBufferInfo lights{buffers_.back().get(), lightsOffset_, sizeof(gpu::LightUniforms)};
         const VkDescriptorImageInfo cube{lookupSampler_.get(), normalizationCube_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        const VkDescriptorImageInfo volume{lookupSampler_.get(), lightVolume_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        const VkDescriptorImageInfo volume{volumeSampler_.get(), lightVolume_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         const VkDescriptorImageInfo ramp{lookupSampler_.get(), falloffRamp_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         const auto bufferWrite = [&](uint32_t bindingIndex, VkDescriptorType type, const VkDescriptorBufferInfo* info) {
             return VkWriteDescriptorSet{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets_[i], bindingIndex, 0, 1, type,

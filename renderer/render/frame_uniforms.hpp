@@ -27,7 +27,8 @@ private:
     vk::GpuImage normalizationCube_;
     vk::GpuImage lightVolume_;
     vk::GpuImage falloffRamp_; // the ramp shader's falloff (falloff_ramp.hpp)
-    vk::Sampler lookupSampler_; // linear, clamped: the normalization cube, the light volume and the ramp
+    vk::Sampler lookupSampler_; // linear, clamped: the normalization cube and the ramp
+    vk::Sampler volumeSampler_; // linear, a black border: the light volume
     std::vector<vk::GpuBuffer> buffers_; // one per frame in flight
     VkDeviceSize lightsOffset_ = 0;
     VkDeviceSize lightStride_ = 0;

@@ -1,8 +1,9 @@
 #pragma once
-// The ps1.1 point-light pass reads a light's falloff from a 3D texture: the vertex
-// shader maps the offset from the light, divided by the light's radius, to [0, 1]^3, and
-// one volume lookup (an unmodified interpolant, as ps1.1 requires) returns the same
-// windowed inverse-square falloff the ps3.0 shader computes.
+// ps1.1 reads a point light's falloff from a 3D texture (its multipass lighting's light
+// pass, and its one-pass lit shader): the vertex shader maps the offset from the light,
+// divided by the light's radius, to [0, 1]^3, and one volume lookup (an unmodified
+// interpolant, as ps1.1 requires) returns the same windowed inverse-square falloff the
+// ps3.0 shader computes.
 #include "context.hpp"
 #include "shared_types.h"
 

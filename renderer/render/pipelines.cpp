@@ -87,7 +87,7 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
     for (const LitVariant& variant : used) {
         // Ready before the first frame: the variant for as many lights as the tier has slots.
         lit({variant.features, variant.doubleSided, pointLightSlots(tier, variant.features, extraPasses_)});
-        const VariantKey key{tier, variant.features};
+        const VariantKey key{tier, variant.features, 0, false, extraPasses_};
         const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
                                  (variant.doubleSided ? " double-sided" : "");
         // ps1.1 adds point lights in passes of their own, except to ramp-shaded surfaces.

@@ -13,9 +13,10 @@
 namespace sw::render {
 
 // How ps1.1 lights a surface. In one pass (the default, as shipped DirectX 8 paths did):
-// the sun per pixel through the normal map with its shadow tap, the point lights and the
-// highlight per vertex. In several: the normal map's highlight and the nearest point light
-// each in an additive pass of their own, the better image where a pass is cheap.
+// the sun per pixel through the normal map with its shadow tap, the nearest point light
+// per pixel from its falloff volume, the other lights and the highlight per vertex. In
+// several: the normal map's highlight and the nearest point light each in an additive
+// pass of their own, the better image where a pass is cheap.
 enum class Ps11Lighting { SinglePass, Multipass };
 
 struct Ps11LightingName {

@@ -17,12 +17,16 @@
 #error "POINT_LIGHTS must be defined at ps2.0: both stages change with the per-pixel light"
 #endif
 // ps1.1's one-pass lighting with the nearest point light per pixel (POINT_LIGHTS 1): its
-// falloff coordinate and colour take two of ps1.1's six interpolants, so the sun's
-// highlight and the emissive factor join the ambient light (times the base colour), and
-// with a normal map the sun's radiance is a constant (frame.sunRadiance).
+// falloff coordinate and colour take two of ps1.1's six interpolants. With a normal map
+// the sun's radiance becomes a constant (frame.sunRadiance); with texture coordinates
+// the sun's highlight and the emissive factor join the ambient light, times the base
+// colour (PS11_FOLDS_SPECULAR), and a normal-mapped draw has no highlight.
 #if TIER == 11 && defined(POINT_LIGHTS)
 #if POINT_LIGHTS >= 1
 #define PS11_PIXEL_POINT_LIGHT 1
+#if defined(USES_UV)
+#define PS11_FOLDS_SPECULAR 1
+#endif
 #endif
 #endif
 // Location 0: the world position, except at ps2.0 without a per-pixel point light (its

@@ -1,5 +1,5 @@
 // ps1.1's two lightings on the courtyard (a sun, a point lamp, normal-mapped walls): one
-// pass lights every surface once and still adds the lamp; the multipass lighting adds the
+// pass lights every surface once and still adds the lamp (per pixel, from its volume); the multipass lighting adds the
 // highlight and the lamp in passes of its own. Both without a validation message.
 #include "headless.hpp"
 #include "lit_pass.hpp"
@@ -55,7 +55,7 @@ TEST(Ps11Lighting, OnePassDrawsEachSurfaceOnceAndMultipassAddsItsPasses) {
     EXPECT_GT(multipass.statistics.drawsSubmitted, single.statistics.drawsSubmitted);
 }
 
-TEST(Ps11Lighting, OnePassStillAddsThePointLightPerVertex) {
+TEST(Ps11Lighting, OnePassStillAddsThePointLight) {
     // If the lamp were still counted as lit in a pass of its own, one pass would drop it.
     const double lit = brightness(renderCourtyard(Ps11Lighting::SinglePass, true).image);
     const double dark = brightness(renderCourtyard(Ps11Lighting::SinglePass, false).image);
