@@ -100,6 +100,9 @@ int runPlay(const PlayCommandOptions& options) {
         if (!flags.given("--width")) windowed.render.width = settings.video.width;
         if (!flags.given("--height")) windowed.render.height = settings.video.height;
         if (!flags.given("--vsync")) windowed.render.vsync = settings.video.vsync;
+        if (!flags.given("--ps11-lighting"))
+            for (const render::Ps11LightingName& entry : render::kPs11LightingNames)
+                if (settings.video.ps11Lighting == entry.name) windowed.render.ps11Lighting = entry.lighting;
         if (windowed.render.post.empty())
             for (const std::string& name : settings.video.post) windowed.render.post.push_back({name, ""});
         windowed.tiers = flags.tiers;

@@ -3,6 +3,7 @@
 #include "key_names.hpp"
 
 #include "post_effect.hpp"
+#include "render_settings.hpp"
 
 #include <GLFW/glfw3.h>
 #include <nlohmann/json.hpp>
@@ -113,7 +114,7 @@ Settings parseSettings(std::string_view jsonText, const std::string& source) {
     Settings settings;
     if (root.contains("video")) {
         const json& video = objectField(root, "video", source, "video");
-        rejectUnknown(video, {"width", "height", "tier", "vsync", "post"}, source, "video.");
+        rejectUnknown(video, {"width", "height", "tier", "vsync", "post", "ps11_lighting"}, source, "video.");
         if (video.contains("width")) settings.video.width = dimension(video["width"], source, "video.width");
         if (video.contains("height")) settings.video.height = dimension(video["height"], source, "video.height");
         if (video.contains("tier")) {
@@ -121,6 +122,17 @@ Settings parseSettings(std::string_view jsonText, const std::string& source) {
             const bool known = tier.is_string() && (tier == "auto" || tier == "ps1.1" || tier == "ps2.0" || tier == "ps3.0");
             if (!known) fail(source, "video.tier", "must be \"ps1.1\", \"ps2.0\", \"ps3.0\" or \"auto\", not " + tier.dump());
             settings.video.tier = tier.get<std::string>();
+        }
+        if (video.contains("ps11_lighting")) {
+            const json& lighting = video["ps11_lighting"];
+            std::string names;
+            bool known = false;
+            for (const render::Ps11LightingName& entry : render::kPs11LightingNames) {
+                names += std::string(names.empty() ? "" : " or ") + "\"" + entry.name + "\"";
+                known = known || (lighting.is_string() && lighting == entry.name);
+            }
+            if (!known) fail(source, "video.ps11_lighting", "must be " + names + ", not " + lighting.dump());
+            settings.video.ps11Lighting = lighting.get<std::string>();
         }
         if (video.contains("vsync")) {
             if (!video["vsync"].is_boolean()) fail(source, "video.vsync", "must be true or false");
@@ -172,7 +184,8 @@ std::string serializeSettings(const Settings& settings) {
                      {"height", settings.video.height},
                      {"tier", settings.video.tier},
                      {"vsync", settings.video.vsync},
-                     {"post", settings.video.post}};
+                     {"post", settings.video.post},
+                     {"ps11_lighting", settings.video.ps11Lighting}};
     root["audio"] = {{"master", settings.audio.master}, {"music", settings.audio.music}, {"effects", settings.audio.effects}};
     json bindings = json::object();
     for (int a = 0; a < kActionCount; ++a) {

@@ -43,13 +43,14 @@ TEST(Settings, MissingFileGivesTheDefaults) {
     const Settings settings = loadSettings(freshDirectory("missing") / "settings.json");
     EXPECT_EQ(settings.video.width, 1280u);
     EXPECT_EQ(settings.video.tier, "auto");
+    EXPECT_EQ(settings.video.ps11Lighting, "single") << "ps1.1 lights in one pass unless asked";
     EXPECT_EQ(settings.keys(Action::Jump).front(), GLFW_KEY_W);
 }
 
 TEST(Settings, SaveThenLoadGivesTheSameSettings) {
     const fs::path file = freshDirectory("roundtrip") / "nested" / "settings.json";
     Settings settings;
-    settings.video = {1920, 1080, "ps1.1", false, {"edges", "glow"}};
+    settings.video = {1920, 1080, "ps1.1", false, {"edges", "glow"}, "multipass"};
     settings.audio = {0.3f, 0.0f, 1.0f};
     settings.bindings[static_cast<size_t>(Action::Fire)] = {GLFW_KEY_LEFT_SHIFT, GLFW_KEY_F};
     saveSettings(file, settings);
@@ -57,6 +58,7 @@ TEST(Settings, SaveThenLoadGivesTheSameSettings) {
     EXPECT_EQ(serializeSettings(loaded), serializeSettings(settings));
     EXPECT_EQ(loaded.video.tier, "ps1.1");
     EXPECT_FALSE(loaded.video.vsync);
+    EXPECT_EQ(loaded.video.ps11Lighting, "multipass");
     EXPECT_EQ(loaded.video.post, (std::vector<std::string>{"edges", "glow"}));
     EXPECT_EQ(loaded.keys(Action::Fire), (std::vector<int>{GLFW_KEY_LEFT_SHIFT, GLFW_KEY_F}));
 }
@@ -103,6 +105,8 @@ TEST(Settings, BrokenFilesNameTheFileAndTheField) {
     EXPECT_NE(errorOf(R"({"video": {"width": 1280.5}})").find("video.width: must be a whole number"), std::string::npos);
     EXPECT_NE(errorOf(R"({"video": {"tier": "ps4.0"}})").find("video.tier"), std::string::npos);
     EXPECT_NE(errorOf(R"({"video": {"vsync": "yes"}})").find("video.vsync"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"video": {"ps11_lighting": "twice"}})").find("video.ps11_lighting: must be \"single\" or \"multipass\""),
+              std::string::npos);
     EXPECT_NE(errorOf(R"({"video": []})").find("video: must be an object"), std::string::npos);
     EXPECT_NE(errorOf(R"({"audio": {"music": -0.1}})").find("audio.music"), std::string::npos);
     EXPECT_NE(errorOf(R"({"audio": {"volume": 1}})").find("audio.volume: unknown setting"), std::string::npos);
