@@ -22,6 +22,10 @@ void addRenderFlags(CLI::App& command, RenderFlags& flags) {
                        "the highlight per vertex) or multipass (the highlight and the nearest point light per pixel "
                        "through the normal map, each in a pass of its own)")
         ->transform(CLI::CheckedTransformer(ps11Lightings));
+    command.add_option("--render-scale", flags.settings.renderScale,
+                       "render the 3D frame at this times the output size and upscale it, the HUD at full size "
+                       "(0.5 to 1, default 1)")
+        ->check(CLI::Range(0.5f, 1.0f));
     addPostEffectOptions(command, flags.post);
     command.add_option("--device", flags.device, "use the first Vulkan device whose name contains this text");
     command.add_flag("--validation,!--no-validation", flags.validation,

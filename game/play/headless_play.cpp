@@ -79,6 +79,7 @@ void writePlaySummary(const std::filesystem::path& file, const PlayResult& resul
     nlohmann::json summary;
     summary["tier"] = result.tier;
     summary["ps11_lighting"] = render::ps11LightingName(result.settings.ps11Lighting);
+    summary["render_scale"] = result.settings.renderScale;
     summary["result"] = result.result;
     summary["frames"] = result.frames;
     summary["steps"] = result.steps;

@@ -10,8 +10,9 @@ namespace sw::render {
 void LitPass::declare(FrameState& frame, const ScenePassContext& scene) {
     graph::GraphBuilder& graph = frame.graph;
     graph::PassBuilder pass = graph.addPass("lit", graph::PassKind::Graphics);
-    frame.color = pass.color(graph.createImage("scene colour", {scene.formats.color}), graph::Load::Clear, kBackground);
-    frame.depth = pass.depth(graph.createImage("scene depth", {scene.formats.depth}), graph::Load::Clear, 1.0f);
+    frame.color = pass.color(graph.createImage("scene colour", frame.sceneImage(scene.formats.color)), graph::Load::Clear,
+                             kBackground);
+    frame.depth = pass.depth(graph.createImage("scene depth", frame.sceneImage(scene.formats.depth)), graph::Load::Clear, 1.0f);
     pass.sample(frame.shadowMap);
     // The lights that reach each visible draw. Where the tier lights the first of them per
     // pixel and the rest per vertex (ps2.0, ps1.1 in one pass), it takes the lights of the

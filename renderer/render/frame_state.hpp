@@ -44,7 +44,7 @@ struct BloodFilmInput {
 struct FrameState {
     graph::GraphBuilder& graph;
     uint32_t slot = 0; // the frame in flight
-    VkExtent2D extent{0, 0};
+    VkExtent2D extent{0, 0}; // of the 3D frame: the output's times the render scale, until the upscale
     View view;
     FrameLighting lighting;
     std::vector<const Draw*> visible; // in the camera's frustum, nearest first
@@ -54,6 +54,10 @@ struct FrameState {
     graph::ImageRef shadowMap; // the sun's shadow map
     std::optional<BloodFilmInput> bloodFilm;
     std::vector<TransparentDraw> transparent;
+    float renderScale = 1.0f; // of the output's size, where the 3D frame and its post effects render
+
+    // An image of the 3D frame: `relative` times its size (RenderSettings::renderScale).
+    graph::ImageInfo sceneImage(VkFormat format, float relative = 1.0f) const { return {format, relative * renderScale}; }
 };
 
 } // namespace sw::render

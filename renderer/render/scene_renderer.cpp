@@ -55,6 +55,8 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
         if (chosen == options.post.end() || !kind.availableAt(options.tier)) continue;
         post_.push_back(kind.create({context, shaders, options.tier, formats().color, options.framesInFlight, chosen->argument}));
     }
+    if (options.renderScale < 1.0f)
+        upscale_ = std::make_unique<UpscalePass>(context, shaders, options.tier, formats().color, options.framesInFlight);
     for (const PostEffectChoice& choice : options.post)
         if (!findPostEffect(choice.name)) throw std::invalid_argument("no post effect is named '" + choice.name + "'");
 }
@@ -75,7 +77,9 @@ graph::ImageRef SceneRenderer::declareFrame(graph::GraphBuilder& graph, uint32_t
     if (world_.follow(gpuScene_)) shadow_.markDirty(); // what moved may cast; a light may have moved
     gpuScene_.prepareFrame(slot);
     const View view = world_.view(gpuScene_, outputExtent());
-    FrameState frame{graph, slot, outputExtent(), view, frameUniforms(world_.world(), gpuScene_.bounds(), view), {}, stats_};
+    const VkExtent2D scaled = graph.extentOf({formats().color, options_.renderScale});
+    FrameState frame{graph, slot, scaled, view, frameUniforms(world_.world(), gpuScene_.bounds(), view), {}, stats_};
+    frame.renderScale = options_.renderScale;
     frame.visible = visibleFrontToBack(gpuScene_.draws(), frame.lighting.frame.viewProjection, view.position, stats_.drawsCulled);
     for (FrameContributor* contributor : contributors_) contributor->beforeScene(frame);
 
@@ -98,6 +102,7 @@ graph::ImageRef SceneRenderer::declareFrame(graph::GraphBuilder& graph, uint32_t
     }
     declareTransparentPass(frame);
     for (const auto& effect : post_) effect->declare(frame);
+    if (upscale_) upscale_->declare(frame);
     for (FrameContributor* contributor : contributors_) contributor->afterPost(frame);
     return frame.color;
 }

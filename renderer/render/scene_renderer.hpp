@@ -10,6 +10,7 @@
 #include "render_settings.hpp"
 #include "shadow_pass.hpp"
 #include "transparent_pass.hpp"
+#include "upscale_pass.hpp"
 #include "world_follower.hpp"
 
 #include <memory>
@@ -55,6 +56,7 @@ private:
     LitPass lit_;
     std::unique_ptr<BloodFilmPass> film_; // made the first time a frame shows a blood field
     std::vector<std::unique_ptr<PostEffect>> post_;
+    std::unique_ptr<UpscalePass> upscale_; // only below a render scale of 1
     std::vector<FrameContributor*> contributors_;
     WorldFollower world_;
     FrameStatistics stats_;

@@ -13,6 +13,8 @@
 #define SW_GRADE_BINDING_FRAME 0 // the frame (post_grade.frag)
 #define SW_GRADE_BINDING_LUT 1   // ps2.0 and ps3.0: the 3D table, on a square-root grid of linear light
 
+#define SW_UPSCALE_BINDING_FRAME 0 // the frame at the render scale (post_upscale.frag)
+
 SW_CONTRACT_BEGIN
 
 SW_STRUCT(EdgePush) {
@@ -30,6 +32,10 @@ SW_STRUCT(GradePush) {
     vec4 curve0;         // rgb: ps1.1's per-channel quadratic Bezier, its control points
     vec4 curve1;
     vec4 curve2;
+};
+
+SW_STRUCT(UpscalePush) {
+    vec4 source; // xy: the scaled frame's size in texels, zw: one texel (1/width, 1/height)
 };
 
 SW_CONTRACT_END

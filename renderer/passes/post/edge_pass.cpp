@@ -29,7 +29,7 @@ void EdgePass::declare(FrameState& frame) {
     const graph::ImageRef color = frame.color, depth = frame.depth;
     pass.sample(color);
     pass.sample(depth);
-    frame.color = pass.color(frame.graph.createImage("edges colour", {colorFormat_}), graph::Load::Discard);
+    frame.color = pass.color(frame.graph.createImage("edges colour", frame.sceneImage(colorFormat_)), graph::Load::Discard);
     frame.stats.postPasses++;
     pass.record([this, color, depth](graph::PassContext& context) {
         VkDescriptorImageInfo images[2];

@@ -55,7 +55,7 @@ graph::ImageRef GlowPass::step(FrameState& frame, Step which, std::span<const gr
 
 void GlowPass::declare(FrameState& frame) {
     graph::GraphBuilder& graph = frame.graph;
-    const graph::ImageInfo halfSize{colorFormat_, 0.5f};
+    const graph::ImageInfo halfSize = frame.sceneImage(colorFormat_, 0.5f);
     graph::ImageRef half = graph.createImage("glow half", halfSize);
     graph::ImageRef blurred = graph.createImage("glow blurred across", halfSize);
     const VkExtent2D extent = graph.extentOf(halfSize);
@@ -67,7 +67,7 @@ void GlowPass::declare(FrameState& frame) {
     blurred = step(frame, BlurAcross, std::span(&half, 1), blurred, {texel.x, 0.0f});
     half = step(frame, BlurDown, std::span(&blurred, 1), half, {0.0f, texel.y});
     const graph::ImageRef combined[] = {scene, half};
-    frame.color = step(frame, Combine, combined, graph.createImage("glow colour", {colorFormat_}), {0.0f, 0.0f});
+    frame.color = step(frame, Combine, combined, graph.createImage("glow colour", frame.sceneImage(colorFormat_)), {0.0f, 0.0f});
     frame.stats.postPasses++;
 }
 

@@ -115,7 +115,7 @@ void GradePass::declare(FrameState& frame) {
     graph::PassBuilder pass = frame.graph.addPass("grade", graph::PassKind::Graphics);
     const graph::ImageRef source = frame.color;
     pass.sample(source);
-    frame.color = pass.color(frame.graph.createImage("graded colour", {colorFormat_}), graph::Load::Discard);
+    frame.color = pass.color(frame.graph.createImage("graded colour", frame.sceneImage(colorFormat_)), graph::Load::Discard);
     frame.stats.postPasses++;
     pass.record([this, source](graph::PassContext& context) {
         std::vector<VkDescriptorImageInfo> images(usesTable(tier_) ? 2 : 1);
