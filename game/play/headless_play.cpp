@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -79,7 +80,7 @@ void writePlaySummary(const std::filesystem::path& file, const PlayResult& resul
     nlohmann::json summary;
     summary["tier"] = result.tier;
     summary["ps11_lighting"] = render::ps11LightingName(result.settings.ps11Lighting);
-    summary["render_scale"] = result.settings.renderScale;
+    summary["render_scale"] = std::round(double(result.settings.renderScale) * 1000.0) / 1000.0; // 0.7, not 0.69999998
     summary["result"] = result.result;
     summary["frames"] = result.frames;
     summary["steps"] = result.steps;

@@ -25,9 +25,9 @@ void UpscalePass::declare(FrameState& frame) {
     const graph::ImageRef source = frame.color;
     pass.sample(source);
     frame.color = pass.color(frame.graph.createImage("upscaled colour", {colorFormat_}), graph::Load::Discard);
-    const VkExtent2D size = frame.extent;
     frame.extent = frame.graph.extentOf({colorFormat_}); // the output's
-    pass.record([this, source, size](graph::PassContext& context) {
+    pass.record([this, source](graph::PassContext& context) {
+        const VkExtent2D size = context.extent(source);
         const VkDescriptorImageInfo image{sampler_.get(), context.view(source), context.layout(source)};
         const VkDescriptorSet set = set_.images(context_.device(), context.frameSlot(), {&image, 1});
         const gpu::UpscalePush push{glm::vec4(static_cast<float>(size.width), static_cast<float>(size.height),

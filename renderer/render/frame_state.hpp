@@ -44,7 +44,9 @@ struct BloodFilmInput {
 struct FrameState {
     graph::GraphBuilder& graph;
     uint32_t slot = 0; // the frame in flight
-    VkExtent2D extent{0, 0}; // of the 3D frame: the output's times the render scale, until the upscale
+    // Of the 3D frame: the output's times the render scale; after the upscale the output's
+    // (frame.color too, while frame.depth keeps the scaled size).
+    VkExtent2D extent{0, 0};
     View view;
     FrameLighting lighting;
     std::vector<const Draw*> visible; // in the camera's frustum, nearest first

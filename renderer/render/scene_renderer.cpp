@@ -55,6 +55,9 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
         if (chosen == options.post.end() || !kind.availableAt(options.tier)) continue;
         post_.push_back(kind.create({context, shaders, options.tier, formats().color, options.framesInFlight, chosen->argument}));
     }
+    // NaN fails both comparisons: refused too.
+    if (!(options.renderScale >= 0.5f && options.renderScale <= 1.0f))
+        throw std::invalid_argument("the render scale must be 0.5 to 1, not " + std::to_string(options.renderScale));
     if (options.renderScale < 1.0f)
         upscale_ = std::make_unique<UpscalePass>(context, shaders, options.tier, formats().color, options.framesInFlight);
     for (const PostEffectChoice& choice : options.post)

@@ -36,7 +36,8 @@ bad-flags)
   expect_error 2 "width" view "$samples/Box.gltf" --width 3
   expect_error 2 "file is required|file" view
   expect_error 2 "ps11-lighting" view "$samples/Box.gltf" --ps11-lighting twice
-  expect_error 2 "render-scale" view "$samples/Box.gltf" --render-scale 2 ;;
+  expect_error 2 "render-scale" view "$samples/Box.gltf" --render-scale 2
+  expect_error 2 "render-scale" view "$samples/Box.gltf" --render-scale nan ;;
 bad-files)
   printf '{"asset": {"version": "2.0"}, "meshes": [' >"$work/truncated.gltf"
   printf 'glTX\x02\x00\x00\x00\x0c\x00\x00\x00' >"$work/bad-magic.glb"

@@ -63,4 +63,15 @@ TEST_P(RenderScale, HalfScaleRendersSmallerUpscalesAndStaysCloseToFullScale) {
 
 INSTANTIATE_TEST_SUITE_P(Tiers, RenderScale, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);
 
+TEST(RenderScaleRefusal, AScaleOutsideHalfToOneIsRefusedByTheRenderer) {
+    const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
+    sw::render::test::TestGpu gpu;
+    sw::render::RenderWorld world(scene);
+    for (float scale : {0.25f, 1.5f, std::nanf("")}) {
+        sw::render::RenderSettings options;
+        options.renderScale = scale;
+        EXPECT_THROW(sw::render::SceneRenderer(gpu.context, gpu.shaders, world, options), std::invalid_argument) << scale;
+    }
+}
+
 } // namespace
