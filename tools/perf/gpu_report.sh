@@ -25,6 +25,6 @@ esac
 echo "gpu_report: measuring on $device"
 mkdir -p "$out"
 SW_DOCS_DIR="$out" "$root/tools/perf/performance_report.sh" "$SW_BUILD"
-"$SW_BUILD/tools/tier_matrix/tier-matrix" --out "$out/matrix" --width 1280 --height 720 --frames 12 >/dev/null
+"$SW_BUILD/tools/tier_matrix/tier-matrix" --out "$out/matrix" --width 1280 --height 720 --frames 12 --render-scales 0.5 >/dev/null
 python3 "$root/tools/quality/quality_report.py" "$out/matrix" "$out" "tools/perf/gpu_report.sh" >/dev/null
 echo "gpu_report: wrote $out/performance.md and $out/quality.md in $(( $(date +%s) - start )) s"

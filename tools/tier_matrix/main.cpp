@@ -62,12 +62,15 @@ int main(int argc, char** argv) {
     CLI::App app{"Render every comparison scene at every tier and compare with the goldens"};
     std::string out, goldens, sceneList = std::string(SW_DEFAULT_SOURCE_ROOT) + "/tools/tier_matrix/scenes.txt";
     uint32_t width = 320, height = 240, frames = 6;
+    std::vector<float> renderScales;
     app.add_option("--out", out, "output folder: <scene>/<tier>.png and summary.json")->required();
     app.add_option("--goldens", goldens, "folder of golden images <scene>/<tier>.png to compare with");
     app.add_option("--scenes", sceneList, "the scene list (NAME PATH per line)");
     app.add_option("--width", width, "image width")->check(CLI::Range(16u, 4096u));
     app.add_option("--height", height, "image height")->check(CLI::Range(16u, 4096u));
     app.add_option("--frames", frames, "frames per cell (the first is not timed)")->check(CLI::Range(2u, 1000u));
+    app.add_option("--render-scales", renderScales, "also render every tier at each of these render scales (TIER@S)")
+        ->check(CLI::Range(0.5f, 1.0f));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
@@ -76,7 +79,7 @@ int main(int argc, char** argv) {
 
     try {
         const auto scenes = matrix::readSceneList(sceneList);
-        const std::vector<matrix::MatrixConfig> configs = matrix::matrixConfigs();
+        const std::vector<matrix::MatrixConfig> configs = matrix::matrixConfigs(renderScales);
         vk::ContextOptions contextOptions;
         contextOptions.validation = true; // the matrix requires zero validation messages
         vk::Context context(contextOptions);
@@ -98,6 +101,7 @@ int main(int argc, char** argv) {
                 options.height = height;
                 options.tier = config.tier;
                 options.ps11Lighting = config.ps11Lighting;
+                options.renderScale = config.renderScale;
                 options.post = scene.post;
                 render::RenderWorld rendererWorld(loaded);
                 render::SceneRenderer renderer(context, shaders, rendererWorld, options);
@@ -134,6 +138,7 @@ int main(int argc, char** argv) {
                 auto& entry = summary["scenes"][scene.name][configName];
                 entry["tier"] = tiers::tierName(config.tier);
                 entry["ps11_lighting"] = render::ps11LightingName(config.ps11Lighting);
+                entry["render_scale"] = config.renderScale;
                 entry["gpu_ms"] = cell.gpuMs;
                 entry["passes"] = cell.passMs;
                 if (!cell.passFragments.empty()) entry["fragments"] = cell.passFragments;

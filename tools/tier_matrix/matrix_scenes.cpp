@@ -1,5 +1,7 @@
 #include "matrix_scenes.hpp"
 
+#include <cstdio>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -53,12 +55,18 @@ std::vector<MatrixScene> readSceneList(const std::filesystem::path& listFile) {
     return scenes;
 }
 
-std::vector<MatrixConfig> matrixConfigs() {
+std::vector<MatrixConfig> matrixConfigs(const std::vector<float>& renderScales) {
     std::vector<MatrixConfig> configs;
     for (tiers::Tier tier : tiers::kAllTiers) configs.push_back({std::string(tiers::tierName(tier)), tier});
     for (const render::Ps11LightingName& lighting : render::kPs11LightingNames)
         if (lighting.lighting != render::Ps11Lighting::SinglePass)
             configs.push_back({"ps1.1-" + std::string(lighting.name), tiers::Tier::PS11, lighting.lighting});
+    for (float scale : renderScales)
+        for (tiers::Tier tier : tiers::kAllTiers) {
+            char name[32];
+            std::snprintf(name, sizeof name, "%s@%g", std::string(tiers::tierName(tier)).c_str(), static_cast<double>(scale));
+            configs.push_back({name, tier, render::Ps11Lighting::SinglePass, scale});
+        }
     return configs;
 }
 

@@ -25,15 +25,17 @@ struct MatrixScene {
     std::vector<render::PostEffectChoice> post;
 };
 
-// A column of the matrix: a tier and how ps1.1 lights. Its name names the image.
+// A column of the matrix: a tier, how ps1.1 lights, the render scale. Its name names the image.
 struct MatrixConfig {
     std::string name;
     tiers::Tier tier = tiers::Tier::PS30;
     render::Ps11Lighting ps11Lighting = render::Ps11Lighting::SinglePass;
+    float renderScale = 1.0f;
 };
 
-// Every tier as it renders by default, then ps1.1's other lighting ("ps1.1-multipass").
-std::vector<MatrixConfig> matrixConfigs();
+// Every tier as it renders by default, then ps1.1's other lighting ("ps1.1-multipass"),
+// then every tier at each of `renderScales` ("ps2.0@0.5").
+std::vector<MatrixConfig> matrixConfigs(const std::vector<float>& renderScales = {});
 
 // Throws std::runtime_error naming the list file and line for a malformed entry.
 std::vector<MatrixScene> readSceneList(const std::filesystem::path& listFile);
