@@ -101,8 +101,7 @@ int runPlay(const PlayCommandOptions& options) {
         if (!flags.given("--height")) windowed.render.height = settings.video.height;
         if (!flags.given("--vsync")) windowed.render.vsync = settings.video.vsync;
         if (!flags.given("--ps11-lighting"))
-            for (const render::Ps11LightingName& entry : render::kPs11LightingNames)
-                if (settings.video.ps11Lighting == entry.name) windowed.render.ps11Lighting = entry.lighting;
+            windowed.render.ps11Lighting = render::ps11LightingNamed(settings.video.ps11Lighting).value_or(windowed.render.ps11Lighting);
         if (windowed.render.post.empty())
             for (const std::string& name : settings.video.post) windowed.render.post.push_back({name, ""});
         windowed.tiers = flags.tiers;

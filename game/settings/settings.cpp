@@ -125,13 +125,12 @@ Settings parseSettings(std::string_view jsonText, const std::string& source) {
         }
         if (video.contains("ps11_lighting")) {
             const json& lighting = video["ps11_lighting"];
-            std::string names;
-            bool known = false;
-            for (const render::Ps11LightingName& entry : render::kPs11LightingNames) {
-                names += std::string(names.empty() ? "" : " or ") + "\"" + entry.name + "\"";
-                known = known || (lighting.is_string() && lighting == entry.name);
+            if (!lighting.is_string() || !render::ps11LightingNamed(lighting.get<std::string>())) {
+                std::string names;
+                for (const render::Ps11LightingName& entry : render::kPs11LightingNames)
+                    names += std::string(names.empty() ? "" : " or ") + "\"" + entry.name + "\"";
+                fail(source, "video.ps11_lighting", "must be " + names + ", not " + lighting.dump());
             }
-            if (!known) fail(source, "video.ps11_lighting", "must be " + names + ", not " + lighting.dump());
             settings.video.ps11Lighting = lighting.get<std::string>();
         }
         if (video.contains("vsync")) {

@@ -8,6 +8,8 @@
 #include "sw/tiers/tier.hpp"
 
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace sw::render {
@@ -25,6 +27,13 @@ struct Ps11LightingName {
 };
 inline constexpr Ps11LightingName kPs11LightingNames[] = {{Ps11Lighting::SinglePass, "single"},
                                                           {Ps11Lighting::Multipass, "multipass"}};
+
+// The lighting a name spells, if any.
+inline std::optional<Ps11Lighting> ps11LightingNamed(std::string_view name) {
+    for (const Ps11LightingName& entry : kPs11LightingNames)
+        if (name == entry.name) return entry.lighting;
+    return std::nullopt;
+}
 
 inline const char* ps11LightingName(Ps11Lighting lighting) {
     for (const Ps11LightingName& entry : kPs11LightingNames)
