@@ -2,7 +2,7 @@ find_package(nlohmann_json CONFIG REQUIRED) # blood_runner.cpp reads node extras
 add_library(sw_renderer STATIC
   blood_atlas.cpp blood_seams.cpp blood_runner.cpp fullscreen.cpp
   shader_library.cpp mipmaps.cpp layouts.cpp gpu_scene.cpp pipelines.cpp view.cpp light_sets.cpp falloff_ramp.cpp scene_renderer.cpp
-  variant_key.cpp normalization_cube.cpp light_volume.cpp image_file.cpp image_compare.cpp headless.cpp window.cpp
+  variant_key.cpp normalization_cube.cpp light_volume.cpp image_file.cpp image_compare.cpp perceptual_error.cpp headless.cpp window.cpp
   window_presenter.cpp particle_pass.cpp particle_sort.cpp effect_runner.cpp draw_chunks.cpp draw_recorder.cpp
   frame_uniforms.cpp render_world.cpp world_follower.cpp)
 target_include_directories(sw_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SW_SOURCE_ROOT}/shaders/include)
