@@ -23,7 +23,8 @@ void addRenderFlags(CLI::App& command, RenderFlags& flags) {
                        "how ps1.1 lights: single (one pass, the default: the nearest point light per pixel without bumps, "
                        "the highlight per vertex) or multipass (the highlight and the nearest point light per pixel "
                        "through the normal map, each in a pass of its own)")
-        ->transform(CLI::CheckedTransformer(ps11Lightings));
+        ->transform(CLI::CheckedTransformer(ps11Lightings))
+        ->each([&flags](const std::string&) { flags.tiers.ps11LightingGiven = true; });
     command.add_option("--render-scale", flags.settings.renderScale,
                        "render the 3D frame at this times the output size and upscale it, the HUD at full size "
                        "(0.5 to 1, default 1)")
@@ -33,7 +34,8 @@ void addRenderFlags(CLI::App& command, RenderFlags& flags) {
                 // CLI::Range lets "nan" through: it fails both of its comparisons.
                 return std::isfinite(std::strtof(text.c_str(), nullptr)) ? std::string() : "not a number: " + text;
             },
-            "FINITE"));
+            "FINITE"))
+        ->each([&flags](const std::string&) { flags.tiers.renderScaleGiven = true; });
     addPostEffectOptions(command, flags.post);
     command.add_option("--device", flags.device, "use the first Vulkan device whose name contains this text");
     command.add_flag("--validation,!--no-validation", flags.validation,

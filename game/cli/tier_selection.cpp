@@ -1,6 +1,7 @@
 #include "tier_selection.hpp"
 
-#include "headless.hpp"
+#include "auto_calibration.hpp"
+#include "auto_front_cache.hpp"
 
 #include "sw/tiers/profiles.hpp"
 
@@ -16,6 +17,8 @@ void addTierOptions(CLI::App& command, TierOptions& options) {
         ->check(CLI::IsMember({"geforce4", "geforcefx", "geforce6"}));
     command.add_option("--target-fps", options.targetFps, "frame rate that --tier auto must sustain (default 60)")
         ->check(CLI::Range(1.0, 1000.0));
+    command.add_flag("--recalibrate", options.recalibrate,
+                     "with --tier auto: measure every configuration again instead of reading the cached front");
 }
 
 tiers::Tier highestAllowedTier(const TierOptions& options) {
@@ -29,28 +32,39 @@ tiers::Tier highestAllowedTier(const TierOptions& options) {
     return highest;
 }
 
-tiers::Tier chooseTier(const TierOptions& options, vk::Context& context, render::ShaderLibrary& shaders,
-                       const render::RenderWorld& world, const render::RenderSettings& base) {
+TierChoice chooseConfiguration(const TierOptions& options, vk::Context& context, render::ShaderLibrary& shaders,
+                               const render::RenderWorld& world, const render::RenderSettings& base, const std::string& scene) {
     const tiers::Tier highest = highestAllowedTier(options);
-    if (options.tier != "auto") return *tiers::parseTier(options.tier);
-    const double budgetMs = 1000.0 / options.targetFps;
-    for (int t = static_cast<int>(highest); t >= 0; --t) {
-        render::RenderSettings candidate = base;
-        candidate.tier = static_cast<tiers::Tier>(t);
-        render::SceneRenderer renderer(context, shaders, world, candidate);
-        const auto result = render::renderHeadless(context, renderer, 4);
-        double gpuMs = 0.0;
-        for (const auto& pass : result.passTimes) gpuMs += pass.milliseconds;
-        const bool fits = gpuMs <= budgetMs;
-        const std::string name(tiers::tierName(candidate.tier));
-        std::printf("auto: %s takes %.2f ms of GPU time per frame, budget %.2f ms (%.0f fps): %s\n", name.c_str(), gpuMs,
-                    budgetMs, options.targetFps, fits ? "fits" : "too slow");
-        if (fits || t == 0) {
-            std::printf("auto: chose %s%s\n", name.c_str(), fits ? "" : " (the lowest tier; nothing fits the budget)");
-            return candidate.tier;
-        }
+    TierChoice choice{base, std::nullopt};
+    if (options.tier != "auto") {
+        choice.settings.tier = *tiers::parseTier(options.tier);
+        return choice;
     }
-    return tiers::Tier::PS11;
+    const auto candidates =
+        autoCandidates(highest, options.ps11LightingGiven ? std::optional(base.ps11Lighting) : std::nullopt,
+                       options.renderScaleGiven ? std::optional(base.renderScale) : std::nullopt);
+    const FrontCache cache(context.cacheDirectory(), frontCacheKey(context, shaders.root(), scene, base, candidates));
+    AutoFront front;
+    front.cacheFile = cache.file().string();
+    if (!options.recalibrate)
+        if (auto entries = cache.read(candidates)) {
+            front.entries = std::move(*entries);
+            front.fromCache = true;
+        }
+    if (!front.fromCache) {
+        front.entries = measureCandidates(context, shaders, world, base, candidates);
+        cache.write(front.entries);
+    }
+    markDominated(front.entries);
+    const double budgetMs = 1000.0 / options.targetFps;
+    front.chosen = chooseFromFront(front.entries, budgetMs);
+    printFront(front, budgetMs);
+    const FrontEntry& chosen = front.entries[front.chosen];
+    std::printf("auto: chose %s (%.2f ms, error %.4f)%s\n", describe(chosen.configuration).c_str(), chosen.ms, chosen.error,
+                chosen.ms <= budgetMs ? "" : ": nothing fits the budget, the fastest");
+    applyConfiguration(chosen.configuration, choice.settings);
+    choice.front = std::move(front);
+    return choice;
 }
 
 } // namespace sw::game

@@ -6,9 +6,13 @@
 #include "blood_runner.hpp"
 #include "effect_runner.hpp"
 #include "view_loop.hpp"
+#include "auto_front_cache.hpp"
 
+#include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
@@ -37,63 +41,59 @@ int reportValidation(const vk::Context& context) {
     std::fprintf(stderr, "error: %d validation message(s)\n", context.validationMessages());
     return 3;
 }
-std::string jsonEscape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) < 0x20) continue;
-        out += c;
-    }
-    return out;
-}
-
-void writeSummary(const ViewOptions& options, const std::string& tier, const vk::Context& context,
+void writeSummary(const ViewOptions& options, const TierChoice& choice, const vk::Context& context,
                   const render::HeadlessResult& result) {
-    const std::string temp = options.summary + ".part";
-    FILE* file = std::fopen(temp.c_str(), "w");
-    if (!file) throw std::runtime_error(options.summary + ": cannot write the summary");
-    std::fprintf(file, "{\n  \"tier\": \"%s\",\n", tier.c_str());
-    std::fprintf(file, "  \"file\": \"%s\",\n  \"device\": \"%s\",\n  \"width\": %u,\n  \"height\": %u,\n",
-                 jsonEscape(options.file).c_str(), context.device().properties().deviceName, options.render.settings.width,
-                 options.render.settings.height);
-    std::fprintf(file, "  \"frames\": %u,\n  \"ms_per_frame\": %.3f,\n  \"draws\": %u,\n  \"draws_culled\": %u,\n",
-                 options.frames ? options.frames : 1, result.cpuMsPerFrame, result.statistics.drawsSubmitted,
-                 result.statistics.drawsCulled);
+    nlohmann::json summary;
+    summary["tier"] = std::string(tiers::tierName(choice.settings.tier));
+    summary["ps11_lighting"] = render::ps11LightingName(choice.settings.ps11Lighting);
+    summary["render_scale"] = std::round(double(choice.settings.renderScale) * 1000.0) / 1000.0;
+    summary["file"] = options.file;
+    summary["device"] = context.device().properties().deviceName;
+    summary["width"] = choice.settings.width;
+    summary["height"] = choice.settings.height;
+    summary["frames"] = options.frames ? options.frames : 1;
+    summary["ms_per_frame"] = result.cpuMsPerFrame;
+    summary["draws"] = result.statistics.drawsSubmitted;
+    summary["draws_culled"] = result.statistics.drawsCulled;
     // What the frame skipped or spent on lights (FrameStatistics): the point lights bound
     // to the lit draws, and ps1.1's per-light passes with their scissored pixels.
-    std::fprintf(file, "  \"draw_lights\": %u,\n  \"light_passes\": %u,\n  \"light_pass_pixels\": %u,\n",
-                 result.statistics.drawLights, result.statistics.lightPasses, result.statistics.lightPassPixels);
-    std::fprintf(file, "  \"blood_film_draws\": %u,\n", result.statistics.bloodFilmDraws);
-    std::fprintf(file, "  \"gpu_ms\": {");
-    for (size_t i = 0; i < result.passTimes.size(); ++i)
-        std::fprintf(file, "%s\"%s\": %.3f", i ? ", " : "", result.passTimes[i].name.c_str(), result.passTimes[i].milliseconds);
-    // Fragments shaded per pass where the device counts them: over the target's pixels, its overdraw.
-    std::fprintf(file, "},\n  \"fragments\": {");
-    bool first = true;
+    summary["draw_lights"] = result.statistics.drawLights;
+    summary["light_passes"] = result.statistics.lightPasses;
+    summary["light_pass_pixels"] = result.statistics.lightPassPixels;
+    summary["blood_film_draws"] = result.statistics.bloodFilmDraws;
+    nlohmann::json gpu = nlohmann::json::object(), fragments = nlohmann::json::object();
     for (const vk::PassTime& pass : result.passTimes) {
-        if (pass.fragments < 0) continue;
-        std::fprintf(file, "%s\"%s\": %lld", first ? "" : ", ", pass.name.c_str(), static_cast<long long>(pass.fragments));
-        first = false;
+        gpu[pass.name] = pass.milliseconds;
+        // Fragments shaded per pass where the device counts them: over the target's pixels, its overdraw.
+        if (pass.fragments >= 0) fragments[pass.name] = pass.fragments;
     }
-    std::fprintf(file, "},\n  \"screenshot\": \"%s\",\n  \"validation_messages\": %d\n}\n",
-                 jsonEscape(options.screenshot).c_str(),
-                 context.validationMessages());
-    const bool ok = std::fclose(file) == 0;
-    if (!ok || std::rename(temp.c_str(), options.summary.c_str()) != 0)
+    summary["gpu_ms"] = gpu;
+    summary["fragments"] = fragments;
+    if (choice.front) summary["auto"] = frontJson(*choice.front);
+    summary["screenshot"] = options.screenshot;
+    summary["validation_messages"] = context.validationMessages();
+    const std::string temp = options.summary + ".part";
+    {
+        std::ofstream out(temp);
+        out << summary.dump(2) << "\n";
+        out.close();
+        if (!out) throw std::runtime_error(options.summary + ": cannot write the summary");
+    }
+    if (std::rename(temp.c_str(), options.summary.c_str()) != 0)
         throw std::runtime_error(options.summary + ": cannot write the summary");
 }
 
-// The renderer's settings from the command line, the tier chosen (calibrated for auto).
-render::RenderSettings chooseSettings(const ViewOptions& options, vk::Context& context, render::ShaderLibrary& shaders,
-                                      const render::RenderWorld& world) {
-    render::RenderSettings settings = renderSettings(options.render);
-    settings.tier = chooseTier(options.render.tiers, context, shaders, world, settings);
-    noteUnavailablePostEffects(settings.post, settings.tier);
-    return settings;
+// The renderer's settings from the command line, the configuration chosen (measured for auto).
+TierChoice chooseSettings(const ViewOptions& options, vk::Context& context, render::ShaderLibrary& shaders,
+                          const render::RenderWorld& world) {
+    const std::string scene = "model " + std::filesystem::absolute(options.file).lexically_normal().string() + " " +
+                              fileFingerprint(options.file);
+    TierChoice choice = chooseConfiguration(options.render.tiers, context, shaders, world, renderSettings(options.render), scene);
+    noteUnavailablePostEffects(choice.settings.post, choice.settings.tier);
+    return choice;
 }
 
 } // namespace
-
 // The effect runs at the centre of the model, stepped at 60 Hz per frame.
 std::unique_ptr<render::EffectRunner> startEffect(const ViewOptions& options, vk::Context& context,
                                                   render::ShaderLibrary& shaders, render::SceneRenderer& renderer,
@@ -125,7 +125,7 @@ int runView(const ViewOptions& options) {
         const render::RenderSettings& given = options.render.settings;
         render::Window window(context.instance().get(), given.width, given.height, "Sweet Water - " + options.file);
         render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());
-        const render::RenderSettings settings = chooseSettings(options, context, shaders, world);
+        const render::RenderSettings settings = chooseSettings(options, context, shaders, world).settings;
         render::SceneRenderer renderer(context, shaders, world, settings);
         const auto effect = startEffect(options, context, shaders, renderer, scene);
         const auto blood = startBlood(options, context, shaders, renderer, scene);
@@ -137,7 +137,8 @@ int runView(const ViewOptions& options) {
 
     vk::Context context(contextOptions(options.render));
     render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());
-    const render::RenderSettings settings = chooseSettings(options, context, shaders, world);
+    const TierChoice choice = chooseSettings(options, context, shaders, world);
+    const render::RenderSettings& settings = choice.settings;
     render::SceneRenderer renderer(context, shaders, world, settings);
     const auto effect = startEffect(options, context, shaders, renderer, scene);
     const auto blood = startBlood(options, context, shaders, renderer, scene);
@@ -160,7 +161,7 @@ int runView(const ViewOptions& options) {
     if (options.render.frameGraph) std::printf("%s", result.frameGraph.c_str());
     if (!options.screenshot.empty()) std::printf("  wrote %s\n", options.screenshot.c_str());
     if (!options.summary.empty()) {
-        writeSummary(options, std::string(tiers::tierName(settings.tier)), context, result);
+        writeSummary(options, choice, context, result);
         std::printf("  wrote %s\n", options.summary.c_str());
     }
     return reportValidation(context);

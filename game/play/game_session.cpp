@@ -1,5 +1,7 @@
 #include "game_session.hpp"
 
+#include "../cli/auto_front_cache.hpp"
+
 #include <stdexcept>
 
 namespace sw::game {
@@ -15,6 +17,10 @@ struct GameSession::Presentation {
         hud.reset();
     }
 };
+
+std::string GameSession::sceneKey() const {
+    return "level " + world_.level().id + " " + (playable_.file.empty() ? "built-in" : fileFingerprint(playable_.file));
+}
 
 GameSession::GameSession(vk::Context& context, render::ShaderLibrary& shaders, const std::string& levelId, uint64_t seed)
     : context_(context), shaders_(shaders), playable_(loadPlayableLevel(levelId)),

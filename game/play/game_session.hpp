@@ -32,6 +32,8 @@ public:
     const render::RenderWorld& view() const { return view_; }
     const scene::Scene& scene() const { return level_.scene; }
     const LevelScene& level() const { return level_; }
+    // What the auto tier's cache knows the level by: its id and its file's fingerprint.
+    std::string sceneKey() const;
     // One 60 Hz step: the world, then what follows its events (HUD, animation, particles).
     void step(const InputFrame& input);
     // Before a frame: what moves placed `alpha` of the way through the last step, `seconds`

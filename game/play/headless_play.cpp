@@ -22,8 +22,9 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
                         const PlayOptions& options, const TierOptions& tiers) {
     GameSession session(context, shaders, replay.levelId, replay.seed);
     PlayResult result;
-    result.settings = options.settings;
-    result.settings.tier = chooseTier(tiers, context, shaders, session.view(), options.settings);
+    TierChoice choice = chooseConfiguration(tiers, context, shaders, session.view(), options.settings, session.sceneKey());
+    result.settings = choice.settings;
+    result.front = std::move(choice.front);
     result.tier = std::string(tiers::tierName(result.settings.tier));
     noteUnavailablePostEffects(result.settings.post, result.settings.tier);
     session.applySettings(result.settings);
@@ -107,6 +108,7 @@ void writePlaySummary(const std::filesystem::path& file, const PlayResult& resul
     summary["width"] = result.settings.width;
     summary["height"] = result.settings.height;
     summary["screenshots"] = result.screenshots;
+    if (result.front) summary["auto"] = frontJson(*result.front);
     summary["validation_messages"] = validationMessages;
     std::error_code error;
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), error);

@@ -26,6 +26,7 @@ struct PlayOptions {
 struct PlayResult {
     render::RenderSettings settings; // as played, the tier chosen
     std::string tier;
+    std::optional<AutoFront> front; // what --tier auto measured or read
     std::string result; // "complete", "died" or "timeout"
     uint64_t frames = 0;
     uint64_t steps = 0;

@@ -15,6 +15,7 @@ PlayableLevel loadPlayableLevel(const std::string& id) {
         playable.level = std::move(loaded.level);
         playable.scene = std::move(loaded.scene);
         playable.cameraZones = std::move(loaded.cameraZones);
+        playable.file = file;
         return playable;
     }
     if (id == kTestLevelId) {

@@ -13,6 +13,7 @@ struct PlayableLevel {
     Level level;
     std::optional<scene::Scene> scene; // the glTF's geometry, materials and lights; none for the test level
     std::vector<CameraZone> cameraZones;
+    std::filesystem::path file; // the level's glTF; empty for the built-in test level
 };
 
 // Throws LevelFileError or std::runtime_error naming the level and the problem.

@@ -95,7 +95,10 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
     const auto present = [&](const std::string& tier) {
         TierOptions choice = options.tiers;
         choice.tier = tier;
-        settings.tier = chooseTier(choice, context, shaders, session.view(), settings);
+        // Auto's render scale and ps1.1 lighting last until the next choice, not beyond.
+        settings.renderScale = options.render.renderScale;
+        settings.ps11Lighting = options.render.ps11Lighting;
+        settings = chooseConfiguration(choice, context, shaders, session.view(), settings, session.sceneKey()).settings;
         session.applySettings(settings);
         std::printf("sweetwater: rendering at %s\n", std::string(tiers::tierName(settings.tier)).c_str());
     };

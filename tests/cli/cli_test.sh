@@ -221,6 +221,82 @@ PY
   expect_error 1 "bad.replay:5: " --headless --replay "$work/bad.replay"
   expect_error 1 "nothing.replay" --headless --replay "$work/nothing.replay"
   expect_error 1 "screenshot-every" --headless --screenshot-every 0 "$work/x" ;;
+auto)
+  # --tier auto measures every configuration (tier, ps1.1 lighting, render scale), prints
+  # the front and chooses one that no other entry beats on both time and error; a second
+  # launch reads the front from the cache; a damaged cache is measured again.
+  cache="$work/cache"
+  check_front() { # SUMMARY CACHED(true|false) [RENDER_SCALE]
+    python3 - "$@" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+auto = s["auto"]
+front, chosen = auto["front"], auto["chosen"]
+assert auto["cached"] == (sys.argv[2] == "true"), auto["cached"]
+keys = {"tier", "ps11_lighting", "render_scale", "ms", "error", "dominated"}
+assert all(set(e) == keys for e in front) and set(chosen) == keys, front
+assert {e["tier"] for e in front} == {"ps1.1", "ps2.0", "ps3.0"}, front
+assert {e["ps11_lighting"] for e in front if e["tier"] == "ps1.1"} == {"single", "multipass"}, front
+if len(sys.argv) > 3:
+    assert {e["render_scale"] for e in front} == {float(sys.argv[3])}, front
+else:
+    assert {e["render_scale"] for e in front} == {1.0, 0.75, 0.5}, front
+reference = [e for e in front if e["tier"] == "ps3.0" and e["render_scale"] == 1.0]
+assert not reference or reference[0]["error"] == 0.0, reference
+assert all(e["ms"] > 0 and 0 <= e["error"] <= 1 for e in front), front
+# Dominated: another entry no slower and no worse, and better in one; the flag says so.
+beats = lambda a, b: a["ms"] <= b["ms"] and a["error"] <= b["error"] and (a["ms"] < b["ms"] or a["error"] < b["error"])
+for e in front:
+    assert e["dominated"] == any(beats(o, e) for o in front if o is not e), e
+assert not any(beats(o, chosen) for o in front), ("a dominated choice", chosen, front)
+assert not chosen["dominated"], chosen
+budget = 1000.0 / 30
+fits = [e for e in front if e["ms"] <= budget and not e["dominated"]]
+if fits:
+    assert chosen["error"] == min(e["error"] for e in fits), (chosen, fits)
+else:
+    assert chosen["ms"] == min(e["ms"] for e in front), chosen
+assert s["tier"] == chosen["tier"] and s["render_scale"] == chosen["render_scale"], (s["tier"], chosen)
+assert s["ps11_lighting"] == chosen["ps11_lighting"], chosen
+assert s["validation_messages"] == 0, s
+PY
+  }
+  for launch in first second; do
+    "$sweetwater" --headless --tier auto --target-fps 30 --width 160 --height 90 --cache-dir "$cache" \
+      --summary "$work/auto-$launch.json" >"$work/out-$launch" 2>"$work/err" || fail "$launch launch exited $?: $(cat "$work/err")"
+  done
+  grep -q "auto: measured ps1.1 multipass @0.5" "$work/out-first" || fail "the first launch did not measure: $(cat "$work/out-first")"
+  if grep -q "auto: measured" "$work/out-second"; then fail "the second launch measured again: $(cat "$work/out-second")"; fi
+  grep -q "read from $cache/auto-front/" "$work/out-second" || fail "the second launch did not say it read the cache: $(cat "$work/out-second")"
+  check_front "$work/auto-first.json" false || fail "first launch: $(cat "$work/auto-first.json")"
+  check_front "$work/auto-second.json" true || fail "second launch: $(cat "$work/auto-second.json")"
+  cmp -s <(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['auto']['front'])" "$work/auto-first.json") \
+         <(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['auto']['front'])" "$work/auto-second.json") ||
+    fail "the cached front differs from the measured one"
+  # The viewer: a damaged cache file is measured again with one line naming it; --recalibrate
+  # measures whatever the cache holds; a render scale on the command line pins that axis.
+  model="$source_root/assets/scenes/courtyard.gltf"
+  view_auto() { "$sweetwater" view "$model" --tier auto --target-fps 30 --headless --width 160 --height 120 --cache-dir "$cache" "$@"; }
+  view_auto --summary "$work/view.json" >"$work/out" 2>"$work/err" || fail "view --tier auto exited $?: $(cat "$work/err")"
+  check_front "$work/view.json" false || fail "view: $(cat "$work/view.json")"
+  file=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['auto']['cache_file'])" "$work/view.json")
+  [ -s "$file" ] || fail "no cache file at '$file'"
+  for damage in garbage truncated negative-ms; do
+    case $damage in
+      garbage) head -c 300 /dev/urandom >"$file" ;;
+      truncated) view_auto >/dev/null 2>&1; head -c 200 "$file" >"$file.cut" && mv "$file.cut" "$file" ;;
+      negative-ms) view_auto >/dev/null 2>&1; sed -i '0,/"ms": [0-9.e+-]*/s//"ms": -1/' "$file" ;;
+    esac
+    view_auto --summary "$work/view-$damage.json" >"$work/out" 2>"$work/err" || fail "a $damage cache: exited $?: $(cat "$work/err")"
+    grep -q "auto: $file: .*measuring again" "$work/out" || fail "a $damage cache was not reported: $(cat "$work/out")"
+    check_front "$work/view-$damage.json" false || fail "after a $damage cache: $(cat "$work/view-$damage.json")"
+  done
+  view_auto --recalibrate --summary "$work/view-again.json" >"$work/out" 2>"$work/err" || fail "--recalibrate exited $?: $(cat "$work/err")"
+  grep -q "auto: measured" "$work/out" || fail "--recalibrate did not measure: $(cat "$work/out")"
+  check_front "$work/view-again.json" false || fail "--recalibrate: $(cat "$work/view-again.json")"
+  view_auto --render-scale 0.5 --summary "$work/view-half.json" >"$work/out" 2>"$work/err" || fail "--render-scale 0.5 exited $?: $(cat "$work/err")"
+  check_front "$work/view-half.json" false 0.5 || fail "--render-scale 0.5: $(cat "$work/view-half.json")"
+  echo "ok: auto chooses from its measured front, reads it back, measures again when the cache is damaged" ;;
 window-play)
   command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
   xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" --max-steps 240 --no-vsync --width 320 --height 180 \
