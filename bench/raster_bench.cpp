@@ -28,6 +28,8 @@ struct Probe {
     int shader; // PROBE in shaders/bench/raster_probe.frag
     vk::Blend blend;
     bool srgbTexture = true; // the texture decodes sRGB to linear as it is read
+    bool frameTexture = false; // a target-sized texture read texel for texel, as a post pass reads the frame
+    VkFilter frameFilter = VK_FILTER_LINEAR;
 };
 
 // The rows, floor first: each later row differs from one above it by what it prices.
@@ -39,6 +41,14 @@ constexpr Probe kProbes[] = {
     {"texture-4", 3, vk::Blend::Opaque},        // + four of them
     {"shadow-compare-1", 4, vk::Blend::Opaque}, // + one filtered depth compare
     {"point-light-1", 5, vk::Blend::Opaque},    // + one ps3.0 point light's Blinn-Phong, no texture
+    // A post pass's reads of the frame, at one texel per pixel without mips:
+    // (texelFetch takes integers, which no tier has: an unfiltered read is a nearest tap).
+    {"frame-bilinear-1", 6, vk::Blend::Opaque, true, true},                 // one bilinear tap at a texel's centre
+    {"frame-nearest-1", 6, vk::Blend::Opaque, true, true, VK_FILTER_NEAREST}, // one unfiltered tap
+    {"frame-bilinear-4", 7, vk::Blend::Opaque, true, true},                 // four taps between texels (2x2 averages)
+    {"frame-nearest-4", 8, vk::Blend::Opaque, true, true, VK_FILTER_NEAREST}, // four unfiltered taps, the neighbours
+    {"frame-nearest-4-unorm", 8, vk::Blend::Opaque, false, true, VK_FILTER_NEAREST}, // the same without the sRGB decode
+    {"frame-bilinear-4-unorm", 7, vk::Blend::Opaque, false, true},                // four 2x2 averages without it
 };
 
 const Probe& probeNamed(const std::string& name) {
@@ -103,6 +113,29 @@ void beginRendering(const vk::Device& device, VkCommandBuffer cmd, VkExtent2D ex
 const vk::ImageState kSampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 
+// A target-sized sRGB texture with a pattern that differs texel to texel.
+vk::GpuImage makeFrameTexture(vk::Context& context, VkExtent2D extent, bool srgb) {
+    std::vector<uint8_t> rgba(size_t(extent.width) * extent.height * 4);
+    for (uint32_t y = 0; y < extent.height; ++y)
+        for (uint32_t x = 0; x < extent.width; ++x) {
+            uint8_t* p = &rgba[(size_t(y) * extent.width + x) * 4];
+            p[0] = static_cast<uint8_t>((x * 7u + y * 3u) & 255u);
+            p[1] = static_cast<uint8_t>((x ^ y) & 255u);
+            p[2] = static_cast<uint8_t>((x * y) & 255u);
+            p[3] = 255;
+        }
+    vk::ImageDesc desc;
+    desc.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+    desc.width = extent.width;
+    desc.height = extent.height;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    vk::GpuImage image(context.device(), context.allocator(), desc, "raster probe frame texture");
+    const std::vector<std::span<const std::byte>> levels{std::as_bytes(std::span(rgba))};
+    context.uploader().toImage(image, levels);
+    context.uploader().flush();
+    return image;
+}
+
 } // namespace
 
 std::vector<RasterSetting> rasterSettings(bool quick) {
@@ -140,9 +173,11 @@ RasterResult runRasterSetting(vk::Context& context, render::ShaderLibrary& shade
     shadowDesc.width = shadowDesc.height = kShadowSize;
     shadowDesc.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     vk::GpuImage shadow(device, context.allocator(), shadowDesc, "raster probe shadow map");
-    const vk::GpuImage texture = makeTexture(context, probe.srgbTexture);
+    const vk::GpuImage texture = probe.frameTexture ? makeFrameTexture(context, extent, probe.srgbTexture) : makeTexture(context, probe.srgbTexture);
     const vk::Sampler textureSampler =
-        render::createSampler(device, scene::Sampler{}, static_cast<float>(texture.desc().mipLevels), "raster probe sampler");
+        probe.frameTexture ? vk::createClampedSampler(device, probe.frameFilter, "raster probe frame sampler")
+                           : render::createSampler(device, scene::Sampler{}, static_cast<float>(texture.desc().mipLevels),
+                                                   "raster probe sampler");
     const vk::Sampler shadowSampler = vk::createShadowCompareSampler(device, shadowDesc.format, "raster probe shadow sampler");
 
     const VkDescriptorSetLayoutBinding bindings[] = {

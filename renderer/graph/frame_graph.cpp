@@ -34,9 +34,11 @@ void FrameGraph::execute(VkCommandBuffer cmd, uint32_t frameSlot, vk::GpuTimer* 
         }
         if (!used[r]) continue;
         if (resource.image) {
-            vk::GpuImage& image = pool_.image(resource.name, resource.format, resource.extent, probe.imageUsage[r]);
+            vk::GpuImage& image =
+                pool_.image(resource.name, resource.format, resource.extent, probe.imageUsage[r], resource.info.rawView);
             resource.vkImage = image.get();
             resource.view = image.view();
+            resource.rawView = image.rawView();
             resource.initial = image.history();
             histories_[r] = &image.history();
         } else {

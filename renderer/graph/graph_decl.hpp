@@ -59,6 +59,7 @@ struct ResourceDecl {
     // Physical resource of an import (transient ones are realised after planning).
     VkImage vkImage = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
+    VkImageView rawView = VK_NULL_HANDLE; // transient images with ImageInfo::rawView
     VkBuffer vkBuffer = VK_NULL_HANDLE;
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;

@@ -37,8 +37,12 @@ struct ImageInfo {
     VkFormat format = VK_FORMAT_R8G8B8A8_SRGB;
     float scale = 1.0f;        // of the output's width and height, at least one texel
     VkExtent2D fixed{0, 0};    // when non-zero, this size whatever the output
+    // Also viewed as UNORM (PassContext::rawView): an sRGB image's bytes read without the
+    // decode, for taps that need no linear light (an edge detector's neighbours).
+    bool rawView = false;
     bool operator==(const ImageInfo& o) const {
-        return format == o.format && scale == o.scale && fixed.width == o.fixed.width && fixed.height == o.fixed.height;
+        return format == o.format && scale == o.scale && fixed.width == o.fixed.width && fixed.height == o.fixed.height &&
+               rawView == o.rawView;
     }
 };
 

@@ -13,6 +13,12 @@ const ResourceDecl& PassContext::resource(uint32_t index) const {
     return decl_.resources[index];
 }
 
+VkImageView PassContext::rawView(ImageRef ref) const {
+    const ResourceDecl& image = resource(ref.resource);
+    if (image.rawView == VK_NULL_HANDLE) throw GraphError("'" + image.name + "' was made without a raw view (ImageInfo::rawView)");
+    return image.rawView;
+}
+
 VkImageLayout PassContext::layout(ImageRef ref) const {
     for (const auto& [resource, layout] : pass_.layouts)
         if (resource == ref.resource) return layout;

@@ -20,6 +20,8 @@ public:
 
     VkImage image(ImageRef ref) const { return resource(ref.resource).vkImage; }
     VkImageView view(ImageRef ref) const { return resource(ref.resource).view; }
+    // Its UNORM view (ImageInfo::rawView); GraphError for an image made without one.
+    VkImageView rawView(ImageRef ref) const;
     VkExtent2D extent(ImageRef ref) const { return resource(ref.resource).extent; }
     VkFormat format(ImageRef ref) const { return resource(ref.resource).format; }
     // The layout the image is in for this pass (what a descriptor must say).

@@ -18,12 +18,14 @@ template <typename T> void TransientPool::retire(T&& resource) {
     retired_.push_back({frame_, std::make_shared<std::decay_t<T>>(std::forward<T>(resource))});
 }
 
-vk::GpuImage& TransientPool::image(const std::string& name, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage) {
+vk::GpuImage& TransientPool::image(const std::string& name, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
+                                   bool raw) {
+    const VkFormat rawFormat = raw ? vk::rawFormatOf(format) : VK_FORMAT_UNDEFINED;
     auto it = images_.find(name);
     if (it != images_.end()) {
         const vk::ImageDesc& desc = it->second.desc();
         const bool fits = desc.format == format && desc.width == extent.width && desc.height == extent.height &&
-                          (desc.usage & usage) == usage;
+                          (desc.usage & usage) == usage && desc.rawViewFormat == rawFormat;
         if (fits) return it->second;
         usage |= desc.usage;
         retire(std::move(it->second));
@@ -35,6 +37,7 @@ vk::GpuImage& TransientPool::image(const std::string& name, VkFormat format, VkE
     desc.height = extent.height;
     desc.usage = usage;
     desc.aspect = aspectOf(format);
+    desc.rawViewFormat = rawFormat;
     ++imagesCreated_;
     return images_.emplace(name, vk::GpuImage(context_.device(), context_.allocator(), desc, name)).first->second;
 }

@@ -21,7 +21,8 @@ public:
     void beginFrame();
     // `usage` only grows: an image once sampled stays sampleable, so frames that differ do
     // not re-create it.
-    vk::GpuImage& image(const std::string& name, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage);
+    // `raw`: with a UNORM view too (ImageInfo::rawView).
+    vk::GpuImage& image(const std::string& name, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage, bool raw = false);
     vk::GpuBuffer& buffer(const std::string& name, VkDeviceSize size, VkBufferUsageFlags usage);
     size_t imagesCreated() const { return imagesCreated_; }
 

@@ -10,8 +10,10 @@ namespace sw::render {
 void LitPass::declare(FrameState& frame, const ScenePassContext& scene) {
     graph::GraphBuilder& graph = frame.graph;
     graph::PassBuilder pass = graph.addPass("lit", graph::PassKind::Graphics);
-    frame.color = pass.color(graph.createImage("scene colour", frame.sceneImage(scene.formats.color)), graph::Load::Clear,
-                             kBackground);
+    // With a raw view: the post chain's edge taps read its bytes without the sRGB decode.
+    graph::ImageInfo color = frame.sceneImage(scene.formats.color);
+    color.rawView = true;
+    frame.color = pass.color(graph.createImage("scene colour", color), graph::Load::Clear, kBackground);
     frame.depth = pass.depth(graph.createImage("scene depth", frame.sceneImage(scene.formats.depth)), graph::Load::Clear, 1.0f);
     pass.sample(frame.shadowMap);
     // The lights that reach each visible draw. Where the tier lights the first of them per

@@ -55,6 +55,8 @@ SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const
         if (chosen == options.post.end() || !kind.availableAt(options.tier)) continue;
         post_.push_back(kind.create({context, shaders, options.tier, formats().color, options.framesInFlight, chosen->argument}));
     }
+    if (!post_.empty())
+        composite_ = std::make_unique<CompositePass>(context, shaders, options.tier, formats().color, options.framesInFlight);
     // NaN fails both comparisons: refused too.
     if (!(options.renderScale >= 0.5f && options.renderScale <= 1.0f))
         throw std::invalid_argument("the render scale must be 0.5 to 1, not " + std::to_string(options.renderScale));
@@ -104,7 +106,9 @@ graph::ImageRef SceneRenderer::declareFrame(graph::GraphBuilder& graph, uint32_t
         film_->declare(frame, passContext_);
     }
     declareTransparentPass(frame);
-    for (const auto& effect : post_) effect->declare(frame);
+    CompositeTerms terms;
+    for (const auto& effect : post_) effect->declare(frame, terms);
+    if (composite_) composite_->declare(frame, terms);
     if (upscale_) upscale_->declare(frame);
     for (FrameContributor* contributor : contributors_) contributor->afterPost(frame);
     return frame.color;

@@ -4,6 +4,7 @@
 // before the scene, a HUD after), each a pass file that declares what it reads and writes.
 // A presenter (headless.hpp, window_presenter.hpp) adds the final copy or blit and runs it.
 #include "blood_film_pass.hpp"
+#include "composite_pass.hpp"
 #include "frame_contributor.hpp"
 #include "lit_pass.hpp"
 #include "post_effect.hpp"
@@ -56,6 +57,7 @@ private:
     LitPass lit_;
     std::unique_ptr<BloodFilmPass> film_; // made the first time a frame shows a blood field
     std::vector<std::unique_ptr<PostEffect>> post_;
+    std::unique_ptr<CompositePass> composite_; // the post chain's full-resolution pass, with any post effect
     std::unique_ptr<UpscalePass> upscale_; // only below a render scale of 1
     std::vector<FrameContributor*> contributors_;
     WorldFollower world_;

@@ -95,6 +95,7 @@ GpuImage::GpuImage(const Device& device, Allocator& allocator, const ImageDesc& 
     info.mipLevels = desc.mipLevels;
     info.arrayLayers = desc.cube ? 6 : 1;
     if (desc.cube) info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
+    if (desc.rawViewFormat != VK_FORMAT_UNDEFINED) info.flags |= VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
@@ -117,10 +118,24 @@ GpuImage::GpuImage(const Device& device, Allocator& allocator, const ImageDesc& 
     check(vkCreateImageView(device.get(), &viewInfo, nullptr, &view), "vkCreateImageView");
     view_ = ImageView(device.get(), view);
     device.setName(view, name + " view");
+    if (desc.rawViewFormat != VK_FORMAT_UNDEFINED) {
+        viewInfo.format = desc.rawViewFormat;
+        check(vkCreateImageView(device.get(), &viewInfo, nullptr, &view), "vkCreateImageView");
+        rawView_ = ImageView(device.get(), view);
+        device.setName(view, name + " raw view");
+    }
+}
+
+VkFormat rawFormatOf(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_R8G8B8A8_SRGB: return VK_FORMAT_R8G8B8A8_UNORM;
+    case VK_FORMAT_B8G8R8A8_SRGB: return VK_FORMAT_B8G8R8A8_UNORM;
+    default: return format;
+    }
 }
 
 GpuImage::GpuImage(GpuImage&& other) noexcept
-    : image_(std::move(other.image_)), view_(std::move(other.view_)), allocation_(std::exchange(other.allocation_, {})),
+    : image_(std::move(other.image_)), view_(std::move(other.view_)), rawView_(std::move(other.rawView_)), allocation_(std::exchange(other.allocation_, {})),
       allocator_(std::exchange(other.allocator_, nullptr)), desc_(other.desc_), history_(std::exchange(other.history_, {})) {}
 
 GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
@@ -128,6 +143,7 @@ GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
         release();
         image_ = std::move(other.image_);
         view_ = std::move(other.view_);
+        rawView_ = std::move(other.rawView_);
         allocation_ = std::exchange(other.allocation_, {});
         allocator_ = std::exchange(other.allocator_, nullptr);
         desc_ = other.desc_;
@@ -139,6 +155,7 @@ GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
 GpuImage::~GpuImage() { release(); }
 
 void GpuImage::release() {
+    rawView_.reset();
     view_.reset();
     image_.reset();
     if (allocator_) allocator_->free(allocation_);

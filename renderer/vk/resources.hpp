@@ -45,7 +45,13 @@ struct ImageDesc {
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     bool cube = false; // six square layers viewed as a cube map
     uint32_t depth = 1; // > 1: a 3D (volume) image
+    // When set, a second view in this format (the image is made MUTABLE_FORMAT): an sRGB
+    // image's bytes read without the decode (rawFormatOf).
+    VkFormat rawViewFormat = VK_FORMAT_UNDEFINED;
 };
+
+// The UNORM format with an sRGB format's bytes (the format itself for any other).
+VkFormat rawFormatOf(VkFormat format);
 
 class GpuImage {
 public:
@@ -59,6 +65,7 @@ public:
 
     VkImage get() const { return image_.get(); }
     VkImageView view() const { return view_.get(); }
+    VkImageView rawView() const { return rawView_.get(); } // null unless ImageDesc::rawViewFormat
     const ImageDesc& desc() const { return desc_; }
     VkExtent2D extent() const { return {desc_.width, desc_.height}; }
     // Its layout and last use as the frame graph (or whoever set it up) last left it.
@@ -68,6 +75,7 @@ private:
     void release();
     Image image_;
     ImageView view_;
+    ImageView rawView_;
     Allocation allocation_;
     Allocator* allocator_ = nullptr;
     ImageDesc desc_;

@@ -1,11 +1,13 @@
 #version 460
 // swbench raster's fragment probes, one per PROBE value: what one full-screen pass costs
 // on the device when it shades nothing (1), reads textures (2, 3), compares a shadow map
-// (4), or evaluates one ps3.0 point light's Blinn-Phong without a texture (5).
+// (4), evaluates one ps3.0 point light's Blinn-Phong without a texture (5), or reads a
+// target-sized texture as a post pass reads the frame: one tap at a texel's centre (6),
+// four between texels (7), four at the neighbours (8); the sampler picks the filter.
 layout(set = 0, binding = 0) uniform sampler2D colourTexture;      // 64x64 sRGB, mipmapped, repeat
 layout(set = 0, binding = 1) uniform sampler2DShadow shadowTexture; // depth with a compare
 
-#if PROBE >= 2 && PROBE <= 4
+#if PROBE >= 2 && PROBE != 5
 layout(location = 0) in vec2 inUv;
 #elif PROBE == 5
 layout(location = 1) in vec3 inWorldPosition;
@@ -37,7 +39,17 @@ void main() {
     float diffuse = max(dot(n, l), 0.0);
     float specular = pow(max(dot(n, normalize(l + v)), 0.0), 32.0) * step(0.0, dot(n, l));
     outColour = vec4(vec3(0.8, 0.9, 1.0) * (40.0 * attenuation) * (0.5 * diffuse + specular), 1.0);
+#elif PROBE == 6
+    outColour = texture(colourTexture, inUv);
+#elif PROBE == 7
+    vec2 half_ = 0.5 * vec2(dFdx(inUv.x), dFdy(inUv.y)); // one texel: the coordinate maps texel to pixel
+    outColour = (texture(colourTexture, inUv + vec2(-half_.x, -half_.y)) + texture(colourTexture, inUv + vec2(half_.x, -half_.y)) +
+                 texture(colourTexture, inUv + vec2(-half_.x, half_.y)) + texture(colourTexture, inUv + half_)) * 0.25;
+#elif PROBE == 8
+    vec2 texel = vec2(dFdx(inUv.x), dFdy(inUv.y));
+    outColour = (texture(colourTexture, inUv + vec2(texel.x, 0.0)) + texture(colourTexture, inUv - vec2(texel.x, 0.0)) +
+                 texture(colourTexture, inUv + vec2(0.0, texel.y)) + texture(colourTexture, inUv - vec2(0.0, texel.y))) * 0.25;
 #else
-#error "PROBE must be 1 to 5"
+#error "PROBE must be 1 to 8"
 #endif
 }

@@ -129,7 +129,7 @@ glow)
   # Both post effects at once; at ps1.1 the glow is absent and the run says so.
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --glow --edges --tier ps3.0 --frames 3 --headless \
     --width 160 --height 90 --validation --summary "$work/glow.json" >"$work/out" 2>"$work/err" || fail "--glow exited $?: $(cat "$work/err")"
-  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert {'edges', 'glow combine'} <= set(s['gpu_ms']) and s['validation_messages'] == 0, s" \
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert {'post', 'glow bright', 'glow blur down'} <= set(s['gpu_ms']) and s['validation_messages'] == 0, s" \
     "$work/glow.json" || fail "summary: $(cat "$work/glow.json")"
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --glow --tier ps1.1 --frames 2 --headless --width 160 \
     --height 90 --summary "$work/glow11.json" >"$work/out" 2>"$work/err" || fail "--glow at ps1.1 exited $?: $(cat "$work/err")"
@@ -140,7 +140,7 @@ glow)
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --grade "$source_root/assets/luts/warm_contrast.cube" \
     --tier ps1.1 --frames 2 --headless --width 160 --height 90 --validation --summary "$work/grade.json" >"$work/out" \
     2>"$work/err" || fail "--grade exited $?: $(cat "$work/err")"
-  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert 'grade' in s['gpu_ms'] and s['validation_messages'] == 0, s" \
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert 'post' in s['gpu_ms'] and s['validation_messages'] == 0, s" \
     "$work/grade.json" || fail "summary: $(cat "$work/grade.json")"
   expect_error 1 "nothing.cube: cannot read" view "$samples/Box.gltf" --headless --grade "$work/nothing.cube"
   printf 'LUT_3D_SIZE 2\n0 0 0\n1 1\n' >"$work/broken.cube"
@@ -213,7 +213,7 @@ PY
   python3 - "$work/play-edges.json" $hashes <<'PY' || fail "summary with --edges: $(cat "$work/play-edges.json")"
 import json, sys
 s = json.load(open(sys.argv[1]))
-assert "edges" in s["gpu_ms_per_pass"] and s["validation_messages"] == 0, s
+assert "post" in s["gpu_ms_per_pass"] and s["validation_messages"] == 0, s
 assert s["state_hash"] == sys.argv[2], (s["state_hash"], sys.argv[2])
 PY
   echo "ok: demo complete at every tier, state hash$hashes"
@@ -371,7 +371,7 @@ window-settings-cycle)
   [ -n "$plain" ] || fail "no final state reported: $(cat "$work/out")"
   # With a colour-grade table too: the switches keep it (it takes a file, the menu does not switch it).
   run_window --cycle-settings 12 --grade "$source_root/assets/luts/identity.cube" --frame-graph
-  grep -q "^  [0-9]*\. grade (graphics)" "$work/out" || fail "the grade was lost in the switches: $(cat "$work/out")"
+  grep -q "^  [0-9]*\. post (graphics)" "$work/out" || fail "the grade was lost in the switches: $(cat "$work/out")"
   switches=$(sed -n 's/.*: \([0-9]*\) settings switch(es).*/\1/p' "$work/out")
   [ -n "$switches" ] && [ "$switches" -ge 20 ] || fail "fewer than 20 switches: $(cat "$work/out")"
   grep -q "swapchains created 1, frame rings created 1," "$work/out" ||
@@ -383,7 +383,8 @@ window-settings-cycle)
     fail "the switches changed the game: $(grep 'quit after' "$work/out") against state $plain"
   echo "ok: $switches switches of tier and post effects, one swapchain, one frame ring, state $plain" ;;
 frame-graph)
-  # The frame as the graph ran it: without --glow no glow pass, with it its four.
+  # The frame as the graph ran it: without --glow no glow pass, with it its three at a
+  # quarter of the size and the post chain's full-resolution pass.
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --headless --width 160 --height 90 --tier ps3.0 \
     --frame-graph >"$work/plain" 2>"$work/err" || fail "--frame-graph exited $?: $(cat "$work/err")"
   grep -q "^  1\. " "$work/plain" || fail "no passes listed: $(cat "$work/plain")"
@@ -391,7 +392,8 @@ frame-graph)
   if grep -q "glow" "$work/plain"; then fail "a glow pass without --glow: $(cat "$work/plain")"; fi
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --headless --width 160 --height 90 --tier ps3.0 --glow \
     --frame-graph >"$work/glow" 2>"$work/err" || fail "--frame-graph --glow exited $?: $(cat "$work/err")"
-  [ "$(grep -c '^  [0-9]*\. glow combine (graphics)' "$work/glow")" -eq 1 ] || fail "not one glow: $(cat "$work/glow")"
+  [ "$(grep -c '^  [0-9]*\. glow b[a-z ]* (graphics)' "$work/glow")" -eq 3 ] || fail "not one glow chain: $(cat "$work/glow")"
+  [ "$(grep -c '^  [0-9]*\. post (graphics)' "$work/glow")" -eq 1 ] || fail "not one post pass: $(cat "$work/glow")"
   grep -q "barrier scene colour: colour attachment -> shader read-only" "$work/glow" ||
     fail "no barrier before the glow reads the scene: $(cat "$work/glow")"
   # The game lists its frame too: compute, the shadow cache, the HUD.

@@ -79,7 +79,7 @@ TEST_P(EdgeRender, EachTierDarkensItsEdgesAndMatchesItsGolden) {
     rendererOptions.tier = GetParam();
     const auto hasPostPass = [](const sw::render::HeadlessResult& result) {
         for (const auto& pass : result.passTimes)
-            if (pass.name == "edges") return true;
+            if (pass.name == "post") return true;
         return false;
     };
     sw::render::RenderWorld plainWorld(scene);
@@ -189,23 +189,43 @@ TEST_P(GradeRender, TheIdentityChangesNothingAndAWarmTableWarmsAndMatchesTheGold
 
 INSTANTIATE_TEST_SUITE_P(Tiers, GradeRender, ::testing::ValuesIn(sw::tiers::kAllTiers), sw::render::test::tierTestName);
 
-// Both post effects at once: the glow reads the edge effect's output, with every hazard
-// between them and the next frame covered (synchronization validation is on).
-TEST(PostEffects, EdgesThenGlowChainWithoutHazards) {
+// Every post effect at once folds into one full-resolution pass above ps1.1 (the glow's
+// chain runs at a quarter of the size); ps1.1 holds one term per pass. Every hazard
+// between them and the next frame is covered (synchronization validation is on), and the
+// chain follows a resize.
+TEST(PostEffects, FoldIntoOneFullResolutionPassAbovePs11) {
     const sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
+    const std::string lut = (fs::path(SW_SOURCE_DIR) / "assets" / "luts" / "warm_contrast.cube").string();
     sw::render::test::TestGpu gpu;
-    sw::render::RenderSettings options;
-    options.width = 160;
-    options.height = 120;
-    options.post = {{"glow", ""}, {"edges", ""}}; // applied in the table's order: edges first
-    sw::render::RenderWorld rendererWorld(scene);
-    sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, rendererWorld, options);
-    const auto result = sw::render::renderHeadless(gpu.context, renderer, 4);
-    EXPECT_EQ(result.statistics.postPasses, 2u);
-    EXPECT_EQ(gpu.context.validationMessages(), 0);
-    renderer.resize(96, 64); // the chain follows a resize
-    EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 2).image.width, 96u);
-    EXPECT_EQ(gpu.context.validationMessages(), 0);
+    for (const sw::tiers::Tier tier : sw::tiers::kAllTiers) {
+        sw::render::RenderSettings options;
+        options.width = 160;
+        options.height = 120;
+        options.tier = tier;
+        options.post = {{"grade", lut}, {"glow", ""}, {"edges", ""}}; // applied in the table's order
+        sw::render::RenderWorld rendererWorld(scene);
+        sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, rendererWorld, options);
+        const auto result = sw::render::renderHeadless(gpu.context, renderer, 4);
+        std::vector<std::string> names;
+        for (const auto& pass : result.passTimes) names.push_back(pass.name);
+        const auto has = [&](const std::string& name) { return std::count(names.begin(), names.end(), name); };
+        const std::string tierName(sw::tiers::tierName(tier));
+        if (tier == sw::tiers::Tier::PS11) {
+            EXPECT_EQ(result.statistics.postPasses, 2u) << "edges, then the grade; no glow";
+            EXPECT_EQ(has("post"), 1);
+            EXPECT_EQ(has("post 2"), 1);
+            EXPECT_EQ(has("glow bright"), 0);
+        } else {
+            EXPECT_EQ(result.statistics.postPasses, 1u) << tierName;
+            EXPECT_EQ(has("post"), 1) << tierName;
+            EXPECT_EQ(has("post 2"), 0) << tierName;
+            EXPECT_EQ(has("glow bright") + has("glow blur across") + has("glow blur down"), 3) << tierName;
+        }
+        EXPECT_EQ(gpu.context.validationMessages(), 0) << tierName;
+        renderer.resize(96, 64);
+        EXPECT_EQ(sw::render::renderHeadless(gpu.context, renderer, 2).image.width, 96u);
+        EXPECT_EQ(gpu.context.validationMessages(), 0) << tierName;
+    }
 }
 
 class SwayRender : public ::testing::TestWithParam<sw::tiers::Tier> {};

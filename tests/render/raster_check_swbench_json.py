@@ -8,7 +8,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from swbench_quick import quick_json_lines  # noqa: E402
 
 KEYS = {"probe", "width", "height", "ms_per_pass", "timestamp_ms_per_pass", "ns_per_pixel", "fragments"}
-PROBES = {"constant", "constant-added", "texture-1", "texture-1-unorm", "texture-4", "shadow-compare-1", "point-light-1"}
+PROBES = {"constant", "constant-added", "texture-1", "texture-1-unorm", "texture-4", "shadow-compare-1", "point-light-1",
+          "frame-bilinear-1", "frame-nearest-1", "frame-bilinear-4", "frame-nearest-4", "frame-nearest-4-unorm",
+          "frame-bilinear-4-unorm"}
 
 
 def main() -> int:

@@ -22,6 +22,10 @@ for tier in ps1.1 ps2.0 ps3.0; do
   floor_run=$((floor_run + 1))
 done
 "$build/bench/swbench" raster --json >"$out/raster-$floor_run.jsonl"
+# The post chain against the lit pass (issue 14: at most a quarter), on courtyard-post.
+printf 'courtyard-post %s/assets/scenes/courtyard.gltf  edges glow\n' "$root" >"$out/post-scenes.txt"
+"$build/tools/tier_matrix/tier-matrix" --out "$out/post" --scenes "$out/post-scenes.txt" --width 1280 --height 720 \
+  --frames 12 >/dev/null
 python3 - "$out" <<'PY' >"$out/tables.txt"
 import glob, json, statistics, sys
 out = sys.argv[1]
@@ -52,11 +56,34 @@ print(f"{floor:.2f} ms (the median of {len(runs)} runs: {floors})")
 read = (median["texture-4"]["ms_per_pass"] - median["texture-1"]["ms_per_pass"]) / 3
 print("PS11")
 print(f"{3 * floor:.1f} ms; with its ten reads at a colour texture's {read:.1f} ms (its shadow taps cost less)\nabout {3 * floor + 10 * read:.0f} ms")
+print("POST")
+# A tap's price: each frame probe over the floor, per tap.
+tap = {name: (median[probe]["ms_per_pass"] - floor) / taps
+       for name, probe, taps in (("bilinear sRGB", "frame-bilinear-4", 4), ("bilinear UNORM", "frame-bilinear-4-unorm", 4),
+                                 ("unfiltered sRGB", "frame-nearest-4", 4), ("unfiltered UNORM", "frame-nearest-4-unorm", 4))}
+post = json.load(open(f"{out}/post/summary.json"))["scenes"]["courtyard-post"]
+# What the cost table predicts for the chain's full-resolution pass: the floor, the
+# centre (unfiltered sRGB), the edge taps (ps1.1: 3 unfiltered sRGB; above: 8 unfiltered
+# UNORM), ps3.0's 5 depth taps (priced as unfiltered UNORM) and the glow (one bilinear sRGB).
+predicted = {"ps1.1": floor + 4 * tap["unfiltered sRGB"],
+             "ps2.0": floor + tap["unfiltered sRGB"] + 8 * tap["unfiltered UNORM"] + tap["bilinear sRGB"],
+             "ps3.0": floor + tap["unfiltered sRGB"] + 13 * tap["unfiltered UNORM"] + tap["bilinear sRGB"]}
+for tier in ("ps1.1", "ps2.0", "ps3.0"):
+    passes = post[tier]["passes"]
+    chain = {name: ms for name, ms in passes.items() if name.startswith("post") or name.startswith("glow")}
+    total = sum(chain.values())
+    detail = ", ".join(f"{name} {ms:.2f}" for name, ms in sorted(chain.items()))
+    print(f"| {tier} | {passes['lit']:.2f} | {total:.2f} | {total / passes['lit']:.2f} | {predicted[tier]:.1f} | {detail} |")
+print("TAPS")
+for name, ms in tap.items():
+    print(f"| {name} | {ms:.2f} |")
 PY
 rows=$(sed -n '/^ROWS$/,/^RASTER$/p' "$out/tables.txt" | sed '1d;$d')
 raster=$(sed -n '/^RASTER$/,/^FLOOR$/p' "$out/tables.txt" | sed '1d;$d')
 floor=$(sed -n '/^FLOOR$/,/^PS11$/p' "$out/tables.txt" | sed '1d;$d')
-ps11_floor=$(sed -n '/^PS11$/,$p' "$out/tables.txt" | sed '1d')
+ps11_floor=$(sed -n '/^PS11$/,/^POST$/p' "$out/tables.txt" | sed '1d;$d')
+post_rows=$(sed -n '/^POST$/,/^TAPS$/p' "$out/tables.txt" | sed '1d;$d')
+tap_rows=$(sed -n '/^TAPS$/,$p' "$out/tables.txt" | sed '1d')
 device=$(XDG_RUNTIME_DIR=$XDG_RUNTIME_DIR "$build/game/sweetwater" view "$root/assets/scenes/courtyard.gltf" --headless \
   --width 64 --height 64 | sed -n 's/.* on \(.*\), 1 frame.*/\1/p')
 mkdir -p "$docs"
@@ -140,6 +167,31 @@ them as its queue hands a pass to the rasteriser threads, not when the pass is d
 they do not bracket a pass's work. Over a whole frame the demo's timestamps add up to its
 wall time (the queue waits for earlier work), but the split between passes above is
 indicative only on lavapipe.
+
+## The post chain against the lit pass
+
+\`tier-matrix\` on courtyard-post (the courtyard with \`--edges --glow\`) at 1280x720, 12
+frames, in the same run. The post effects fold into one full-resolution pass, \`post\`
+(docs/tiers.md, "The post chain"); the glow's bright pass and blur run at a quarter of
+the size. Issue 14's goal is a chain of at most a quarter of the lit pass at every tier.
+
+| tier | lit ms | post chain ms | chain / lit | the cost table's prediction for \`post\` (ms) | passes (ms) |
+|---|---|---|---|---|---|
+$post_rows
+
+A tap's price from the frame probes above (each over the floor, per tap), which is what
+the prediction adds up:
+
+| tap (1280x720) | ms |
+|---|---|
+$tap_rows
+
+Where the time goes: the chain's one full-resolution pass pays the floor like any pass,
+about a fifth of ps2.0's lit pass and more of ps1.1's, so on this device a quarter of
+the lit pass leaves room for the floor and a few taps only; the glow's three small passes
+cost about a millisecond each, mostly the rasteriser's hand-off between passes rather
+than their pixels. Before the chain was folded, the same scene spent 37.6 ms (ps2.0)
+and 43.3 ms (ps3.0) in post against 30 to 36 ms lit (issue 14).
 
 ## Passes per tier
 

@@ -5,10 +5,15 @@ Reads OUT/summary.json and OUT/<scene>/<config>.png written by ci/tier-matrix (a
 configuration: a tier, and for ps1.1 how it lights), computes FLIP (NVIDIA's
 flip-evaluator: mean and 95th percentile) and PSNR of every other configuration against
 ps3.0, writes FLIP heat maps and a plot of GPU time against error with each scene's
-front (the configurations no other beats on both), and docs/quality.md with the table. Usage: quality_report.py MATRIX_OUT DOCS_DIR COMMAND
+front (the configurations no other beats on both), and docs/quality.md with the table.
+With $SW_IMAGE_COMPARE (the build's image-compare), each error is also taken by the
+renderer's own FLIP, the one --tier auto uses, and the table shows how far the two are.
+Usage: quality_report.py MATRIX_OUT DOCS_DIR COMMAND
 """
 import json
 import math
+import os
+import subprocess
 import sys
 from pathlib import Path
 
@@ -40,6 +45,15 @@ def psnr(reference, test):
     return float("inf") if mse == 0 else 10.0 * math.log10(1.0 / mse)
 
 
+def renderer_flip(reference_png, test_png):
+    """The FLIP mean of perceptual_error.hpp, or None without $SW_IMAGE_COMPARE."""
+    tool = os.environ.get("SW_IMAGE_COMPARE")
+    if not tool:
+        return None
+    out = subprocess.run([tool, "--error", str(reference_png), str(test_png)], check=True, capture_output=True, text=True)
+    return float(out.stdout.split()[0])
+
+
 def main(matrix_out, docs_dir, command):
     matrix_out, docs_dir = Path(matrix_out), Path(docs_dir)
     summary = json.loads((matrix_out / "summary.json").read_text())
@@ -64,7 +78,8 @@ def main(matrix_out, docs_dir, command):
             passes = ", ".join(f"{name} {ms:.2f}" for name, ms in sorted(cell["passes"].items()))
             lit = cell.get("fragments", {}).get("lit")
             shaded = f"{lit / (summary['width'] * summary['height']):.2f}" if lit is not None else "-"
-            rows.append((scene, tier, float(mean), p95, value_psnr, cell["gpu_ms"], shaded, passes))
+            ours = renderer_flip(matrix_out / scene / f"{REFERENCE}.png", matrix_out / scene / f"{tier}.png")
+            rows.append((scene, tier, float(mean), p95, value_psnr, cell["gpu_ms"], shaded, passes, ours))
             points.append((scene, tier, cell["gpu_ms"], float(mean)))
 
     plot = None
@@ -110,12 +125,29 @@ def main(matrix_out, docs_dir, command):
         f"Error of each configuration against {REFERENCE}: FLIP (NVIDIA flip-evaluator, LDR, 67 pixels per degree)",
         "mean and 95th percentile, 0 = identical; PSNR in dB over sRGB values.",
         "",
-        "| scene | configuration | FLIP mean | FLIP p95 | PSNR dB | GPU ms/frame | lit fragments per pixel | passes (ms) |",
-        "|---|---|---|---|---|---|---|---|",
     ]
-    for scene, tier, mean, p95, value_psnr, gpu, shaded, passes in rows:
+    compared = [r for r in rows if r[8] is not None]
+    if compared:
+        gap = max(abs(r[8] - r[2]) for r in compared)
+        same_order = all([r[1] for r in sorted(mine, key=lambda r: (r[2], r[1]))] ==
+                         [r[1] for r in sorted(mine, key=lambda r: (r[8], r[1]))]
+                         for mine in ([r for r in compared if r[0] == scene] for scene in {r[0] for r in compared}))
+        lines += [
+            "`renderer FLIP` is the same error taken by the renderer's own LDR-FLIP",
+            "(renderer/render/perceptual_error.hpp), the one `--tier auto` scores its candidates with:",
+            f"over these {len(compared)} images it is at most {gap:.5f} from flip-evaluator's, and it ranks",
+            f"each scene's configurations {'in the same order' if same_order else 'in a DIFFERENT order'}.",
+            "",
+        ]
+    lines += [
+        "| scene | configuration | FLIP mean | FLIP p95 | PSNR dB | GPU ms/frame | lit fragments per pixel | passes (ms) |"
+        + (" renderer FLIP |" if compared else ""),
+        "|---|---|---|---|---|---|---|---|" + ("---|" if compared else ""),
+    ]
+    for scene, tier, mean, p95, value_psnr, gpu, shaded, passes, ours in rows:
         shown_psnr = "inf" if math.isinf(value_psnr) else f"{value_psnr:.1f}"
-        lines.append(f"| {scene} | {tier} | {mean:.4f} | {p95:.4f} | {shown_psnr} | {gpu:.3f} | {shaded} | {passes} |")
+        lines.append(f"| {scene} | {tier} | {mean:.4f} | {p95:.4f} | {shown_psnr} | {gpu:.3f} | {shaded} | {passes} |"
+                     + (f" {ours:.4f} |" if ours is not None else ""))
     lines += ["", "## Images", ""]
     for scene, configs in sorted(summary["scenes"].items()):
         others = [name for name in ordered(configs) if name != REFERENCE][::-1]
@@ -131,7 +163,7 @@ def main(matrix_out, docs_dir, command):
         lines += ["## Time against error", "", "![](quality/time-vs-error.png)", ""]
     (docs_dir / "quality.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {docs_dir / 'quality.md'}")
-    for scene, tier, mean, p95, value_psnr, gpu, _, _ in rows:
+    for scene, tier, mean, p95, value_psnr, gpu, _, _, _ in rows:
         print(f"{scene:14s} {tier:16s} FLIP mean {mean:.4f} p95 {p95:.4f} PSNR {value_psnr:6.1f} dB  gpu {gpu:.3f} ms")
 
 

@@ -1,15 +1,13 @@
 #pragma once
-// The edge post effect, through render-to-texture: the scene's colour (and at ps3.0 its
-// depth) is read as textures and the frame is written again with its edges darkened.
-// Each tier finds edges as its budget allows:
+// The edge post effect: the frame with its edges darkened, folded into the post chain's
+// full-resolution pass (composite_pass.hpp, shaders/post_composite.frag). Each tier finds
+// edges as its budget allows:
 //   ps1.1: a Roberts cross of 4 colour taps (the offsets come from the vertex: a ps1.1
 //          pixel reads textures at interpolants only);
-//   ps2.0: Sobel on luminance, 8 taps at computed offsets;
+//   ps2.0: Sobel on luminance, 8 unfiltered taps of the frame's bytes at computed offsets;
 //   ps3.0: the same, and depth edges: the depth's Laplacian relative to 1/z, which is
 //          zero on any plane and large at silhouettes and creases.
-#include "fullscreen.hpp"
 #include "post_effect.hpp"
-#include "single_set.hpp"
 
 namespace sw::render {
 
@@ -25,16 +23,8 @@ inline constexpr EdgeStrengths kEdgeStrengths{};
 
 class EdgePass : public PostEffect {
 public:
-    explicit EdgePass(const PostEffectSetup& setup);
-    void declare(FrameState& frame) override;
-
-private:
-    vk::Context& context_;
-    VkFormat colorFormat_;
-    FullScreenTriangle triangle_;
-    vk::Sampler sampler_;
-    vk::SingleSet set_;
-    vk::Pipeline pipeline_;
+    explicit EdgePass(const PostEffectSetup&) {}
+    void declare(FrameState&, CompositeTerms& terms) override { terms.edges = true; }
 };
 
 } // namespace sw::render

@@ -1,12 +1,12 @@
 #pragma once
-// The glow post effect (ps2.0 and ps3.0), through render-to-texture: what is brighter
-// than a threshold (light strips, lamps, the exit sign, hot highlights) is taken to half
-// resolution, blurred across and down, and added back over the frame:
-//   bright pass: one bilinear tap at half resolution (it averages 2x2 texels) minus the
-//                threshold, keeping the hue;
-//   blur: two separable passes, 5 taps (1 4 6 4 1) at ps2.0, 9 taps (binomial, 17 texels
-//         wide with the spacing) at ps3.0;
-//   combine: the frame plus the blurred glow times its strength.
+// The glow post effect (ps2.0 and ps3.0): what is brighter than a threshold (light strips,
+// lamps, the exit sign, hot highlights) is taken to a quarter of the frame's size, blurred
+// across and down there, and added back over the frame by the post chain's composite pass
+// (composite_pass.hpp), one bilinear tap per pixel:
+//   bright pass: four bilinear taps between texels cover the 4x4 block under a quarter-size
+//                texel, each above the threshold keeping its hue;
+//   blur: two separable passes, 5 taps (1 4 6 4 1) at ps2.0, 9 taps (binomial, 9 texels
+//         wide) at ps3.0, a quarter-size texel (4 pixels) apart.
 // ps1.1 has none: its 8 slots and 4 interpolated reads do not make a blur worth having.
 #include "fullscreen.hpp"
 #include "post_effect.hpp"
@@ -20,7 +20,8 @@ namespace sw::render {
 struct GlowSettings {
     float threshold = 0.65f; // luminance (linear) above which a pixel glows
     float strength = 2.5f;   // the blurred glow's weight when added back
-    float spacing = 2.0f;    // blur taps this many half-resolution texels apart
+    float resolution = 0.25f; // of the frame's size, where the glow is blurred
+    float spacing = 1.0f;    // blur taps this many of its texels apart
 };
 inline constexpr GlowSettings kGlowSettings{};
 
@@ -29,19 +30,18 @@ bool tierHasGlow(tiers::Tier tier);
 class GlowPass : public PostEffect {
 public:
     explicit GlowPass(const PostEffectSetup& setup);
-    void declare(FrameState& frame) override;
+    void declare(FrameState& frame, CompositeTerms& terms) override;
 
 private:
-    enum Step { Bright, BlurAcross, BlurDown, Combine, kSteps };
-    // One full-screen step into `target` (cleared of nothing: every pixel is written).
-    graph::ImageRef step(FrameState& frame, Step which, std::span<const graph::ImageRef> sources, graph::ImageRef target,
-                         glm::vec2 texelStep);
+    enum Step { Bright, BlurAcross, BlurDown, kSteps };
+    // One full-screen step from `source` into `target` (cleared of nothing: every pixel is written).
+    graph::ImageRef step(FrameState& frame, Step which, graph::ImageRef source, graph::ImageRef target, glm::vec2 texelStep);
 
     vk::Context& context_;
     VkFormat colorFormat_;
     FullScreenTriangle triangle_;
     vk::Sampler sampler_;
-    std::array<vk::SingleSet, kSteps> sets_;
+    vk::SingleSet set_;
     std::array<vk::Pipeline, kSteps> pipelines_;
 };
 

@@ -1,8 +1,6 @@
 #include "grade_pass.hpp"
 
 #include "half_float.hpp"
-#include "post_contracts.h"
-#include "sampler.hpp"
 
 #include <cmath>
 #include <vector>
@@ -93,45 +91,18 @@ GradeCurves fitGradeCurves(const CubeLut& lut) {
     return curves;
 }
 
-GradePass::GradePass(const PostEffectSetup& setup)
-    : context_(setup.context), colorFormat_(setup.colorFormat), tier_(setup.tier),
-      lut_(loadCubeLut(setup.argument)), curves_(fitGradeCurves(lut_)), triangle_(setup.context) {
-    const auto& device = context_.device();
-    sampler_ = vk::createClampedSampler(device, VK_FILTER_LINEAR, "colour grade sampler");
-    if (usesTable(tier_)) table_ = createTable(context_, lut_);
-    const VkDescriptorSetLayoutBinding bindings[] = {
-        {SW_GRADE_BINDING_FRAME, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {SW_GRADE_BINDING_LUT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
-    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::GradePush)};
-    set_ = vk::SingleSet(device, {bindings, usesTable(tier_) ? 2u : 1u}, range, "colour grade set", {}, setup.framesInFlight);
-    pipeline_ = FullScreenTriangle::pipeline(
-        context_, set_.pipelineLayout.get(),
-        setup.shaders.get({"post_fullscreen.vert", shader::Stage::Vertex, {}, tier_}).module.get(),
-        setup.shaders.get({"post_grade.frag", shader::Stage::Fragment, {}, tier_}).module.get(), colorFormat_,
-        "colour grade");
+GradePass::GradePass(const PostEffectSetup& setup) {
+    const CubeLut lut = loadCubeLut(setup.argument);
+    if (usesTable(setup.tier)) {
+        table_ = createTable(setup.context, lut);
+        term_.table = table_.view();
+    }
+    const float n = static_cast<float>(kGradeSettings.textureSize);
+    term_.lutScaleOffset = glm::vec4((n - 1.0f) / n, 0.5f / n, 0.0f, 0.0f);
+    const GradeCurves curves = fitGradeCurves(lut);
+    for (size_t p = 0; p < 3; ++p) term_.curves[p] = glm::vec4(curves.points[p][0], curves.points[p][1], curves.points[p][2], 0.0f);
 }
 
-void GradePass::declare(FrameState& frame) {
-    graph::PassBuilder pass = frame.graph.addPass("grade", graph::PassKind::Graphics);
-    const graph::ImageRef source = frame.color;
-    pass.sample(source);
-    frame.color = pass.color(frame.graph.createImage("graded colour", frame.sceneImage(colorFormat_)), graph::Load::Discard);
-    frame.stats.postPasses++;
-    pass.record([this, source](graph::PassContext& context) {
-        std::vector<VkDescriptorImageInfo> images(usesTable(tier_) ? 2 : 1);
-        images[SW_GRADE_BINDING_FRAME] = {sampler_.get(), context.view(source), context.layout(source)};
-        if (usesTable(tier_))
-            images[SW_GRADE_BINDING_LUT] = {sampler_.get(), table_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        const VkDescriptorSet set = set_.images(context_.device(), context.frameSlot(), images);
-        const float n = static_cast<float>(kGradeSettings.textureSize);
-        gpu::GradePush push{};
-        push.lutScaleOffset = glm::vec4((n - 1.0f) / n, 0.5f / n, 0.0f, 0.0f);
-        const auto point = [](const Rgb& p) { return glm::vec4(p[0], p[1], p[2], 0.0f); };
-        push.curve0 = point(curves_.points[0]);
-        push.curve1 = point(curves_.points[1]);
-        push.curve2 = point(curves_.points[2]);
-        triangle_.draw(context.cmd(), pipeline_.get(), set_.pipelineLayout.get(), set, std::as_bytes(std::span(&push, 1)));
-    });
-}
+void GradePass::declare(FrameState&, CompositeTerms& terms) { terms.grade = term_; }
 
 } // namespace sw::render

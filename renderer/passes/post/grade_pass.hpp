@@ -1,6 +1,7 @@
 #pragma once
 // The colour-grade post effect: the finished frame through a .cube lookup table
-// (`--grade FILE`, cube_lut.hpp), as the tier allows:
+// (`--grade FILE`, cube_lut.hpp), the last term of the post chain's composite pass
+// (composite_pass.hpp), as the tier allows:
 //   ps2.0, ps3.0: the table as a 3D texture, one dependent read per pixel. It is
 //                 resampled from the file's display-encoded grid to a square-root grid
 //                 of linear light, so the pass reads linear colour and writes linear
@@ -9,9 +10,7 @@
 //                 table's grey axis (three lerps). A table that mixes channels (a
 //                 saturation change) keeps only its tone and tint there.
 #include "cube_lut.hpp"
-#include "fullscreen.hpp"
 #include "post_effect.hpp"
-#include "single_set.hpp"
 
 #include <array>
 
@@ -36,19 +35,11 @@ Rgb gradedLinear(const CubeLut& lut, const Rgb& linear);
 class GradePass : public PostEffect {
 public:
     explicit GradePass(const PostEffectSetup& setup);
-    void declare(FrameState& frame) override;
+    void declare(FrameState& frame, CompositeTerms& terms) override;
 
 private:
-    vk::Context& context_;
-    VkFormat colorFormat_;
-    tiers::Tier tier_;
-    CubeLut lut_;
-    GradeCurves curves_;
-    FullScreenTriangle triangle_;
-    vk::Sampler sampler_;
+    CompositeTerms::Grade term_;
     vk::GpuImage table_; // ps2.0, ps3.0
-    vk::SingleSet set_;
-    vk::Pipeline pipeline_;
 };
 
 } // namespace sw::render

@@ -1,13 +1,16 @@
 #pragma once
-// A post effect: passes that read the finished scene (frame.color, frame.depth) and leave
-// frame.color as their output. The effects a renderer runs are data: a list of choices
-// (RenderSettings::post) looked up in one table of kinds (post_effects.cpp), applied in
-// the table's order. Adding one is its pass file, its shaders, one line in that table,
-// and its test.
+// A post effect: what it needs at the resolution it needs (the glow's quarter-size
+// chain), declared as passes that read the finished scene (frame.color, frame.depth), and
+// what it folds into the chain's one full-resolution pass (composite_pass.hpp). The
+// effects a renderer runs are data: a list of choices (RenderSettings::post) looked up in
+// one table of kinds (post_effects.cpp), applied in the table's order. Adding one is its
+// pass file, its term in the composite shader, one line in that table, and its test.
 #include "frame_state.hpp"
 #include "shader_library.hpp"
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -24,10 +27,25 @@ struct PostEffectSetup {
     std::string argument; // what the effect's flag was given (a file), or empty
 };
 
+// What the effects fold into the composite pass, each term applied in this order.
+struct CompositeTerms {
+    bool edges = false;                  // darken the edges (edge_pass.hpp)
+    std::optional<graph::ImageRef> glow; // add this blurred glow (glow_pass.hpp)
+    struct Grade {
+        VkImageView table = VK_NULL_HANDLE; // ps2.0, ps3.0: the 3D table
+        glm::vec4 lutScaleOffset{0.0f};
+        std::array<glm::vec4, 3> curves{}; // ps1.1: each channel's quadratic Bezier
+    };
+    std::optional<Grade> grade; // grade the colours (grade_pass.hpp)
+    bool any() const { return edges || glow || grade; }
+};
+
 class PostEffect {
 public:
     virtual ~PostEffect() = default;
-    virtual void declare(FrameState& frame) = 0;
+    // Declares the effect's own passes (reading frame.color as the scene left it) and adds
+    // its term to `terms`.
+    virtual void declare(FrameState& frame, CompositeTerms& terms) = 0;
 };
 
 struct PostEffectKind {
