@@ -8,9 +8,10 @@
 //              tap on a CPU rasteriser), squared back to about linear light.
 //     TIER 30: the same, and depth edges: the depth's Laplacian relative to 1 - depth
 //              (proportional to 1/z), zero on planes, large at silhouettes and creases.
-//   COMPOSITE_GLOW: the blurred glow added, one bilinear tap of its quarter-size image
-//              (glow_pass.hpp), decoded exactly: squaring its raw bytes, as the edge
-//              taps do, brightens the glow's faint tails by half.
+//   COMPOSITE_GLOW: the blurred glow added, one bilinear tap of its quarter-size image's
+//              raw view (glow_pass.hpp), decoded by 0.75 x^2 + 0.25 x^3, within 0.005 of
+//              sRGB's curve above 0.1 (squaring alone, as the edge taps do, brightens
+//              the glow's mid-tones by a fifth).
 //   COMPOSITE_GRADE: the colour grade (grade_pass.hpp).
 //     TIER 30, 20: the 3D table, read at the colour's square root: a dependent read.
 //     TIER 11:     each channel through its own quadratic Bezier: three lerps.
@@ -75,7 +76,8 @@ void main() {
     c *= 1.0 - edge;
 #endif
 #if COMPOSITE_GLOW
-    c += texture(glowed, inUv).rgb * post.glow.x;
+    vec3 glow = texture(glowed, inUv).rgb;
+    c += glow * glow * (glow * 0.25 + 0.75) * post.glow.x;
 #endif
 #if COMPOSITE_GRADE
 #if TIER == 11

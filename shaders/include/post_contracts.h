@@ -11,7 +11,7 @@
 #define SW_COMPOSITE_BINDING_FRAME 0     // the frame as the scene left it (linear light)
 #define SW_COMPOSITE_BINDING_FRAME_RAW 1 // the same bytes without the sRGB decode: the edge taps
 #define SW_COMPOSITE_BINDING_DEPTH 2     // ps3.0's depth edges
-#define SW_COMPOSITE_BINDING_GLOW 3      // the blurred glow, at a quarter of the frame's size
+#define SW_COMPOSITE_BINDING_GLOW 3      // the blurred glow's raw view, at a quarter of the frame's size
 #define SW_COMPOSITE_BINDING_LUT 4       // the grade's 3D table (ps2.0, ps3.0), on a square-root grid of linear light
 #define SW_COMPOSITE_BINDINGS 5
 

@@ -86,7 +86,7 @@ void CompositePass::declarePass(FrameState& frame, const CompositeTerms& terms, 
         images.fill(frameImage); // what a variant does not read
         if (rawTaps) images[SW_COMPOSITE_BINDING_FRAME_RAW] = {nearest_.get(), context.rawView(source), context.layout(source)};
         if (depthTaps) images[SW_COMPOSITE_BINDING_DEPTH] = {nearest_.get(), context.view(depth), context.layout(depth)};
-        if (glow) images[SW_COMPOSITE_BINDING_GLOW] = {linear_.get(), context.view(*glow), context.layout(*glow)};
+        if (glow) images[SW_COMPOSITE_BINDING_GLOW] = {linear_.get(), context.rawView(*glow), context.layout(*glow)};
         if (grade && grade->table)
             images[SW_COMPOSITE_BINDING_LUT] = {linear_.get(), grade->table, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         const uint32_t slot = context.frameSlot() * kMostPasses + index;

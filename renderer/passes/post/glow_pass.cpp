@@ -45,9 +45,10 @@ graph::ImageRef GlowPass::step(FrameState& frame, Step which, graph::ImageRef so
 
 void GlowPass::declare(FrameState& frame, CompositeTerms& terms) {
     graph::GraphBuilder& graph = frame.graph;
-    const graph::ImageInfo small = frame.sceneImage(colorFormat_, kGlowSettings.resolution);
-    graph::ImageRef glow = graph.createImage("glow", small);
+    graph::ImageInfo small = frame.sceneImage(colorFormat_, kGlowSettings.resolution);
     graph::ImageRef blurred = graph.createImage("glow blurred across", small);
+    small.rawView = true; // the composite reads the blurred glow without the sRGB decode
+    graph::ImageRef glow = graph.createImage("glow", small);
     const VkExtent2D frameExtent = graph.extentOf(frame.sceneImage(colorFormat_));
     const VkExtent2D extent = graph.extentOf(small);
     const glm::vec2 texel(kGlowSettings.spacing / static_cast<float>(extent.width),
