@@ -1,6 +1,7 @@
 #include "spirv_cache.hpp"
 
 #include <atomic>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -11,7 +12,11 @@
 namespace sw::shader {
 namespace {
 
-constexpr uint32_t kMagic = 0x53575356; // "SWSV"
+constexpr uint32_t kMagic = 0x32575356; // "VSW2": the second layout, with a checksum
+constexpr uint64_t kMostWords = 64u << 20;
+
+// The bytes of an entry with a key of `keySize` bytes and `words` words.
+uint64_t entrySize(uint64_t keySize, uint64_t words) { return 4 + 8 + keySize + 8 + 4 * words + 8; }
 
 std::string hex64(uint64_t value) {
     char buffer[17];
@@ -64,21 +69,38 @@ CompiledShader SpirvCache::compileFile(const std::filesystem::path& file, const 
     return result;
 }
 
+// An entry: the magic, the key's size and the key, the word count and the words, then an
+// FNV-1a checksum of every byte before it, so damage anywhere is caught before the words
+// reach the driver.
 std::optional<std::vector<uint32_t>> SpirvCache::load(const std::string& key) const {
-    std::ifstream in(directory_ / "spirv" / (hex64(fnv1a64(key)) + ".spv"), std::ios::binary);
-    if (!in) return std::nullopt;
+    const auto file = directory_ / "spirv" / (hex64(fnv1a64(key)) + ".spv");
+    std::error_code error;
+    if (!std::filesystem::exists(file, error)) return std::nullopt;
+    const auto damaged = [&](const char* problem) -> std::optional<std::vector<uint32_t>> {
+        std::fprintf(stderr, "warning: %s: %s; compiling the shader again\n", file.string().c_str(), problem);
+        return std::nullopt;
+    };
+    const uintmax_t size = std::filesystem::file_size(file, error);
+    const uint64_t expected = entrySize(key.size(), 0);
+    if (error || size < expected + 4 || size > expected + (uintmax_t{kMostWords} << 2)) return damaged("a damaged entry (its size)");
+    std::ifstream in(file, std::ios::binary);
+    std::string bytes(size, '\0');
+    if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) return damaged("cannot be read");
+    uint64_t stored = 0;
+    std::memcpy(&stored, bytes.data() + size - sizeof stored, sizeof stored);
+    if (stored != fnv1a64(std::string_view(bytes).substr(0, size - sizeof stored))) return damaged("a damaged entry (its checksum)");
     uint32_t magic = 0;
     uint64_t keySize = 0, wordCount = 0;
-    in.read(reinterpret_cast<char*>(&magic), sizeof magic);
-    in.read(reinterpret_cast<char*>(&keySize), sizeof keySize);
-    if (!in || magic != kMagic || keySize != key.size()) return std::nullopt;
-    std::string storedKey(keySize, '\0');
-    in.read(storedKey.data(), static_cast<std::streamsize>(keySize));
-    in.read(reinterpret_cast<char*>(&wordCount), sizeof wordCount);
-    if (!in || storedKey != key || wordCount == 0 || wordCount > (64u << 20)) return std::nullopt;
+    std::memcpy(&magic, bytes.data(), sizeof magic);
+    std::memcpy(&keySize, bytes.data() + sizeof magic, sizeof keySize);
+    if (magic != kMagic) return damaged("not an entry of this version of the cache");
+    if (keySize != key.size() || std::string_view(bytes).substr(sizeof magic + sizeof keySize, keySize) != key)
+        return damaged("another shader's entry");
+    std::memcpy(&wordCount, bytes.data() + sizeof magic + sizeof keySize + keySize, sizeof wordCount);
+    if (wordCount == 0 || entrySize(keySize, wordCount) != size) return damaged("a damaged entry (its word count)");
     std::vector<uint32_t> words(wordCount);
-    in.read(reinterpret_cast<char*>(words.data()), static_cast<std::streamsize>(wordCount * 4));
-    if (!in || words[0] != 0x07230203u) return std::nullopt;
+    std::memcpy(words.data(), bytes.data() + sizeof magic + sizeof keySize + keySize + sizeof wordCount, wordCount * 4);
+    if (words[0] != 0x07230203u) return damaged("not SPIR-V");
     return words;
 }
 
@@ -88,17 +110,24 @@ void SpirvCache::store(const std::string& key, const std::vector<uint32_t>& spir
     std::filesystem::create_directories(dir, error);
     if (error) return; // a cache that cannot be written only costs time
     const auto final = dir / (hex64(fnv1a64(key)) + ".spv");
+    std::string bytes;
+    bytes.reserve(entrySize(key.size(), spirv.size()));
+    const auto append = [&](const void* data, size_t size) { bytes.append(static_cast<const char*>(data), size); };
+    const uint64_t keySize = key.size(), wordCount = spirv.size();
+    append(&kMagic, sizeof kMagic);
+    append(&keySize, sizeof keySize);
+    append(key.data(), key.size());
+    append(&wordCount, sizeof wordCount);
+    append(spirv.data(), spirv.size() * 4);
+    const uint64_t checksum = fnv1a64(bytes);
+    append(&checksum, sizeof checksum);
     // A name no other process or thread writes: parallel tests share one cache folder.
     static std::atomic<uint32_t> counter{0};
     const auto temp = dir / (hex64(fnv1a64(key)) + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     {
         std::ofstream out(temp, std::ios::binary);
-        const uint64_t keySize = key.size(), wordCount = spirv.size();
-        out.write(reinterpret_cast<const char*>(&kMagic), sizeof kMagic);
-        out.write(reinterpret_cast<const char*>(&keySize), sizeof keySize);
-        out.write(key.data(), static_cast<std::streamsize>(key.size()));
-        out.write(reinterpret_cast<const char*>(&wordCount), sizeof wordCount);
-        out.write(reinterpret_cast<const char*>(spirv.data()), static_cast<std::streamsize>(spirv.size() * 4));
+        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        out.close();
         if (!out) {
             std::filesystem::remove(temp, error);
             return;

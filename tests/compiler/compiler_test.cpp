@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <functional>
+#include <iterator>
 
 namespace fs = std::filesystem;
 using namespace sw::shader;
@@ -130,6 +133,63 @@ TEST(SpirvCache, CorruptEntryIsRecompiled) {
     const auto again = cache.compileFile(dir.path() / "a.frag", fragment());
     EXPECT_FALSE(again.fromCache);
     EXPECT_EQ(again.spirv, first.spirv);
+}
+
+// Damage anywhere in an entry (its header, key, words or checksum; cut short, emptied, or
+// replaced by another shader's entry) is caught before the words reach a driver: the
+// shader is compiled again, the same words, with one warning naming the file.
+TEST(SpirvCache, DamageAnywhereInAnEntryIsCaughtAndRecompiled) {
+    TempDir dir;
+    dir.write("common.glsl", "vec4 baseColor() { return vec4(0.25); }\n");
+    dir.write("a.frag", kShader);
+    SpirvCache cache(dir.path() / "cache");
+    const auto first = cache.compileFile(dir.path() / "a.frag", fragment());
+    const auto other = cache.compileFile(dir.path() / "a.frag", fragment({{"USE_RED", ""}, {"RED_LEVEL", "1.0"}}));
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir.path() / "cache" / "spirv")) files.push_back(entry.path());
+    ASSERT_EQ(files.size(), 2u);
+    // Which file is a.frag's without defines: the one whose words are first's.
+    const auto bytesOf = [](const fs::path& file) {
+        std::ifstream in(file, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    const std::string firstWords(reinterpret_cast<const char*>(first.spirv.data()), first.spirv.size() * 4);
+    const fs::path entry = bytesOf(files[0]).find(firstWords) != std::string::npos ? files[0] : files[1];
+    const fs::path otherEntry = entry == files[0] ? files[1] : files[0];
+    const std::string good = bytesOf(entry);
+    const size_t wordsStart = good.find(firstWords);
+    ASSERT_NE(wordsStart, std::string::npos);
+    const auto flip = [&](size_t offset) {
+        std::string bytes = good;
+        bytes[offset] = static_cast<char>(bytes[offset] ^ 0x10);
+        std::ofstream(entry, std::ios::binary) << bytes;
+    };
+    const std::vector<std::pair<std::string, std::function<void()>>> damages{
+        {"the magic", [&] { flip(1); }},
+        {"the key's size", [&] { flip(5); }},
+        {"the key", [&] { flip(12 + 20); }},
+        {"the word count", [&] { flip(wordsStart - 4); }},
+        {"the first word", [&] { flip(wordsStart); }},
+        {"a word in the middle", [&] { flip(wordsStart + firstWords.size() / 2); }},
+        {"the last word", [&] { flip(wordsStart + firstWords.size() - 1); }},
+        {"the checksum", [&] { flip(good.size() - 1); }},
+        {"cut short", [&] { fs::resize_file(entry, good.size() - 9); }},
+        {"emptied", [&] { std::ofstream(entry, std::ios::binary | std::ios::trunc); }},
+        {"another shader's entry", [&] { fs::copy_file(otherEntry, entry, fs::copy_options::overwrite_existing); }},
+    };
+    for (const auto& [what, damage] : damages) {
+        damage();
+        ::testing::internal::CaptureStderr();
+        const auto again = cache.compileFile(dir.path() / "a.frag", fragment());
+        const std::string printed = ::testing::internal::GetCapturedStderr();
+        EXPECT_FALSE(again.fromCache) << what;
+        EXPECT_EQ(again.spirv, first.spirv) << what;
+        EXPECT_NE(printed.find("warning: " + entry.string()), std::string::npos) << what << ": " << printed;
+        EXPECT_EQ(std::count(printed.begin(), printed.end(), '\n'), 1) << what << ": " << printed;
+        EXPECT_TRUE(cache.compileFile(dir.path() / "a.frag", fragment()).fromCache) << what << ": rewritten";
+    }
+    EXPECT_TRUE(cache.compileFile(dir.path() / "a.frag", fragment({{"USE_RED", ""}, {"RED_LEVEL", "1.0"}})).fromCache);
+    EXPECT_EQ(cache.compileFile(dir.path() / "a.frag", fragment({{"USE_RED", ""}, {"RED_LEVEL", "1.0"}})).spirv, other.spirv);
 }
 
 TEST(Compiler, StageFromExtension) {

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
+
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace sw::vk;
@@ -86,6 +89,46 @@ TEST(PipelineCache, SavedAndReloadedForTheSameDeviceOnly) {
         file.write(reinterpret_cast<const char*>(&other), sizeof other);
     }
     { Context context(validated(dir)); EXPECT_FALSE(context.pipelineCache().loadedFromDisk()); }
+    fs::remove_all(dir);
+}
+
+// A damaged cache file (a byte of the driver's blob or of the checksum flipped, cut short)
+// is never handed to the driver: it starts empty, with one warning naming the file, and
+// the next run finds a good file again.
+TEST(PipelineCache, ADamagedFileIsNeverHandedToTheDriver) {
+    const fs::path dir = fs::temp_directory_path() / ("sw-pipeline-cache-damage-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const fs::path file = dir / "pipelines.bin";
+    { Context context(validated(dir)); }
+    ASSERT_TRUE(fs::exists(file));
+    const auto size = fs::file_size(file);
+    ASSERT_GT(size, 48u); // our header (40 bytes), the blob, the checksum (8)
+    const std::vector<std::pair<const char*, std::function<void()>>> damages{
+        {"the blob", [&] {
+             std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+             f.seekp(44);
+             f.put('\x5a');
+         }},
+        {"the checksum", [&] {
+             std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+             f.seekg(static_cast<std::streamoff>(size - 1));
+             const char last = static_cast<char>(f.get());
+             f.seekp(static_cast<std::streamoff>(size - 1));
+             f.put(static_cast<char>(last ^ 1));
+         }},
+        {"cut short", [&] { fs::resize_file(file, size - 3); }},
+        {"emptied", [&] { std::ofstream(file, std::ios::binary | std::ios::trunc); }},
+    };
+    for (const auto& [what, damage] : damages) {
+        { Context context(validated(dir)); ASSERT_TRUE(context.pipelineCache().loadedFromDisk()) << what; }
+        damage();
+        ::testing::internal::CaptureStderr();
+        bool loaded = true;
+        { Context context(validated(dir)); loaded = context.pipelineCache().loadedFromDisk(); }
+        const std::string printed = ::testing::internal::GetCapturedStderr();
+        EXPECT_FALSE(loaded) << what;
+        EXPECT_NE(printed.find("warning: " + file.string()), std::string::npos) << what << ": " << printed;
+    }
     fs::remove_all(dir);
 }
 
