@@ -55,26 +55,45 @@ size_t chooseFromFront(const std::vector<FrontEntry>& entries, double budgetMs) 
     std::optional<size_t> best, fastest;
     for (size_t i = 0; i < entries.size(); ++i) {
         const FrontEntry& entry = entries[i];
+        if (entry.dominated) continue;
         if (!fastest || entry.ms < entries[*fastest].ms) fastest = i;
-        if (entry.dominated || entry.ms > budgetMs) continue;
-        if (!best || entry.error < entries[*best].error) best = i;
+        if (entry.ms <= budgetMs && (!best || entry.error < entries[*best].error)) best = i;
     }
     return best ? *best : fastest.value_or(0);
 }
 
-namespace {
-
+// The figures at full precision: a reader that checks the dominance again must see what
+// decided it. The scale as the summary gives it (0.7, not 0.69999998).
 nlohmann::json entryJson(const FrontEntry& entry) {
-    const auto rounded = [](double value, double perUnit) { return std::round(value * perUnit) / perUnit; };
     return {{"tier", std::string(tiers::tierName(entry.configuration.tier))},
             {"ps11_lighting", render::ps11LightingName(entry.configuration.ps11Lighting)},
-            {"render_scale", rounded(double(entry.configuration.renderScale), 1e3)},
-            {"ms", rounded(entry.ms, 1e3)},
-            {"error", rounded(entry.error, 1e6)},
+            {"render_scale", std::round(double(entry.configuration.renderScale) * 1000.0) / 1000.0},
+            {"ms", entry.ms},
+            {"error", entry.error},
             {"dominated", entry.dominated}};
 }
 
-} // namespace
+std::optional<FrontEntry> entryFromJson(const nlohmann::json& json, std::string& problem) {
+    if (!json.is_object()) return problem = "an entry is not an object", std::nullopt;
+    // Read by type: a field of another type is a bad entry, never an exception.
+    const auto text = [&](const char* key) {
+        const auto it = json.find(key);
+        return it != json.end() && it->is_string() ? it->get<std::string>() : std::string();
+    };
+    const auto number = [&](const char* key) {
+        const auto it = json.find(key);
+        return it != json.end() && it->is_number() ? it->get<double>() : std::nan("");
+    };
+    const auto tier = tiers::parseTier(text("tier"));
+    const auto lighting = render::ps11LightingNamed(text("ps11_lighting"));
+    const double scale = number("render_scale"), ms = number("ms"), error = number("error");
+    if (!tier) return problem = "an entry's tier is not ps1.1, ps2.0 or ps3.0", std::nullopt;
+    if (!lighting) return problem = "an entry's ps11_lighting is not single or multipass", std::nullopt;
+    if (!(scale >= 0.5 && scale <= 1.0)) return problem = "an entry's render_scale is not 0.5 to 1", std::nullopt;
+    if (!(std::isfinite(ms) && ms > 0.0)) return problem = "an entry's ms is not a positive number", std::nullopt;
+    if (!(error >= 0.0 && error <= 1.0)) return problem = "an entry's error is not 0 to 1", std::nullopt;
+    return FrontEntry{{*tier, *lighting, static_cast<float>(scale)}, ms, error, false};
+}
 
 nlohmann::json frontJson(const AutoFront& front) {
     nlohmann::json entries = nlohmann::json::array();

@@ -42,10 +42,17 @@ struct FrontEntry {
     bool dominated = false;
 };
 
+// An entry as the summary and the cache write it ({tier, ps11_lighting, render_scale, ms,
+// error, dominated}), and back: nothing for an entry of the wrong shape or out of range,
+// with `problem` saying what.
+nlohmann::json entryJson(const FrontEntry& entry);
+std::optional<FrontEntry> entryFromJson(const nlohmann::json& json, std::string& problem);
+
 // Marks each entry another beats: no slower and no worse, and better in one.
 void markDominated(std::vector<FrontEntry>& entries);
 
-// The lowest-error entry that is not dominated and fits `budgetMs`, else the fastest.
+// The lowest-error entry that is not dominated and fits `budgetMs`, else the fastest of
+// those not dominated.
 size_t chooseFromFront(const std::vector<FrontEntry>& entries, double budgetMs);
 
 struct AutoFront {

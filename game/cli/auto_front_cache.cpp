@@ -1,5 +1,6 @@
 #include "auto_front_cache.hpp"
 
+#include "json_file.hpp"
 #include "spirv_cache.hpp"
 
 #include <nlohmann/json.hpp>
@@ -7,10 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <fstream>
 #include <iterator>
 #include <sstream>
-#include <unistd.h>
 
 namespace sw::game {
 namespace {
@@ -35,17 +36,15 @@ std::string folderFingerprint(const std::filesystem::path& root) {
     return hex(shader::fnv1a64(all));
 }
 
-std::optional<FrontEntry> parseEntry(const nlohmann::json& json, std::string& problem) {
-    if (!json.is_object()) return problem = "an entry is not an object", std::nullopt;
-    const auto tier = tiers::parseTier(json.value("tier", ""));
-    const auto lighting = render::ps11LightingNamed(json.value("ps11_lighting", ""));
-    const double scale = json.value("render_scale", -1.0), ms = json.value("ms", -1.0), error = json.value("error", -1.0);
-    if (!tier) return problem = "an entry's tier is not ps1.1, ps2.0 or ps3.0", std::nullopt;
-    if (!lighting) return problem = "an entry's ps11_lighting is not single or multipass", std::nullopt;
-    if (!(scale >= 0.5 && scale <= 1.0)) return problem = "an entry's render_scale is outside 0.5 to 1", std::nullopt;
-    if (!(std::isfinite(ms) && ms > 0.0)) return problem = "an entry's ms is not a positive number", std::nullopt;
-    if (!(std::isfinite(error) && error >= 0.0 && error <= 1.0)) return problem = "an entry's error is outside 0 to 1", std::nullopt;
-    return FrontEntry{{*tier, *lighting, static_cast<float>(scale)}, ms, error, false};
+// The program itself, by its size and time: a new build may change what a pass costs.
+std::string programFingerprint() {
+    std::error_code error;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error) return "unknown";
+    const uintmax_t size = std::filesystem::file_size(self, error);
+    const auto time = std::filesystem::last_write_time(self, error);
+    if (error) return "unknown";
+    return std::to_string(size) + "@" + std::to_string(time.time_since_epoch().count());
 }
 
 } // namespace
@@ -57,18 +56,38 @@ std::string fileFingerprint(const std::filesystem::path& file) {
     return std::to_string(bytes.size()) + ":" + hex(shader::fnv1a64(bytes));
 }
 
+std::string sceneFingerprint(const std::filesystem::path& file) {
+    std::string fingerprint = fileFingerprint(file);
+    if (file.extension() != ".gltf") return fingerprint; // a .glb holds its buffers and images
+    std::ifstream in(file);
+    const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+    if (json.is_discarded() || !json.is_object()) return fingerprint;
+    for (const char* kind : {"buffers", "images"}) {
+        const auto list = json.find(kind);
+        if (list == json.end() || !list->is_array()) continue;
+        for (const nlohmann::json& item : *list) {
+            const auto uri = item.is_object() ? item.find("uri") : item.end();
+            if (uri == item.end() || !uri->is_string() || uri->get<std::string>().rfind("data:", 0) == 0) continue;
+            fingerprint += " " + uri->get<std::string>() + "=" + fileFingerprint(file.parent_path() / uri->get<std::string>());
+        }
+    }
+    return fingerprint;
+}
+
 std::string frontCacheKey(const vk::Context& context, const std::filesystem::path& shaderRoot, const std::string& scene,
                           const render::RenderSettings& settings, const std::vector<Configuration>& candidates) {
     const VkPhysicalDeviceProperties& device = context.device().properties();
     std::ostringstream key;
     key << "sweetwater auto front " << kFormatVersion << "\n";
+    key << "program " << programFingerprint() << "\n";
     key << "device " << device.deviceName << " vendor " << device.vendorID << " id " << device.deviceID << " driver "
         << device.driverVersion << " cache ";
-    for (const uint8_t byte : device.pipelineCacheUUID) key << std::hex << int(byte) << std::dec;
+    for (const uint8_t byte : device.pipelineCacheUUID) key << std::hex << std::setw(2) << std::setfill('0') << int(byte) << std::dec;
     key << "\nscene " << scene << "\nshaders " << folderFingerprint(shaderRoot) << "\n";
     key << "size " << settings.width << "x" << settings.height << " shadow map " << settings.shadowMapSize
         << " frames in flight " << settings.framesInFlight << "\npost";
-    for (const render::PostEffectChoice& effect : settings.post) key << " " << effect.name << "=" << effect.argument;
+    for (const render::PostEffectChoice& effect : settings.post)
+        key << " " << effect.name << "=" << effect.argument << (effect.argument.empty() ? "" : " " + fileFingerprint(effect.argument));
     key << "\ncandidates";
     for (const Configuration& candidate : candidates) key << " [" << describe(candidate) << "]";
     return key.str();
@@ -79,7 +98,8 @@ FrontCache::FrontCache(std::filesystem::path folder, std::string key) : key_(std
 }
 
 std::optional<std::vector<FrontEntry>> FrontCache::read(const std::vector<Configuration>& candidates) const {
-    if (file_.empty() || !std::filesystem::exists(file_)) return std::nullopt;
+    std::error_code missing;
+    if (file_.empty() || !std::filesystem::exists(file_, missing)) return std::nullopt;
     const auto refuse = [&](const std::string& problem) {
         std::printf("auto: %s: %s; measuring again\n", file_.string().c_str(), problem.c_str());
         return std::nullopt;
@@ -87,14 +107,16 @@ std::optional<std::vector<FrontEntry>> FrontCache::read(const std::vector<Config
     std::ifstream in(file_);
     const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
     if (json.is_discarded() || !json.is_object()) return refuse("not a JSON object");
-    if (json.value("key", "") != key_) return refuse("measured for another device, driver, scene or set of candidates");
+    const auto key = json.find("key");
+    if (key == json.end() || !key->is_string() || key->get<std::string>() != key_)
+        return refuse("measured for another device, driver, program, scene or set of candidates");
     const auto entries = json.find("entries");
     if (entries == json.end() || !entries->is_array() || entries->size() != candidates.size())
         return refuse("not one entry per candidate");
     std::vector<FrontEntry> result;
     std::string problem;
     for (size_t i = 0; i < candidates.size(); ++i) {
-        const auto entry = parseEntry((*entries)[i], problem);
+        const auto entry = entryFromJson((*entries)[i], problem);
         if (!entry) return refuse(problem);
         if (!(entry->configuration == candidates[i])) return refuse("entry " + std::to_string(i) + " is not " + describe(candidates[i]));
         result.push_back(*entry);
@@ -105,30 +127,15 @@ std::optional<std::vector<FrontEntry>> FrontCache::read(const std::vector<Config
 void FrontCache::write(const std::vector<FrontEntry>& entries) const {
     if (file_.empty()) return;
     nlohmann::json json{{"key", key_}, {"entries", nlohmann::json::array()}};
-    for (const FrontEntry& entry : entries)
-        json["entries"].push_back({{"tier", std::string(tiers::tierName(entry.configuration.tier))},
-                                   {"ps11_lighting", render::ps11LightingName(entry.configuration.ps11Lighting)},
-                                   {"render_scale", entry.configuration.renderScale},
-                                   {"ms", entry.ms},
-                                   {"error", entry.error}});
-    std::error_code error;
-    std::filesystem::create_directories(file_.parent_path(), error);
-    const std::filesystem::path temp = file_.string() + ".tmp-" + std::to_string(::getpid());
-    {
-        std::ofstream out(temp);
-        out << json.dump(2) << "\n";
-        out.close();
-        if (!out) {
-            std::filesystem::remove(temp, error);
-            std::printf("auto: cannot write %s; the next launch measures again\n", file_.string().c_str());
-            return;
-        }
+    for (const FrontEntry& entry : entries) {
+        // JSON has no NaN: a figure that is not a number would come back as null.
+        if (!std::isfinite(entry.ms) || !std::isfinite(entry.error)) return;
+        json["entries"].push_back(entryJson(entry));
     }
-    std::filesystem::rename(temp, file_, error);
-    if (error) {
-        const std::string reason = error.message();
-        std::filesystem::remove(temp, error);
-        std::printf("auto: cannot write %s (%s); the next launch measures again\n", file_.string().c_str(), reason.c_str());
+    try {
+        writeJsonFile(file_, json);
+    } catch (const std::exception& failure) {
+        std::printf("auto: %s; the next launch measures again\n", failure.what());
     }
 }
 

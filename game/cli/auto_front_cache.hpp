@@ -13,13 +13,16 @@
 
 namespace sw::game {
 
-// Everything a measurement depends on, as text: the file repeats it, so a hash collision
-// or a changed driver never serves another scene's figures.
+// Everything a measurement depends on, as text: the program (its size and time), the
+// device and driver, the scene, the shaders, the settings and the candidates. The file
+// repeats it, so a hash collision or a changed driver never serves another's figures.
 std::string frontCacheKey(const vk::Context& context, const std::filesystem::path& shaderRoot, const std::string& scene,
                           const render::RenderSettings& settings, const std::vector<Configuration>& candidates);
 
 // A file's identity for the key: its size and a hash of its bytes ("missing" when unreadable).
 std::string fileFingerprint(const std::filesystem::path& file);
+// A scene file's: a .gltf's with the buffers and images its URIs name.
+std::string sceneFingerprint(const std::filesystem::path& file);
 
 class FrontCache {
 public:

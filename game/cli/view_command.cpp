@@ -5,8 +5,9 @@
 #include "shader_library.hpp"
 #include "blood_runner.hpp"
 #include "effect_runner.hpp"
-#include "view_loop.hpp"
 #include "auto_front_cache.hpp"
+#include "json_file.hpp"
+#include "view_loop.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -72,22 +73,14 @@ void writeSummary(const ViewOptions& options, const TierChoice& choice, const vk
     if (choice.front) summary["auto"] = frontJson(*choice.front);
     summary["screenshot"] = options.screenshot;
     summary["validation_messages"] = context.validationMessages();
-    const std::string temp = options.summary + ".part";
-    {
-        std::ofstream out(temp);
-        out << summary.dump(2) << "\n";
-        out.close();
-        if (!out) throw std::runtime_error(options.summary + ": cannot write the summary");
-    }
-    if (std::rename(temp.c_str(), options.summary.c_str()) != 0)
-        throw std::runtime_error(options.summary + ": cannot write the summary");
+    writeJsonFile(options.summary, summary);
 }
 
 // The renderer's settings from the command line, the configuration chosen (measured for auto).
 TierChoice chooseSettings(const ViewOptions& options, vk::Context& context, render::ShaderLibrary& shaders,
                           const render::RenderWorld& world) {
     const std::string scene = "model " + std::filesystem::absolute(options.file).lexically_normal().string() + " " +
-                              fileFingerprint(options.file);
+                              sceneFingerprint(options.file);
     TierChoice choice = chooseConfiguration(options.render.tiers, context, shaders, world, renderSettings(options.render), scene);
     noteUnavailablePostEffects(choice.settings.post, choice.settings.tier);
     return choice;

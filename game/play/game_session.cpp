@@ -1,6 +1,6 @@
 #include "game_session.hpp"
 
-#include "../cli/auto_front_cache.hpp"
+#include "cli/auto_front_cache.hpp"
 
 #include <stdexcept>
 
@@ -19,7 +19,7 @@ struct GameSession::Presentation {
 };
 
 std::string GameSession::sceneKey() const {
-    return "level " + world_.level().id + " " + (playable_.file.empty() ? "built-in" : fileFingerprint(playable_.file));
+    return "level " + world_.level().id + " " + (playable_.file.empty() ? "built-in" : sceneFingerprint(playable_.file));
 }
 
 GameSession::GameSession(vk::Context& context, render::ShaderLibrary& shaders, const std::string& levelId, uint64_t seed)

@@ -3,7 +3,8 @@
 #include "headless.hpp"
 #include "game_session.hpp"
 #include "sim/fixed_step.hpp"
-#include "../cli/post_effect_options.hpp"
+#include "cli/json_file.hpp"
+#include "cli/post_effect_options.hpp"
 
 #include "sw/tiers/tier.hpp"
 
@@ -110,16 +111,7 @@ void writePlaySummary(const std::filesystem::path& file, const PlayResult& resul
     summary["screenshots"] = result.screenshots;
     if (result.front) summary["auto"] = frontJson(*result.front);
     summary["validation_messages"] = validationMessages;
-    std::error_code error;
-    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), error);
-    const auto temp = file.string() + ".part";
-    {
-        std::ofstream out(temp);
-        out << summary.dump(2) << "\n";
-        if (!out) throw std::runtime_error(file.string() + ": cannot write the summary");
-    }
-    std::filesystem::rename(temp, file, error);
-    if (error) throw std::runtime_error(file.string() + ": cannot write the summary: " + error.message());
+    writeJsonFile(file, summary);
 }
 
 } // namespace sw::game

@@ -95,11 +95,15 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
     const auto present = [&](const std::string& tier) {
         TierOptions choice = options.tiers;
         choice.tier = tier;
-        // Auto's render scale and ps1.1 lighting last until the next choice, not beyond.
-        settings.renderScale = options.render.renderScale;
-        settings.ps11Lighting = options.render.ps11Lighting;
-        settings = chooseConfiguration(choice, context, shaders, session.view(), settings, session.sceneKey()).settings;
-        session.applySettings(settings);
+        // Auto's render scale and ps1.1 lighting last until the next choice, not beyond; a
+        // choice that is refused leaves the settings as they were.
+        render::RenderSettings base = settings;
+        base.renderScale = options.render.renderScale;
+        base.ps11Lighting = options.render.ps11Lighting;
+        const render::RenderSettings chosen =
+            chooseConfiguration(choice, context, shaders, session.view(), base, session.sceneKey()).settings;
+        session.applySettings(chosen);
+        settings = chosen;
         std::printf("sweetwater: rendering at %s\n", std::string(tiers::tierName(settings.tier)).c_str());
     };
     present(options.tiers.tier);

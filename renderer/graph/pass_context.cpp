@@ -2,6 +2,7 @@
 
 #include "graph_error.hpp"
 #include "graph_plan.hpp"
+#include "resources.hpp"
 
 namespace sw::graph {
 
@@ -15,6 +16,7 @@ const ResourceDecl& PassContext::resource(uint32_t index) const {
 
 VkImageView PassContext::rawView(ImageRef ref) const {
     const ResourceDecl& image = resource(ref.resource);
+    if (image.rawView == VK_NULL_HANDLE && vk::rawFormatOf(image.format) == image.format) return image.view; // its bytes as they are
     if (image.rawView == VK_NULL_HANDLE) throw GraphError("'" + image.name + "' was made without a raw view (ImageInfo::rawView)");
     return image.rawView;
 }

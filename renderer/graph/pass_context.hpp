@@ -20,7 +20,8 @@ public:
 
     VkImage image(ImageRef ref) const { return resource(ref.resource).vkImage; }
     VkImageView view(ImageRef ref) const { return resource(ref.resource).view; }
-    // Its UNORM view (ImageInfo::rawView); GraphError for an image made without one.
+    // Its UNORM view (ImageInfo::rawView; its only view when its format is not sRGB);
+    // GraphError for an sRGB image made without one.
     VkImageView rawView(ImageRef ref) const;
     VkExtent2D extent(ImageRef ref) const { return resource(ref.resource).extent; }
     VkFormat format(ImageRef ref) const { return resource(ref.resource).format; }

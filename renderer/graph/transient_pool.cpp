@@ -20,7 +20,7 @@ template <typename T> void TransientPool::retire(T&& resource) {
 
 vk::GpuImage& TransientPool::image(const std::string& name, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
                                    bool raw) {
-    const VkFormat rawFormat = raw ? vk::rawFormatOf(format) : VK_FORMAT_UNDEFINED;
+    const VkFormat rawFormat = raw && vk::rawFormatOf(format) != format ? vk::rawFormatOf(format) : VK_FORMAT_UNDEFINED;
     auto it = images_.find(name);
     if (it != images_.end()) {
         const vk::ImageDesc& desc = it->second.desc();

@@ -10,9 +10,9 @@ namespace sw::render {
 void LitPass::declare(FrameState& frame, const ScenePassContext& scene) {
     graph::GraphBuilder& graph = frame.graph;
     graph::PassBuilder pass = graph.addPass("lit", graph::PassKind::Graphics);
-    // With a raw view: the post chain's edge taps read its bytes without the sRGB decode.
+    // With a raw view where the post chain's edge taps read its bytes without the sRGB decode.
     graph::ImageInfo color = frame.sceneImage(scene.formats.color);
-    color.rawView = true;
+    color.rawView = frame.rawSceneColour;
     frame.color = pass.color(graph.createImage("scene colour", color), graph::Load::Clear, kBackground);
     frame.depth = pass.depth(graph.createImage("scene depth", frame.sceneImage(scene.formats.depth)), graph::Load::Clear, 1.0f);
     pass.sample(frame.shadowMap);

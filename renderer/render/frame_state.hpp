@@ -57,6 +57,7 @@ struct FrameState {
     std::optional<BloodFilmInput> bloodFilm;
     std::vector<TransparentDraw> transparent;
     float renderScale = 1.0f; // of the output's size, where the 3D frame and its post effects render
+    bool rawSceneColour = false; // the post chain reads the scene colour's raw view (PostEffect::readsRawColour)
 
     // An image of the 3D frame: `relative` times its size (RenderSettings::renderScale).
     graph::ImageInfo sceneImage(VkFormat format, float relative = 1.0f) const { return {format, relative * renderScale}; }

@@ -185,6 +185,7 @@ PerceptualReference::PerceptualReference(PerceptualReference&&) noexcept = defau
 PerceptualReference& PerceptualReference::operator=(PerceptualReference&&) noexcept = default;
 
 PerceptualError PerceptualReference::compare(const Rgba8Image& image) const {
+    if (!reference_) throw std::logic_error("perceptual error: a reference that was moved from");
     const Planes& ref = *reference_;
     if (image.width != ref.width || image.height != ref.height)
         throw std::invalid_argument("perceptual error: a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
@@ -209,9 +210,13 @@ PerceptualError PerceptualReference::compare(const Rgba8Image& image) const {
     PerceptualError result;
     if (errors.empty()) return result;
     result.mean = sum / double(errors.size());
-    const size_t at = std::min(errors.size() - 1, static_cast<size_t>(0.95 * double(errors.size())));
-    std::nth_element(errors.begin(), errors.begin() + long(at), errors.end());
-    result.p95 = double(errors[at]);
+    // numpy's percentile: linear between the two ranks around 0.95 (n - 1).
+    const double rank = 0.95 * double(errors.size() - 1);
+    const size_t below = static_cast<size_t>(rank);
+    std::nth_element(errors.begin(), errors.begin() + long(below), errors.end());
+    const double low = double(errors[below]);
+    const double high = below + 1 < errors.size() ? double(*std::min_element(errors.begin() + long(below) + 1, errors.end())) : low;
+    result.p95 = low + (high - low) * (rank - double(below));
     return result;
 }
 

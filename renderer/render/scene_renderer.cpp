@@ -85,6 +85,7 @@ graph::ImageRef SceneRenderer::declareFrame(graph::GraphBuilder& graph, uint32_t
     const VkExtent2D scaled = graph.extentOf({formats().color, options_.renderScale});
     FrameState frame{graph, slot, scaled, view, frameUniforms(world_.world(), gpuScene_.bounds(), view), {}, stats_};
     frame.renderScale = options_.renderScale;
+    frame.rawSceneColour = std::any_of(post_.begin(), post_.end(), [](const auto& effect) { return effect->readsRawColour(); });
     frame.visible = visibleFrontToBack(gpuScene_.draws(), frame.lighting.frame.viewProjection, view.position, stats_.drawsCulled);
     for (FrameContributor* contributor : contributors_) contributor->beforeScene(frame);
 

@@ -95,7 +95,15 @@ GpuImage::GpuImage(const Device& device, Allocator& allocator, const ImageDesc& 
     info.mipLevels = desc.mipLevels;
     info.arrayLayers = desc.cube ? 6 : 1;
     if (desc.cube) info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
-    if (desc.rawViewFormat != VK_FORMAT_UNDEFINED) info.flags |= VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
+    // The two formats it is viewed in, listed: a device may then keep compressing it.
+    const VkFormat viewFormats[] = {desc.format, desc.rawViewFormat};
+    VkImageFormatListCreateInfo formatList{VK_STRUCTURE_TYPE_IMAGE_FORMAT_LIST_CREATE_INFO};
+    formatList.viewFormatCount = 2;
+    formatList.pViewFormats = viewFormats;
+    if (desc.rawViewFormat != VK_FORMAT_UNDEFINED) {
+        info.flags |= VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
+        info.pNext = &formatList;
+    }
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;

@@ -50,7 +50,8 @@ struct ImageDesc {
     VkFormat rawViewFormat = VK_FORMAT_UNDEFINED;
 };
 
-// The UNORM format with an sRGB format's bytes (the format itself for any other).
+// The UNORM format with an sRGB format's bytes (the format itself for any other: its bytes
+// need no other view).
 VkFormat rawFormatOf(VkFormat format);
 
 class GpuImage {

@@ -65,6 +65,10 @@ TEST(AutoFront, ChoosesTheLowestErrorWithinTheBudgetElseTheFastest) {
     EXPECT_EQ(chooseFromFront(entries, 40.0), 1u); // not ps1.1 at 35 ms: ps2.0 is faster and better
     EXPECT_EQ(chooseFromFront(entries, 20.0), 3u);
     EXPECT_EQ(chooseFromFront(entries, 5.0), 3u); // nothing fits: the fastest
+    // Two as fast: the fastest that is not dominated, the better one.
+    std::vector<FrontEntry> tied{entry(Tier::PS11, 0.5f, 10, 0.3), entry(Tier::PS11, 0.75f, 10, 0.2)};
+    markDominated(tied);
+    EXPECT_EQ(chooseFromFront(tied, 5.0), 1u);
 }
 
 TEST(AutoFront, WritesEachEntryWithTheSummaryKeys) {
@@ -77,8 +81,13 @@ TEST(AutoFront, WritesEachEntryWithTheSummaryKeys) {
     EXPECT_EQ(json["chosen"]["tier"], "ps1.1");
     EXPECT_EQ(json["chosen"]["ps11_lighting"], "multipass");
     EXPECT_DOUBLE_EQ(json["chosen"]["render_scale"].get<double>(), 0.75);
-    EXPECT_DOUBLE_EQ(json["front"][0]["ms"].get<double>(), 50.123);
-    EXPECT_DOUBLE_EQ(json["chosen"]["error"].get<double>(), 0.123457);
+    // Full precision: what decided the dominance.
+    EXPECT_DOUBLE_EQ(json["front"][0]["ms"].get<double>(), 50.12345);
+    EXPECT_DOUBLE_EQ(json["chosen"]["error"].get<double>(), 0.1234567);
+    std::string problem;
+    const auto back = entryFromJson(json["chosen"], problem);
+    ASSERT_TRUE(back.has_value()) << problem;
+    EXPECT_EQ(back->configuration, front.entries[1].configuration);
     EXPECT_EQ(json["chosen"]["dominated"], false);
     EXPECT_EQ(json["cached"], false);
 }
@@ -134,6 +143,12 @@ TEST_F(AutoFrontCache, MeasuresAgainForAnyDamage) {
         {"unknown tier", [](const auto& file) { rewrite(file, [](auto& j) { j["entries"][0]["tier"] = "ps4.0"; }); }},
         {"scale out of range", [](const auto& file) { rewrite(file, [](auto& j) { j["entries"][0]["render_scale"] = 2.0; }); }},
         {"entries not an array", [](const auto& file) { rewrite(file, [](auto& j) { j["entries"] = 5; }); }},
+        // A field of another type is a bad entry, never an exception out of the reader.
+        {"ms a string", [](const auto& file) { rewrite(file, [](auto& j) { j["entries"][0]["ms"] = "fast"; }); }},
+        {"ms null", [](const auto& file) { rewrite(file, [](auto& j) { j["entries"][0]["ms"] = nullptr; }); }},
+        {"tier a number", [](const auto& file) { rewrite(file, [](auto& j) { j["entries"][0]["tier"] = 3; }); }},
+        {"key a number", [](const auto& file) { rewrite(file, [](auto& j) { j["key"] = 5; }); }},
+        {"an entry a list", [](const auto& file) { rewrite(file, [](auto& j) { j["entries"][1] = nlohmann::json::array(); }); }},
     };
     for (const auto& [name, damage] : damages) {
         cache.write(measured());

@@ -22,9 +22,10 @@ TEST(PerceptualError, AgreesWithFlipEvaluatorOnEveryCase) {
         const auto reference = sw::render::readPng(kCases / (name + "-reference.png"));
         const auto test = sw::render::readPng(kCases / (name + "-test.png"));
         const sw::render::PerceptualError error = sw::render::perceptualError(reference, test);
-        // The percentile is interpolated differently from numpy's: a looser bound.
         EXPECT_NEAR(error.mean, values["mean"].get<double>(), 5e-4) << name;
-        EXPECT_NEAR(error.p95, values["p95"].get<double>(), 5e-3) << name;
+        // The tail moves more than the mean where blue-yellow dominates (hue-shift: 0.0023),
+        // the one filter whose two Gaussians are merged into one.
+        EXPECT_NEAR(error.p95, values["p95"].get<double>(), 3e-3) << name;
     }
 }
 

@@ -189,7 +189,7 @@ $tap_rows
 Where the time goes: the chain's one full-resolution pass pays the floor like any pass,
 about a fifth of ps2.0's lit pass and more of ps1.1's, so on this device a quarter of
 the lit pass leaves room for the floor and a few taps only; the glow's three small passes
-cost about a millisecond each, mostly the rasteriser's hand-off between passes rather
+cost about two milliseconds each, mostly the rasteriser's hand-off between passes rather
 than their pixels. Before the chain was folded, the same scene spent 37.6 ms (ps2.0)
 and 43.3 ms (ps3.0) in post against 30 to 36 ms lit (issue 14).
 

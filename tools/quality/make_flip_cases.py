@@ -27,7 +27,7 @@ base = rgb(x, 0.5 * y + 0.2, 1.0 - x)
 checker = ((np.floor(x * 12) + np.floor(y * 8)) % 2).astype(float)
 cases = {
     # A gradient against itself a little brighter: colour error only.
-    "gradient-brighter": (base, base * 1.08 + 0.02),
+    "gradient-brighter": (base, rgb(*np.moveaxis(base * 1.08 + 0.02, -1, 0))),
     # Hard edges against the same edges softened: the feature term.
     "checker-soft": (rgb(checker, checker, checker),
                      rgb(*[(checker + np.roll(checker, 1, 1) + np.roll(checker, 1, 0)) / 3] * 3)),

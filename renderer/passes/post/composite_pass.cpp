@@ -67,7 +67,7 @@ void CompositePass::declare(FrameState& frame, const CompositeTerms& terms) {
 }
 
 void CompositePass::declarePass(FrameState& frame, const CompositeTerms& terms, Variant variant, uint32_t index) {
-    const vk::Pipeline& chosen = pipeline(variant);
+    const VkPipeline chosen = pipeline(variant).get();
     const std::string name = index == 0 ? "post" : "post " + std::to_string(index + 1);
     graph::PassBuilder pass = frame.graph.addPass(name, graph::PassKind::Graphics);
     const graph::ImageRef source = frame.color, depth = frame.depth;
@@ -80,7 +80,7 @@ void CompositePass::declarePass(FrameState& frame, const CompositeTerms& terms, 
     if (glow) pass.sample(*glow);
     frame.color = pass.color(frame.graph.createImage(name + " colour", frame.sceneImage(colorFormat_)), graph::Load::Discard);
     frame.stats.postPasses++;
-    pass.record([this, &chosen, source, depth, rawTaps, depthTaps, glow, grade, index](graph::PassContext& context) {
+    pass.record([this, chosen, source, depth, rawTaps, depthTaps, glow, grade, index](graph::PassContext& context) {
         const VkDescriptorImageInfo frameImage{nearest_.get(), context.view(source), context.layout(source)};
         std::array<VkDescriptorImageInfo, SW_COMPOSITE_BINDINGS> images;
         images.fill(frameImage); // what a variant does not read
@@ -102,7 +102,7 @@ void CompositePass::declarePass(FrameState& frame, const CompositeTerms& terms, 
             push.curve1 = grade->curves[1];
             push.curve2 = grade->curves[2];
         }
-        triangle_.draw(context.cmd(), chosen.get(), set_.pipelineLayout.get(), set, std::as_bytes(std::span(&push, 1)));
+        triangle_.draw(context.cmd(), chosen, set_.pipelineLayout.get(), set, std::as_bytes(std::span(&push, 1)));
     });
 }
 

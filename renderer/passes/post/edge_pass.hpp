@@ -23,8 +23,12 @@ inline constexpr EdgeStrengths kEdgeStrengths{};
 
 class EdgePass : public PostEffect {
 public:
-    explicit EdgePass(const PostEffectSetup&) {}
+    explicit EdgePass(const PostEffectSetup& setup) : tier_(setup.tier) {}
     void declare(FrameState&, CompositeTerms& terms) override { terms.edges = true; }
+    bool readsRawColour() const override { return tier_ != tiers::Tier::PS11; } // ps1.1's taps are its colour
+
+private:
+    tiers::Tier tier_;
 };
 
 } // namespace sw::render

@@ -4,7 +4,8 @@
 // across and down there, and added back over the frame by the post chain's composite pass
 // (composite_pass.hpp), one bilinear tap per pixel:
 //   bright pass: four bilinear taps between texels cover the 4x4 block under a quarter-size
-//                texel, each above the threshold keeping its hue;
+//                texel (about, where the size does not divide by 4), each above the
+//                threshold keeping its hue;
 //   blur: two separable passes, 5 taps (1 4 6 4 1) at ps2.0, 9 taps (binomial, 9 texels
 //         wide) at ps3.0, a quarter-size texel (4 pixels) apart.
 // ps1.1 has none: its 8 slots and 4 interpolated reads do not make a blur worth having.

@@ -37,7 +37,6 @@ struct CompositeTerms {
         std::array<glm::vec4, 3> curves{}; // ps1.1: each channel's quadratic Bezier
     };
     std::optional<Grade> grade; // grade the colours (grade_pass.hpp)
-    bool any() const { return edges || glow || grade; }
 };
 
 class PostEffect {
@@ -46,6 +45,8 @@ public:
     // Declares the effect's own passes (reading frame.color as the scene left it) and adds
     // its term to `terms`.
     virtual void declare(FrameState& frame, CompositeTerms& terms) = 0;
+    // Whether its term reads the scene colour's raw view (the lit pass then makes one).
+    virtual bool readsRawColour() const { return false; }
 };
 
 struct PostEffectKind {
