@@ -1,6 +1,6 @@
 #pragma once
 // A particle pool and its billboards in a frame: the compute pass "particles" steps the
-// pool with the frame's emitters, then sorts (ps3.0) and expands the alive list for the
+// pool with the frame's emitters, then sorts (ps2.0, ps3.0) and expands the alive list for the
 // view; the billboards are one blended draw of the transparent pass. A blood field in the
 // same frame takes the step's deposits (takeDeposits) in a pass of its own.
 #include "frame_state.hpp"

@@ -65,10 +65,12 @@ vk::Pipeline buildBillboardPipeline(vk::Context& context, VkPipelineLayout layou
 
 ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::Tier tier, VkFormat colorFormat,
                            VkFormat depthFormat, const sims::GpuParticles& particles, uint32_t framesInFlight)
-    : context_(context), particles_(particles) {
+    : context_(context), particles_(particles), soft_(tier >= tiers::Tier::PS20) {
     const auto& device = context.device();
-    const bool sortedAndSoft = tier == tiers::Tier::PS30;
-    if (sortedAndSoft) sort_ = std::make_unique<ParticleSort>(context, particles);
+    // Blending in order asks nothing more of the pixel shader than adding does: the sort is
+    // compute work, which no pixel shader tier limits.
+    const bool sorted = tier >= tiers::Tier::PS20;
+    if (sorted) sort_ = std::make_unique<ParticleSort>(context, particles);
     instances_ = vk::GpuBuffer(device, context.allocator(), VkDeviceSize{particles.capacity()} * sizeof(sims::gpu::ParticleInstance),
                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                vk::MemoryUse::DeviceLocal, "particle instances");
@@ -104,8 +106,8 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
         shaders.get({"sims/particle_billboard.vert", shader::Stage::Vertex, {}, tier}).module.get();
     const VkShaderModule fragment =
         shaders.get({"sims/particle_billboard.frag", shader::Stage::Fragment, {}, tier}).module.get();
-    drawPipeline_ = buildBillboardPipeline(context, drawSet_.pipelineLayout.get(), vertex, fragment, sortedAndSoft,
-                                           colorFormat, depthFormat);
+    drawPipeline_ = buildBillboardPipeline(context, drawSet_.pipelineLayout.get(), vertex, fragment, sorted, colorFormat,
+                                           depthFormat);
 }
 
 ParticlePass::~ParticlePass() = default;

@@ -1,15 +1,15 @@
 #pragma once
 // Draws a GpuParticles pool as camera-facing billboards with one indirect draw.
 // Two calls per frame, after the pool's step:
-//   recordPrepare(cmd, camera)  outside any render pass: (ps3.0) sorts the alive list back
-//                               to front, then expands it into instances;
+//   recordPrepare(cmd, camera)  outside any render pass: (ps2.0, ps3.0) sorts the alive list
+//                               back to front, then expands it into instances;
 //   recordDraw(cmd, slot, camera, depth) inside an already-begun dynamic-rendering pass whose
 //                               formats were given at construction, after the opaque geometry
 //                               (the transparent pass, particle_system.hpp).
-// Blending: colours are premultiplied. ps3.0 blends ONE, ONE_MINUS_SRC_ALPHA in sorted
-// order (additive effects carry alpha 0, so both kinds share one pipeline) and fades each
-// billboard where it nears the scene's depth (soft particles), so it needs the scene depth
-// readable (readsSceneDepth()); ps1.1 and ps2.0 blend ONE, ONE: everything adds, unsorted,
+// Blending: colours are premultiplied. ps2.0 and ps3.0 blend ONE, ONE_MINUS_SRC_ALPHA in
+// sorted order (additive effects carry alpha 0, so both kinds share one pipeline) and fade
+// each billboard where it nears the scene's depth (soft particles), so they need the scene
+// depth readable (readsSceneDepth()). ps1.1 blends ONE, ONE: everything adds, unsorted,
 // and the quad's edge shows where it cuts the scene. Depth is tested, never written.
 #include "particle_sort.hpp"
 #include "frame_state.hpp"
@@ -40,7 +40,7 @@ struct ParticleCamera {
 // The billboards' camera: the view's matrices, its right, up and forward, its eye.
 ParticleCamera particleCameraFor(const View& view);
 
-// How far in front of the scene a ps3.0 billboard starts to fade (metres): the width of
+// How far in front of the scene a billboard starts to fade (metres, ps2.0 and ps3.0): the width of
 // the soft edge where smoke or spray meets a wall.
 inline constexpr float kSoftParticleFadeDistance = 0.3f;
 
@@ -57,7 +57,7 @@ public:
     // scene depth bound (read-only) to the pass; it must have a view when readsSceneDepth().
     // `slot` is the frame in flight (its own copy of the depth's descriptor set).
     void recordDraw(VkCommandBuffer cmd, uint32_t slot, const ParticleCamera& camera, const SampledDepth& depth = {});
-    bool readsSceneDepth() const { return sort_ != nullptr; }
+    bool readsSceneDepth() const { return soft_; }
     // The billboards in draw order, as the expand wrote them (tests read it back).
     VkBuffer instanceBuffer() const { return instances_.get(); }
     vk::GpuBuffer& instances() { return instances_; }
@@ -65,7 +65,8 @@ public:
 private:
     vk::Context& context_;
     const sims::GpuParticles& particles_;
-    std::unique_ptr<ParticleSort> sort_; // ps3.0 only
+    bool soft_;                          // ps2.0, ps3.0: fades into the scene's depth
+    std::unique_ptr<ParticleSort> sort_; // ps2.0, ps3.0
     vk::GpuBuffer instances_, corners_;
     std::unique_ptr<vk::StorageBufferSet> expandSet_;
     vk::Pipeline expandPipeline_;

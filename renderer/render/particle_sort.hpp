@@ -1,6 +1,6 @@
 #pragma once
-// Back-to-front order of a GpuParticles pool's alive list, on the GPU, for ps3.0's
-// alpha-blended billboards: a bitonic sort of (view-depth key, alive index) pairs.
+// Back-to-front order of a GpuParticles pool's alive list, on the GPU, for the alpha-blended
+// billboards of ps2.0 and ps3.0: a bitonic sort of (view-depth key, alive index) pairs.
 // The network is recorded for the pool's whole capacity, but each dispatch is indirect
 // and takes its size from the frame's alive count (particle_sort_args.comp): a frame
 // with a few hundred particles runs one block pass, one with none runs nothing.

@@ -101,9 +101,9 @@ effect)
   "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --effect "$source_root/assets/effects/sparks.json" \
     --frames 30 --headless --width 160 --height 90 >"$work/out" 2>"$work/err" || fail "--effect exited $?: $(cat "$work/err")"
   grep -q "gpu particles" "$work/out" || fail "no particle pass in the frame: $(cat "$work/out")"
-  # ps3.0 sorts its alpha-blended smoke and fades it into the scene in the transparent pass,
-  # which samples the depth it tests against, before the edges read that depth too; ps2.0
-  # adds it there, testing depth only.
+  # ps2.0 and ps3.0 sort their alpha-blended smoke and fade it into the scene in the
+  # transparent pass, which samples the depth it tests against (before the edges read that
+  # depth too at ps3.0); ps1.1 adds it, testing depth only.
   for tier in ps2.0 ps3.0; do
     "$sweetwater" view "$source_root/assets/scenes/courtyard.gltf" --effect "$source_root/assets/effects/smoke.json" \
       --edges --tier "$tier" --frames 40 --headless --width 160 --height 90 --validation --summary "$work/smoke-$tier.json" \
@@ -113,8 +113,9 @@ effect)
     sed -n '/\. transparent (graphics)/,/^  [0-9]*\. /p' "$work/graph-$tier" >"$work/transparent-$tier"
     grep -q "reads   scene depth: read-only depth" "$work/transparent-$tier" || fail "no read-only depth at $tier: $(cat "$work/graph-$tier")"
   done
-  grep -q "reads   scene depth: sampled" "$work/transparent-ps3.0" || fail "ps3.0 does not sample depth: $(cat "$work/graph-ps3.0")"
-  if grep -q "reads   scene depth: sampled" "$work/transparent-ps2.0"; then fail "ps2.0 samples depth: $(cat "$work/graph-ps2.0")"; fi
+  for tier in ps2.0 ps3.0; do
+    grep -q "reads   scene depth: sampled" "$work/transparent-$tier" || fail "$tier does not sample depth: $(cat "$work/graph-$tier")"
+  done
   python3 - "$work" <<'PY' || fail "summaries: $(cat "$work"/smoke-*.json)"
 import json, sys
 ps20 = json.load(open(f"{sys.argv[1]}/smoke-ps2.0.json"))

@@ -1,6 +1,6 @@
 // The billboard pass at every tier: pipelines build from shaders that fit the tier, and
 // an indirect draw of the pool's alive particles lights the pixels under them only. At
-// ps3.0 the billboards are sorted back to front on the GPU and fade into the scene's depth.
+// ps2.0 and ps3.0 the billboards are sorted back to front on the GPU and fade into the scene's depth.
 #include "particle_gpu_fixture.hpp"
 #include "particle_pass.hpp"
 
@@ -25,7 +25,7 @@ render::ParticleCamera clipSpaceCamera() {
 
 // Renders the pool's particles in front of a wall at depth `wall` (1: nothing but the far
 // plane), returns RGBA8 pixels. The depth is cleared by a copy and bound as the tier's
-// pass binds it: written at ps1.1 and ps2.0, read-only and sampled at ps3.0.
+// pass binds it: written at ps1.1, read-only and sampled at ps2.0 and ps3.0.
 std::vector<uint8_t> render(vk::Context& context, GpuParticles& pool, tiers::Tier tier, float wall = 1.0f) {
     const auto& device = context.device();
     render::ShaderLibrary shaders(device, render::sourceRoot() / "shaders", shader::SpirvCache::defaultDirectory());
@@ -121,7 +121,7 @@ TEST_P(ParticlePassTest, DrawsTheAliveParticlesWhereTheyAre) {
     EXPECT_EQ(red(pixels, kSize / 2 + kSize / 4, kSize / 2), 0) << "the quad ends at its half size";
 }
 
-TEST_P(ParticlePassTest, OnlyPs30FadesABillboardIntoTheWallBehindIt) {
+TEST_P(ParticlePassTest, AbovePs11ABillboardFadesIntoTheWallBehindIt) {
     GpuParticles pool(*context, 8);
     spotsAtMidDepth(pool, 1, 0.5f);
     const float gap = 0.1f; // a third of kSoftParticleFadeDistance in front of the wall
@@ -131,10 +131,10 @@ TEST_P(ParticlePassTest, OnlyPs30FadesABillboardIntoTheWallBehindIt) {
     const int free = red(open, kSize / 2, kSize / 2);
     EXPECT_NEAR(free, 128, 2) << "half-bright white at the spot's centre";
     EXPECT_EQ(red(behindIt, kSize / 2, kSize / 2), 0) << "the depth test hides a billboard behind the wall";
-    if (GetParam() == tiers::Tier::PS30) {
+    if (GetParam() != tiers::Tier::PS11) {
         EXPECT_NEAR(red(nearWall, kSize / 2, kSize / 2), free * gap / render::kSoftParticleFadeDistance, 3);
     } else {
-        EXPECT_EQ(red(nearWall, kSize / 2, kSize / 2), free) << "below ps3.0 the quad cuts the wall with a hard edge";
+        EXPECT_EQ(red(nearWall, kSize / 2, kSize / 2), free) << "ps1.1's quad cuts the wall with a hard edge";
     }
 }
 
