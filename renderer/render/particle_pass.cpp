@@ -37,7 +37,7 @@ static_assert(sizeof(gpu::BillboardPush) == 128, "within the 128 bytes every dev
 constexpr float kCorners[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
 
 vk::Pipeline buildBillboardPipeline(vk::Context& context, VkPipelineLayout layout, VkShaderModule vertex,
-                                    VkShaderModule fragment, bool premultipliedAlpha, VkFormat color, VkFormat depthFormat) {
+                                    VkShaderModule fragment, VkFormat color, VkFormat depthFormat) {
     const VkVertexInputBindingDescription bindings[] = {
         {0, 2 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX},
         {1, sizeof(sims::gpu::ParticleInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
@@ -54,7 +54,7 @@ vk::Pipeline buildBillboardPipeline(vk::Context& context, VkPipelineLayout layou
     desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
     desc.cull = VK_CULL_MODE_NONE; // a billboard has no back to cull
     desc.depthWrite = false;       // particles never hide each other by depth
-    desc.blend = premultipliedAlpha ? vk::Blend::PremultipliedAlpha : vk::Blend::Additive;
+    desc.blend = vk::Blend::PremultipliedAlpha; // additive effects carry alpha 0
     desc.color = color;
     desc.depth = depthFormat;
     desc.name = "particle billboards";
@@ -67,10 +67,10 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
                            VkFormat depthFormat, const sims::GpuParticles& particles, uint32_t framesInFlight)
     : context_(context), particles_(particles), soft_(tier >= tiers::Tier::PS20) {
     const auto& device = context.device();
-    // Blending in order asks nothing more of the pixel shader than adding does: the sort is
-    // compute work, which no pixel shader tier limits.
-    const bool sorted = tier >= tiers::Tier::PS20;
-    if (sorted) sort_ = std::make_unique<ParticleSort>(context, particles);
+    // Blending in order asks nothing more of the pixel shader than adding does, and the sort
+    // is compute work, which no pixel shader tier limits: every tier sorts (the games of
+    // DirectX 8 sorted their smoke on the CPU).
+    sort_ = std::make_unique<ParticleSort>(context, particles);
     instances_ = vk::GpuBuffer(device, context.allocator(), VkDeviceSize{particles.capacity()} * sizeof(sims::gpu::ParticleInstance),
                                VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                vk::MemoryUse::DeviceLocal, "particle instances");
@@ -87,13 +87,11 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
     // Order matches the SW_PARTICLE_EXPAND_BINDING_* numbers.
     std::vector<VkBuffer> expandBuffers{particles.particleBuffer(), particles.aliveBuffer(), particles.countersBuffer(),
                                         particles.emitterBuffer(), instances_.get()};
-    if (sort_) expandBuffers.push_back(sort_->order());
+    expandBuffers.push_back(sort_->order());
     expandSet_ = std::make_unique<vk::StorageBufferSet>(
         device, expandBuffers, static_cast<uint32_t>(sizeof(sims::gpu::ParticleExpandPushConstants)), "particle expand");
-    std::vector<shader::Define> expandDefines;
-    if (sort_) expandDefines.push_back({"SORTED", ""});
     expandPipeline_ = vk::createComputePipeline(device, context.pipelineCache().get(), expandSet_->layout(),
-                                                sims::compileSimsShader(context.cacheDirectory(), "particle_expand.comp", expandDefines),
+                                                sims::compileSimsShader(context.cacheDirectory(), "particle_expand.comp", {}),
                                                 "particle expand");
 
     const VkDescriptorSetLayoutBinding depthBinding{SW_BILLBOARD_BINDING_SCENE_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
@@ -106,15 +104,14 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
         shaders.get({"sims/particle_billboard.vert", shader::Stage::Vertex, {}, tier}).module.get();
     const VkShaderModule fragment =
         shaders.get({"sims/particle_billboard.frag", shader::Stage::Fragment, {}, tier}).module.get();
-    drawPipeline_ = buildBillboardPipeline(context, drawSet_.pipelineLayout.get(), vertex, fragment, sorted, colorFormat,
-                                           depthFormat);
+    drawPipeline_ = buildBillboardPipeline(context, drawSet_.pipelineLayout.get(), vertex, fragment, colorFormat, depthFormat);
 }
 
 ParticlePass::~ParticlePass() = default;
 
 void ParticlePass::recordPrepare(VkCommandBuffer cmd, const ParticleCamera& camera) {
     const auto& device = context_.device();
-    if (sort_) sort_->record(cmd, camera.eye, camera.forward);
+    sort_->record(cmd, camera.eye, camera.forward);
     // The step's writes before the expand reads them; the last frame's draw before the
     // expand overwrites its instances.
     vk::memoryBarrier(device, cmd,

@@ -1,16 +1,16 @@
 #pragma once
 // Draws a GpuParticles pool as camera-facing billboards with one indirect draw.
 // Two calls per frame, after the pool's step:
-//   recordPrepare(cmd, camera)  outside any render pass: (ps2.0, ps3.0) sorts the alive list
-//                               back to front, then expands it into instances;
+//   recordPrepare(cmd, camera)  outside any render pass: sorts the alive list back to front,
+//                               then expands it into instances;
 //   recordDraw(cmd, slot, camera, depth) inside an already-begun dynamic-rendering pass whose
 //                               formats were given at construction, after the opaque geometry
 //                               (the transparent pass, particle_system.hpp).
-// Blending: colours are premultiplied. ps2.0 and ps3.0 blend ONE, ONE_MINUS_SRC_ALPHA in
-// sorted order (additive effects carry alpha 0, so both kinds share one pipeline) and fade
-// each billboard where it nears the scene's depth (soft particles), so they need the scene
-// depth readable (readsSceneDepth()). ps1.1 blends ONE, ONE: everything adds, unsorted,
-// and the quad's edge shows where it cuts the scene. Depth is tested, never written.
+// Blending: colours are premultiplied, blended ONE, ONE_MINUS_SRC_ALPHA in sorted order at
+// every tier (additive effects carry alpha 0, so both kinds share one pipeline). ps2.0
+// and ps3.0 also fade each billboard where it nears the scene's depth (soft particles), so
+// they need the scene depth readable (readsSceneDepth()); at ps1.1 the quad's edge shows
+// where it cuts the scene. Depth is tested, never written.
 #include "particle_sort.hpp"
 #include "frame_state.hpp"
 #include "shader_library.hpp"
@@ -66,7 +66,7 @@ private:
     vk::Context& context_;
     const sims::GpuParticles& particles_;
     bool soft_;                          // ps2.0, ps3.0: fades into the scene's depth
-    std::unique_ptr<ParticleSort> sort_; // ps2.0, ps3.0
+    std::unique_ptr<ParticleSort> sort_;
     vk::GpuBuffer instances_, corners_;
     std::unique_ptr<vk::StorageBufferSet> expandSet_;
     vk::Pipeline expandPipeline_;

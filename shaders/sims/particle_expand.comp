@@ -1,7 +1,7 @@
 #version 460
-// Rendering's first pass, after the step: one billboard instance per alive particle, in
-// alive-list order (SORTED: in the sort's order, back to front), with its size and premultiplied colour read off the emitter's
-// curves at its life fraction. Dispatched indirectly over the alive count.
+// Rendering's first pass, after the step and the sort: one billboard instance per alive
+// particle, in the sort's order (back to front), with its size and premultiplied colour
+// read off the emitter's curves at its life fraction. Dispatched indirectly over the alive count.
 #include "sims/particle_shared.h"
 
 layout(local_size_x = SW_PARTICLE_GROUP_SIZE) in;
@@ -12,18 +12,12 @@ layout(std430, binding = SW_PARTICLE_EXPAND_BINDING_ALIVE) readonly buffer Alive
 layout(std430, binding = SW_PARTICLE_EXPAND_BINDING_COUNTERS) readonly buffer Counters { ParticleCounters counters; };
 layout(std430, binding = SW_PARTICLE_EXPAND_BINDING_EMITTERS) readonly buffer Emitters { ParticleEmitter emitters[]; };
 layout(std430, binding = SW_PARTICLE_EXPAND_BINDING_INSTANCES) writeonly buffer Instances { ParticleInstance instances[]; };
-#ifdef SORTED
 layout(std430, binding = SW_PARTICLE_EXPAND_BINDING_ORDER) readonly buffer Order { ParticleSortPair order[]; };
-#endif
 
 void main() {
     const uint i = gl_GlobalInvocationID.x;
     if (i >= counters.alive[pc.list]) return;
-#ifdef SORTED
     const uint slot = order[i].index;
-#else
-    const uint slot = i;
-#endif
     const Particle p = particles[aliveLists[pc.list * pc.capacity + slot]];
     const ParticleEmitter em = emitters[p.emitter];
     const float segment = clamp(p.age / p.lifetime, 0.0, 1.0) * float(SW_PARTICLE_CURVE_KEYS - 1u);

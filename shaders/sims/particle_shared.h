@@ -36,7 +36,7 @@ using uint = uint32_t;
 #define SW_PARTICLE_EXPAND_BINDING_COUNTERS 2
 #define SW_PARTICLE_EXPAND_BINDING_EMITTERS 3
 #define SW_PARTICLE_EXPAND_BINDING_INSTANCES 4
-#define SW_PARTICLE_EXPAND_BINDING_ORDER 5 // sorted expands only: ParticleSortPair per instance
+#define SW_PARTICLE_EXPAND_BINDING_ORDER 5 // the sort's ParticleSortPair per instance
 
 // The back-to-front sort of ps3.0's alpha-blended billboards (renderer/render/particle_sort.*):
 // a bitonic network over (key, alive index) pairs. Blocks of SW_PARTICLE_SORT_BLOCK pairs

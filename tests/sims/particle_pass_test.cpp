@@ -1,6 +1,7 @@
 // The billboard pass at every tier: pipelines build from shaders that fit the tier, and
-// an indirect draw of the pool's alive particles lights the pixels under them only. At
-// ps2.0 and ps3.0 the billboards are sorted back to front on the GPU and fade into the scene's depth.
+// an indirect draw of the pool's alive particles lights the pixels under them only. The
+// billboards are sorted back to front on the GPU; at ps2.0 and ps3.0 they fade into the
+// scene's depth.
 #include "particle_gpu_fixture.hpp"
 #include "particle_pass.hpp"
 
