@@ -82,7 +82,7 @@ private:
 } // namespace
 
 std::unique_ptr<LightingStrategy> lightingStrategyFor(tiers::Tier tier, Ps11Lighting ps11Lighting) {
-    if (tier == tiers::Tier::PS11 && ps11Lighting == Ps11Lighting::Multipass) return std::make_unique<MultipassLighting>();
+    if (litInSeveralPasses(tier, ps11Lighting)) return std::make_unique<MultipassLighting>();
     return std::make_unique<SinglePassLighting>();
 }
 

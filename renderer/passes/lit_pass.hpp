@@ -14,7 +14,7 @@ inline constexpr VkClearColorValue kBackground{{0.020f, 0.024f, 0.030f, 1.0f}};
 class LitPass {
 public:
     LitPass(tiers::Tier tier, Ps11Lighting ps11Lighting)
-        : lighting_(lightingStrategyFor(tier, ps11Lighting)), ps11Multipass_(ps11Lighting == Ps11Lighting::Multipass) {}
+        : lighting_(lightingStrategyFor(tier, ps11Lighting)), ps11Multipass_(litInSeveralPasses(tier, ps11Lighting)) {}
 
     // Sets how many of the frame's point lights the lighting's extra passes light per
     // pixel, before the light blocks are written.

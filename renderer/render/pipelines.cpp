@@ -83,7 +83,7 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
                                const TargetFormats& formats, tiers::Tier tier, Ps11Lighting ps11Lighting,
                                const std::set<LitVariant>& used)
     : context_(context), shaders_(shaders), layouts_(layouts), formats_(formats), tier_(tier),
-      extraPasses_(tier == tiers::Tier::PS11 && ps11Lighting == Ps11Lighting::Multipass) {
+      extraPasses_(litInSeveralPasses(tier, ps11Lighting)) {
     for (const LitVariant& variant : used) {
         // Ready before the first frame: the variant for as many lights as the tier has slots.
         lit({variant.features, variant.doubleSided, pointLightSlots(tier, variant.features, extraPasses_)});

@@ -41,6 +41,11 @@ inline const char* ps11LightingName(Ps11Lighting lighting) {
     return "?";
 }
 
+// Whether a tier lights in several passes with that lighting: ps1.1's multipass only.
+inline bool litInSeveralPasses(tiers::Tier tier, Ps11Lighting lighting) {
+    return tier == tiers::Tier::PS11 && lighting == Ps11Lighting::Multipass;
+}
+
 struct RenderSettings {
     uint32_t width = 1280;
     uint32_t height = 720;
