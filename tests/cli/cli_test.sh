@@ -53,7 +53,14 @@ bad-shader)
   grep -q undefinedThing "$work/shaders/lit.frag" || fail "could not break lit.frag (its text changed?)"
   line=$(grep -n undefinedThing "$work/shaders/lit.frag" | cut -d: -f1)
   SW_SOURCE_ROOT="$work" SW_CACHE_DIR="$work/cache" expect_error 1 "lit\.frag:$line: .*undefinedThing" \
-    view "$samples/Box.gltf" --headless ;;
+    view "$samples/Box.gltf" --headless
+  # A shader missing at run time: the error names the file, and the game refuses too.
+  rm "$work/shaders/lit.frag"
+  SW_SOURCE_ROOT="$work" SW_CACHE_DIR="$work/cache" expect_error 1 "shaders/lit\.frag: cannot open" \
+    view "$samples/Box.gltf" --headless
+  cp -r "$source_root/assets" "$work/assets"
+  SW_SOURCE_ROOT="$work" SW_CACHE_DIR="$work/cache" expect_error 1 "shaders/lit\.frag: cannot open" \
+    --headless --width 64 --height 48 ;;
 screenshot)
   "$sweetwater" view "$samples/BoxTextured.gltf" --screenshot "$work/shot.png" --width 200 --height 150 --frames 2 \
     >"$work/out" 2>"$work/err" || fail "exited $?: $(cat "$work/err")"
