@@ -1,5 +1,7 @@
 #include "auto_front.hpp"
 
+#include "json_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -63,11 +65,11 @@ size_t chooseFromFront(const std::vector<FrontEntry>& entries, double budgetMs) 
 }
 
 // The figures at full precision: a reader that checks the dominance again must see what
-// decided it. The scale as the summary gives it (0.7, not 0.69999998).
+// decided it. The scale as the summary gives it.
 nlohmann::json entryJson(const FrontEntry& entry) {
     return {{"tier", std::string(tiers::tierName(entry.configuration.tier))},
             {"ps11_lighting", render::ps11LightingName(entry.configuration.ps11Lighting)},
-            {"render_scale", std::round(double(entry.configuration.renderScale) * 1000.0) / 1000.0},
+            {"render_scale", settingForJson(entry.configuration.renderScale)},
             {"ms", entry.ms},
             {"error", entry.error},
             {"dominated", entry.dominated}};

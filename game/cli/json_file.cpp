@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -9,6 +10,8 @@
 #include <unistd.h>
 
 namespace sw::game {
+
+double settingForJson(float value) { return std::round(double(value) * 1000.0) / 1000.0; }
 
 void writeJsonFile(const std::filesystem::path& file, const nlohmann::json& json) {
     std::error_code error;

@@ -47,7 +47,7 @@ void writeSummary(const ViewOptions& options, const TierChoice& choice, const vk
     nlohmann::json summary;
     summary["tier"] = std::string(tiers::tierName(choice.settings.tier));
     summary["ps11_lighting"] = render::ps11LightingName(choice.settings.ps11Lighting);
-    summary["render_scale"] = std::round(double(choice.settings.renderScale) * 1000.0) / 1000.0;
+    summary["render_scale"] = settingForJson(choice.settings.renderScale);
     summary["file"] = options.file;
     summary["device"] = context.device().properties().deviceName;
     summary["width"] = choice.settings.width;

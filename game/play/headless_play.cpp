@@ -82,7 +82,7 @@ void writePlaySummary(const std::filesystem::path& file, const PlayResult& resul
     nlohmann::json summary;
     summary["tier"] = result.tier;
     summary["ps11_lighting"] = render::ps11LightingName(result.settings.ps11Lighting);
-    summary["render_scale"] = std::round(double(result.settings.renderScale) * 1000.0) / 1000.0; // 0.7, not 0.69999998
+    summary["render_scale"] = settingForJson(result.settings.renderScale);
     summary["result"] = result.result;
     summary["frames"] = result.frames;
     summary["steps"] = result.steps;

@@ -102,10 +102,15 @@ TEST(Compiler, MissingIncludeIsAnError) {
                  CompileError);
 }
 
-TEST(SpirvCache, SecondCompileComesFromCacheAndHeaderChangesMiss) {
-    TempDir dir;
+// a.frag and the header it includes, the shader the cache tests compile.
+void writeShader(const TempDir& dir) {
     dir.write("common.glsl", "vec4 baseColor() { return vec4(0.25); }\n");
     dir.write("a.frag", kShader);
+}
+
+TEST(SpirvCache, SecondCompileComesFromCacheAndHeaderChangesMiss) {
+    TempDir dir;
+    writeShader(dir);
     SpirvCache cache(dir.path() / "cache");
     const auto first = cache.compileFile(dir.path() / "a.frag", fragment());
     EXPECT_FALSE(first.fromCache);
@@ -123,8 +128,7 @@ TEST(SpirvCache, SecondCompileComesFromCacheAndHeaderChangesMiss) {
 
 TEST(SpirvCache, CorruptEntryIsRecompiled) {
     TempDir dir;
-    dir.write("common.glsl", "vec4 baseColor() { return vec4(0.25); }\n");
-    dir.write("a.frag", kShader);
+    writeShader(dir);
     SpirvCache cache(dir.path() / "cache");
     const auto first = cache.compileFile(dir.path() / "a.frag", fragment());
     for (const auto& entry : fs::directory_iterator(dir.path() / "cache" / "spirv")) {
@@ -140,8 +144,7 @@ TEST(SpirvCache, CorruptEntryIsRecompiled) {
 // shader is compiled again, the same words, with one warning naming the file.
 TEST(SpirvCache, DamageAnywhereInAnEntryIsCaughtAndRecompiled) {
     TempDir dir;
-    dir.write("common.glsl", "vec4 baseColor() { return vec4(0.25); }\n");
-    dir.write("a.frag", kShader);
+    writeShader(dir);
     SpirvCache cache(dir.path() / "cache");
     const auto first = cache.compileFile(dir.path() / "a.frag", fragment());
     const auto other = cache.compileFile(dir.path() / "a.frag", fragment({{"USE_RED", ""}, {"RED_LEVEL", "1.0"}}));
