@@ -40,4 +40,10 @@ JsonLine& JsonLine::addBool(const std::string& name, bool value) {
     return *this;
 }
 
+JsonLine& JsonLine::addNull(const std::string& name) {
+    key(name);
+    body_ += "null";
+    return *this;
+}
+
 } // namespace sw::bench

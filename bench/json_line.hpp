@@ -10,6 +10,7 @@ public:
     JsonLine& add(const std::string& key, double value); // non-finite values become null
     JsonLine& add(const std::string& key, long long value);
     JsonLine& addBool(const std::string& key, bool value); // named apart: a string literal would pick bool
+    JsonLine& addNull(const std::string& key);             // a figure that does not apply to this row
     std::string str() const { return "{" + body_ + "}"; }
 
 private:

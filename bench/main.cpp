@@ -46,17 +46,19 @@ int main(int argc, char** argv) {
         sw::vk::Context context(options);
         if (sim == "blood") {
             if (!json) std::printf("%s\n", sw::bench::bloodTableHeader().c_str());
+            sw::bench::BloodReferences references;
             for (const auto& setting : sw::bench::bloodSettings(quick)) {
                 if (setting.storage == sw::sims::BloodStorage::Fp16 && !context.device().supportsStorage16Bit()) {
                     std::fprintf(stderr, "swbench: %s has no 16-bit storage: fp16 rows skipped\n",
                                  context.device().properties().deviceName);
                     continue;
                 }
-                const auto result = sw::bench::runBloodSetting(context, setting);
-                const std::string line =
-                    json ? sw::bench::bloodJson(setting, result) : sw::bench::bloodTableRow(setting, result);
-                std::printf("%s\n", line.c_str());
-                std::fflush(stdout);
+                for (const auto& result : sw::bench::runBloodSetting(context, setting, references)) {
+                    const std::string line =
+                        json ? sw::bench::bloodJson(setting, result) : sw::bench::bloodTableRow(setting, result);
+                    std::printf("%s\n", line.c_str());
+                    std::fflush(stdout);
+                }
             }
         } else if (sim == "raster") {
             sw::render::ShaderLibrary shaders(context.device(), sw::render::sourceRoot() / "shaders",

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Regenerates the measured part of docs/sims.md from full `swbench blood|particles|sort --json` runs.
 
-    python3 bench/make_sims_doc.py build-sims/bench/swbench
+    python3 bench/make_sims_doc.py build/bench/swbench
 
 Everything above the marker line in docs/sims.md is kept; the tables below it are
 rewritten. With matplotlib installed it also writes docs/sims_blood.png (time per
@@ -27,13 +27,20 @@ def fmt(value, spec: str) -> str:
 
 
 def table(rows: list[dict]) -> str:
-    head = ("| grid | precision | steps | wet | threshold | ms/step | mass drift (rel) | min value | L1 vs reference |\n"
-            "|---:|:---|---:|---:|---:|---:|---:|---:|---:|\n")
+    head = ("| grid | precision | rounding | steps | wet | threshold | ms/step | mass drift (rel) | min value | "
+            "L1 vs reference | largest texel error | = CPU mirror |\n"
+            "|---:|:---|:---|---:|---:|---:|---:|---:|---:|---:|---:|:---|\n")
+    mirror = {True: "yes", False: "**NO**", None: "—"}
     body = "".join(
-        f"| {r['grid']}² | {r['precision']} | {r['steps']} | {r['wet_fraction']:.0%} | {r['threshold']:g} | "
-        f"{fmt(r['ms_per_step'], '.3f')} | {fmt(r['mass_drift_rel'], '.2e')} | {fmt(r['min_value'], '.2e')} | "
-        f"{fmt(r['l1_vs_reference'], '.2e')} |\n" for r in rows)
+        f"| {r['grid']}² | {r['precision']} | {r['rounding'] or '—'} | {r['steps']} | {r['wet_fraction']:.0%} | "
+        f"{r['threshold']:g} | {fmt(r['ms_per_step'], '.3f')} | {fmt(r['mass_drift_rel'], '.2e')} | "
+        f"{fmt(r['min_value'], '.2e')} | {fmt(r['l1_vs_reference'], '.2e')} | {fmt(r['max_abs_error'], '.2e')} | "
+        f"{mirror[r['equals_cpu_model']]} |\n" for r in rows)
     return head + body
+
+
+def label(row: dict) -> str:
+    return f"{row['precision']} {row['rounding']}" if row["rounding"] else row["precision"]
 
 
 def tile_ratios(rows: list[dict]) -> str:
@@ -66,13 +73,23 @@ def sort_table(rows: list[dict]) -> str:
     return head + body
 
 
-def plot(rows: list[dict]) -> str:
+def pyplot():
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        return plt
     except ImportError:
-        return "(matplotlib is not installed here: no plot; the tables hold the same figures.)\n"
+        return None
+
+
+NO_PLOT = "(matplotlib is not installed here: no plot; the tables hold the same figures.)\n"
+
+
+def plot(rows: list[dict]) -> str:
+    plt = pyplot()
+    if plt is None:
+        return NO_PLOT
     figure, axes = plt.subplots(figsize=(6, 4))
     for precision, marker in (("fixed32", "o"), ("fp32", "s"), ("fp16", "^")):
         points = [(r["ms_per_step"], r["l1_vs_reference"]) for r in rows
@@ -89,6 +106,30 @@ def plot(rows: list[dict]) -> str:
     return "![time per step against error](sims_blood.png)\n"
 
 
+def plot_against_steps(rows: list[dict]) -> str:
+    """The error of each storage and rounding against the run's length, threshold off."""
+    plt = pyplot()
+    if plt is None:
+        return NO_PLOT
+    figure, axes = plt.subplots(figsize=(6, 4))
+    runs: dict[str, list[tuple[int, float]]] = {}
+    for r in rows:
+        if r["threshold"] == 0 and r["l1_vs_reference"]:
+            runs.setdefault(label(r), []).append((r["steps"], r["l1_vs_reference"]))
+    for name, points in runs.items():
+        if len(points) > 1:
+            axes.plot(*zip(*sorted(points)), marker="o", label=name)
+    axes.axhline(1e-4, color="grey", linestyle=":", label="100k-step goal (fixed32)")
+    axes.set_xscale("log")
+    axes.set_yscale("log")
+    axes.set_xlabel("steps")
+    axes.set_ylabel("relative L1 vs double reference")
+    axes.legend(fontsize="small")
+    figure.tight_layout()
+    figure.savefig(DOC.parent / "sims_blood_steps.png", dpi=100)
+    return "![error against steps](sims_blood_steps.png)\n"
+
+
 def main() -> int:
     if len(sys.argv) != 2:
         print(__doc__)
@@ -101,10 +142,14 @@ def main() -> int:
     text = DOC.read_text() if DOC.exists() else ""
     kept = text.split(MARKER)[0].rstrip() + "\n\n" if MARKER in text else text
     generated = (f"{MARKER}\n\n"
-                 f"Produced by `python3 bench/make_sims_doc.py build-sims/bench/swbench` "
+                 f"Produced by `python3 bench/make_sims_doc.py build/bench/swbench` "
                  f"(`swbench blood|particles|sort --json`) on {platform.machine()}, {platform.system()}; the device is the "
                  f"first Vulkan device (llvmpipe when run in CI). Times are device timestamps per step.\n\n"
-                 f"### Accuracy (128² field, 25% wet)\n\n{table(accuracy)}\n"
+                 f"### Accuracy (128² field, 25% wet)\n\n"
+                 f"Each run with the threshold off prints a row at 1k, 3k, 10k, 30k and 100k steps (fp16 to 10k); "
+                 f"`= CPU mirror` says whether the GPU's fixed-point field equals `advanceFixed`'s bit for bit at "
+                 f"that step.\n\n{table(accuracy)}\n"
+                 f"### Error against steps\n\n{plot_against_steps(accuracy)}\n"
                  f"### Cost against grid size and wet area\n\n{table(timing)}\n"
                  f"### Active tiles: a 1% wet step against a fully wet step\n\n{tile_ratios(timing)}\n"
                  f"### Time against error\n\n{plot(rows)}\n"

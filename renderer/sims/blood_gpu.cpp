@@ -46,6 +46,7 @@ gpu::BloodPushConstants pushConstants(const BloodSurface& surface, const BloodPa
     push.thresholdFloat = static_cast<float>(params.threshold);
     push.thresholdFixed = thresholdSteps(params.threshold);
     push.dryFraction32 = dryFraction;
+    push.rounding = params.rounding == BloodRounding::Nearest ? SW_BLOOD_ROUNDING_NEAREST : SW_BLOOD_ROUNDING_HASHED;
     return push;
 }
 
@@ -291,6 +292,11 @@ uint32_t GpuBlood::activeTileCount() {
 void GpuBlood::recordSubstep(VkCommandBuffer cmd) {
     const auto& device = context_.device();
     const uint32_t tiles = surface_.tilesX() * surface_.tilesY();
+    // The substep's number, for the hashed rounding: counted as recorded, so that the
+    // CPU model, counting from the same start, draws the same bits.
+    const uint32_t substep = substepsRecorded_++;
+    vkCmdPushConstants(cmd, set_->layout(), VK_SHADER_STAGE_COMPUTE_BIT, offsetof(gpu::BloodPushConstants, substep),
+                       sizeof substep, &substep);
     vkCmdFillBuffer(cmd, dispatch_.get(), 0, sizeof(uint32_t), 0); // groupsX: the tile pass counts into it
     vk::computeChainBarrier(device, cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tilesPipeline_.get());
@@ -496,8 +502,8 @@ uint64_t GpuBlood::addDeposits(const std::vector<BloodDepositAt>& deposits) {
         const uint32_t x = std::min(static_cast<uint32_t>(deposit.u * static_cast<float>(surface_.width)), surface_.width - 1);
         const uint32_t y = std::min(static_cast<uint32_t>(deposit.v * static_cast<float>(surface_.height)), surface_.height - 1);
         uint32_t& texel = field[size_t{y} * surface_.width + x];
-        // Held below the accept limit like every other inflow, so no amount can wrap.
-        const uint32_t room = texel < SW_BLOOD_ACCEPT_LIMIT - 1 ? SW_BLOOD_ACCEPT_LIMIT - 1 - texel : 0u;
+        // Held below the texel capacity like every other inflow, so no amount can wrap.
+        const uint32_t room = texel < SW_BLOOD_TEXEL_CAPACITY - 1 ? SW_BLOOD_TEXEL_CAPACITY - 1 - texel : 0u;
         const uint32_t steps = std::min(toFixed(deposit.amount), room);
         texel += steps;
         added += steps;

@@ -69,6 +69,10 @@ public:
     // deposits. A host round trip, between steps; returns the steps added.
     uint64_t addDeposits(const std::vector<BloodDepositAt>& deposits);
 
+    // Substeps recorded since the field was made: the next substep's number, which the
+    // hashed rounding draws on. A CPU model run from this field's start counts from 0 too.
+    uint32_t substepsRecorded() const { return substepsRecorded_; }
+
     // Tiles dispatched by the last substep.
     uint32_t activeTileCount();
 
@@ -137,6 +141,7 @@ private:
     vk::Pipeline depositPipeline_, depositFlagsPipeline_; // fixed storage only
     bool flagsStale_ = true;   // amounts written by the host: every tile's moving flag must be recomputed
     double markedThreshold_ = -1.0;
+    uint32_t substepsRecorded_ = 0;
 };
 
 } // namespace sw::sims

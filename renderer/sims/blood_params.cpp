@@ -15,6 +15,10 @@ const char* storageName(BloodStorage storage) {
     return "unknown";
 }
 
+const char* roundingName(BloodRounding rounding) {
+    return rounding == BloodRounding::Nearest ? "nearest" : "hashed";
+}
+
 double cflStep(double speed) { return kMaxCourantPerAxis / speed; }
 
 SubstepPlan planSubsteps(double dt, double speed) {

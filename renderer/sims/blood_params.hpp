@@ -10,12 +10,19 @@ namespace sw::sims {
 enum class BloodStorage { Fixed32, Fp32, Fp16 };
 const char* storageName(BloodStorage storage); // "fixed32", "fp32", "fp16"
 
+// How a fixed-point flux is rounded to a whole step (SW_BLOOD_ROUNDING_* in sims_shared.h).
+// Hashed is the scheme's; nearest stays for the benchmark, which shows its errors adding
+// up over a long run.
+enum class BloodRounding { Nearest, Hashed };
+const char* roundingName(BloodRounding rounding); // "nearest", "hashed"
+
 struct BloodParams {
     double speed = 60.0;    // texels per second at |direction| = 1 along an axis
     double threshold = 0.0; // units: a texel holding less stays put (the trail)
     float gravityX = 0.0f;  // tangent-space gravity, added to the normal map's x,y
     float gravityY = -1.0f;
     double dryRate = 0.0;   // 1/s: wet blood dries into the stain as exp(-rate t); 0: never
+    BloodRounding rounding = BloodRounding::Hashed; // fixed storage only
 };
 
 // The part of a texel's wet blood that dries in a frame of `dt` seconds, 1 - exp(-rate dt),

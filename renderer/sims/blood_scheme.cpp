@@ -46,22 +46,22 @@ template <typename Real> Outflow<Real> outflowOf(Real normalX, Real normalY, Rea
     return result;
 }
 
-// What one storage needs: is a texel moving, and what does it send.
+// What one storage needs: is a texel moving, how much room has a target, and what does
+// a texel send. Every storage caps a flux at a quarter of the target's room below the
+// fixed scheme's texel capacity (sims_shared.h), so that all of them run one scheme.
 struct ReferenceStorage {
     using Amount = double;
     using Real = double;
     double threshold;
     bool moving(double amount) const { return amount > 0 && amount >= threshold; }
-    // The fixed scheme's capacity rule in units, so that both schemes are the same one.
-    void limit(Outflow<double>& outflow, const std::vector<double>& amounts, size_t targetX, size_t targetY) const {
-        const double acceptLimit = SW_BLOOD_ACCEPT_LIMIT / kFixedOne;
-        if (outflow.stepX != 0 && amounts[targetX] >= acceptLimit) outflow.stepX = 0;
-        if (outflow.stepY != 0 && amounts[targetY] >= acceptLimit) outflow.stepY = 0;
+    static double headroom(double target) {
+        const double room = SW_BLOOD_TEXEL_CAPACITY / kFixedOne - target;
+        return room > 0.0 ? room * 0.25 : 0.0;
     }
-    void send(double amount, const Outflow<double>& outflow, double& sendX, double& sendY) const {
-        const double maxFlux = SW_BLOOD_MAX_FLUX / kFixedOne;
-        sendX = outflow.stepX != 0 ? std::min(amount * outflow.fractionX, maxFlux) : 0.0;
-        sendY = outflow.stepY != 0 ? std::min(amount * outflow.fractionY, maxFlux) : 0.0;
+    void send(double amount, const Outflow<double>& outflow, uint32_t, double headroomX, double headroomY, double& sendX,
+              double& sendY) const {
+        sendX = outflow.stepX != 0 ? std::min(amount * outflow.fractionX, headroomX) : 0.0;
+        sendY = outflow.stepY != 0 ? std::min(amount * outflow.fractionY, headroomY) : 0.0;
         sendY = std::min(sendY, amount - sendX);
     }
 };
@@ -70,20 +70,29 @@ struct FixedStorage {
     using Amount = uint32_t;
     using Real = float;
     uint32_t threshold;
+    BloodRounding rounding = BloodRounding::Hashed;
+    uint32_t substep = 0; // the hashed rounding's input
     bool moving(uint32_t amount) const { return amount >= threshold; }
-    void limit(Outflow<float>& outflow, const std::vector<uint32_t>& amounts, size_t targetX, size_t targetY) const {
-        if (outflow.stepX != 0 && amounts[targetX] >= SW_BLOOD_ACCEPT_LIMIT) outflow.stepX = 0;
-        if (outflow.stepY != 0 && amounts[targetY] >= SW_BLOOD_ACCEPT_LIMIT) outflow.stepY = 0;
+    static uint32_t headroom(uint32_t target) {
+        return target < SW_BLOOD_TEXEL_CAPACITY ? (SW_BLOOD_TEXEL_CAPACITY - target) >> 2 : 0u;
     }
     static uint32_t fraction32(float fraction) { return static_cast<uint32_t>(std::min(fraction * 4294967296.0f, 4294967040.0f)); }
-    // umulExtended + round half up, as the shader does it.
+    // umulExtended + round half up, as the shaders do it.
     static uint32_t scaledRounded(uint32_t amount, uint32_t fraction) {
         const uint64_t product = uint64_t{amount} * fraction;
         return static_cast<uint32_t>(product >> 32) + static_cast<uint32_t>((product & 0xffffffffu) >> 31);
     }
-    void send(uint32_t amount, const Outflow<float>& outflow, int32_t& sendX, int32_t& sendY) const {
-        const uint32_t x = outflow.stepX != 0 ? std::min(scaledRounded(amount, fraction32(outflow.fractionX)), SW_BLOOD_MAX_FLUX) : 0u;
-        uint32_t y = outflow.stepY != 0 ? std::min(scaledRounded(amount, fraction32(outflow.fractionY)), SW_BLOOD_MAX_FLUX) : 0u;
+    // The flux pass's rounding (blood_flux.comp's scaledRounded).
+    uint32_t fluxRounded(uint32_t amount, uint32_t fraction, uint32_t texel, uint32_t axis) const {
+        if (rounding == BloodRounding::Nearest) return scaledRounded(amount, fraction);
+        const uint64_t product = uint64_t{amount} * fraction;
+        const auto dropped = static_cast<uint32_t>(product & 0xffffffffu);
+        return static_cast<uint32_t>(product >> 32) + (dropped > gpu::swBloodRoundingBits(texel, axis, substep) ? 1u : 0u);
+    }
+    void send(uint32_t amount, const Outflow<float>& outflow, uint32_t texel, uint32_t headroomX, uint32_t headroomY,
+              int32_t& sendX, int32_t& sendY) const {
+        const uint32_t x = outflow.stepX != 0 ? std::min(fluxRounded(amount, fraction32(outflow.fractionX), texel, 0), headroomX) : 0u;
+        uint32_t y = outflow.stepY != 0 ? std::min(fluxRounded(amount, fraction32(outflow.fractionY), texel, 1), headroomY) : 0u;
         y = std::min(y, amount - x);
         sendX = static_cast<int32_t>(x);
         sendY = static_cast<int32_t>(y);
@@ -95,16 +104,14 @@ struct Fp32Storage {
     using Real = float;
     float threshold;
     bool moving(float amount) const { return amount > 0.0f && amount >= threshold; }
-    // The fixed scheme's capacity rule, so that all storages run one scheme.
-    void limit(Outflow<float>& outflow, const std::vector<float>& amounts, size_t targetX, size_t targetY) const {
-        const float acceptLimit = static_cast<float>(SW_BLOOD_ACCEPT_LIMIT / kFixedOne);
-        if (outflow.stepX != 0 && amounts[targetX] >= acceptLimit) outflow.stepX = 0;
-        if (outflow.stepY != 0 && amounts[targetY] >= acceptLimit) outflow.stepY = 0;
+    static float headroom(float target) {
+        const float room = static_cast<float>(SW_BLOOD_TEXEL_CAPACITY / kFixedOne) - target;
+        return room > 0.0f ? room * 0.25f : 0.0f;
     }
-    void send(float amount, const Outflow<float>& outflow, float& sendX, float& sendY) const {
-        const float maxFlux = static_cast<float>(SW_BLOOD_MAX_FLUX / kFixedOne);
-        sendX = outflow.stepX != 0 ? std::min(amount * outflow.fractionX, maxFlux) : 0.0f;
-        sendY = outflow.stepY != 0 ? std::min(amount * outflow.fractionY, maxFlux) : 0.0f;
+    void send(float amount, const Outflow<float>& outflow, uint32_t, float headroomX, float headroomY, float& sendX,
+              float& sendY) const {
+        sendX = outflow.stepX != 0 ? std::min(amount * outflow.fractionX, headroomX) : 0.0f;
+        sendY = outflow.stepY != 0 ? std::min(amount * outflow.fractionY, headroomY) : 0.0f;
         sendY = std::min(sendY, amount - sendX);
     }
 };
@@ -144,9 +151,11 @@ void step(std::vector<typename Storage::Amount>& amounts, const BloodSurface& su
         if (outflow.stepY != 0 &&
             !neighbourAcross(surface, seams, i, outflow.stepY > 0 ? BloodSide::PosY : BloodSide::NegY, targetY, back))
             outflow.stepY = 0;
-        storage.limit(outflow, amounts, targetX, targetY);
+        // A side the outflow does not cross has no target (neighbourAcross may have left it anywhere).
+        const Amount headroomX = outflow.stepX != 0 ? Storage::headroom(amounts[targetX]) : Amount(0);
+        const Amount headroomY = outflow.stepY != 0 ? Storage::headroom(amounts[targetY]) : Amount(0);
         Flux sendX{}, sendY{};
-        storage.send(amount, outflow, sendX, sendY);
+        storage.send(amount, outflow, i, headroomX, headroomY, sendX, sendY);
         fluxX[i] = static_cast<Flux>(outflow.stepX) * sendX;
         fluxY[i] = static_cast<Flux>(outflow.stepY) * sendY;
     }
@@ -182,8 +191,9 @@ void stepReference(std::vector<double>& amounts, const BloodSurface& surface, co
 }
 
 void stepFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params,
-               float speedTimesDt) {
-    step(amounts, surface, buildSeamTable(surface), params, speedTimesDt, FixedStorage{thresholdSteps(params.threshold)});
+               float speedTimesDt, uint32_t substep) {
+    step(amounts, surface, buildSeamTable(surface), params, speedTimesDt,
+         FixedStorage{thresholdSteps(params.threshold), params.rounding, substep});
 }
 
 void stepFp32(std::vector<float>& amounts, const BloodSurface& surface, const BloodParams& params, float speedTimesDt) {
@@ -218,10 +228,15 @@ void advanceReference(std::vector<double>& amounts, const BloodSurface& surface,
     advance(params, dt, [&](double s) { step(amounts, surface, seams, params, s, storage); });
 }
 
-void advanceFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params, double dt) {
+void advanceFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params, double dt,
+                  uint32_t& substep) {
     const BloodSeamTable seams = buildSeamTable(surface);
-    const FixedStorage storage{thresholdSteps(params.threshold)};
-    advance(params, dt, [&](double s) { step(amounts, surface, seams, params, static_cast<float>(s), storage); });
+    FixedStorage storage{thresholdSteps(params.threshold), params.rounding, substep};
+    advance(params, dt, [&](double s) {
+        step(amounts, surface, seams, params, static_cast<float>(s), storage);
+        ++storage.substep;
+    });
+    substep = storage.substep;
 }
 
 void advanceFp32(std::vector<float>& amounts, const BloodSurface& surface, const BloodParams& params, double dt) {

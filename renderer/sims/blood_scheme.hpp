@@ -12,10 +12,12 @@
 namespace sw::sims {
 
 // One substep; `speedTimesDt` from planSubsteps (the GPU receives it as a float).
+// `substep` is the substep's number, which the hashed rounding draws on: the mirror of a
+// GPU field counts as GpuBlood::substepsRecorded() does, from 0 at the field's start.
 void stepReference(std::vector<double>& amounts, const BloodSurface& surface, const BloodParams& params,
                    double speedTimesDt);
 void stepFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params,
-               float speedTimesDt);
+               float speedTimesDt, uint32_t substep);
 void stepFp32(std::vector<float>& amounts, const BloodSurface& surface, const BloodParams& params,
               float speedTimesDt);
 
@@ -27,7 +29,9 @@ void dryReference(std::vector<double>& wet, std::vector<double>& stains, double 
 
 // A whole frame: planSubsteps(dt) substeps of one of the above.
 void advanceReference(std::vector<double>& amounts, const BloodSurface& surface, const BloodParams& params, double dt);
-void advanceFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params, double dt);
+// advanceFixed numbers its substeps from `substep` and leaves it at the next one.
+void advanceFixed(std::vector<uint32_t>& amounts, const BloodSurface& surface, const BloodParams& params, double dt,
+                  uint32_t& substep);
 void advanceFp32(std::vector<float>& amounts, const BloodSurface& surface, const BloodParams& params, double dt);
 
 } // namespace sw::sims

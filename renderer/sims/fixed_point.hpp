@@ -10,11 +10,11 @@ namespace sw::sims {
 inline constexpr double kFixedOne = SW_BLOOD_FIXED_ONE;
 
 // Units to steps, rounded; NaN and negatives become 0, and anything at or above the
-// accept limit is held just below it, so a deposit can never start a wrap-around.
+// texel capacity is held just below it, so a deposit can never start a wrap-around.
 inline uint32_t toFixed(double units) {
     if (!(units > 0.0)) return 0;
     const double steps = std::round(units * kFixedOne);
-    const double highest = static_cast<double>(SW_BLOOD_ACCEPT_LIMIT) - 1.0;
+    const double highest = static_cast<double>(SW_BLOOD_TEXEL_CAPACITY) - 1.0;
     return static_cast<uint32_t>(steps < highest ? steps : highest);
 }
 

@@ -16,7 +16,7 @@ layout(std430, binding = SW_BLOOD_BINDING_DEPOSITS) readonly buffer Deposits {
     BloodDeposit deposits[];
 };
 
-const uint HIGHEST = SW_BLOOD_ACCEPT_LIMIT - 1u;
+const uint HIGHEST = SW_BLOOD_TEXEL_CAPACITY - 1u;
 
 // toFixed(): round half up; a float at or above 2^23 steps is already whole.
 uint quantised(float units) {

@@ -7,15 +7,22 @@
 layout(local_size_x = 16, local_size_y = 16) in;
 
 #ifdef BLOOD_STORAGE_FLOAT
-const float ACCEPT_LIMIT = float(SW_BLOOD_ACCEPT_LIMIT) / SW_BLOOD_FIXED_ONE;
-const float MAX_FLUX = float(SW_BLOOD_MAX_FLUX) / SW_BLOOD_FIXED_ONE;
+// The most a flux may bring into the texel `target`: a quarter of its room (sims_shared.h).
+float headroomOf(uint target) {
+    precise float room = float(SW_BLOOD_TEXEL_CAPACITY) / SW_BLOOD_FIXED_ONE - loadAmount(target);
+    return room > 0.0 ? room * 0.25 : 0.0;
+}
 #else
-const uint ACCEPT_LIMIT = SW_BLOOD_ACCEPT_LIMIT;
-const uint MAX_FLUX = SW_BLOOD_MAX_FLUX;
-// round(amount * fraction32 / 2^32) in exact integer arithmetic.
-uint scaledRounded(uint amount, uint fraction32) {
+uint headroomOf(uint target) {
+    const uint amount = loadAmount(target);
+    return amount < SW_BLOOD_TEXEL_CAPACITY ? (SW_BLOOD_TEXEL_CAPACITY - amount) >> 2 : 0u;
+}
+// amount * fraction32 / 2^32 in exact integer arithmetic, rounded to a whole step as
+// pc.rounding says: half up, or up when the dropped fraction is above the hashed bits.
+uint scaledRounded(uint amount, uint fraction32, uint texel, uint axis) {
     uint high, low;
     umulExtended(amount, fraction32, high, low);
+    if (pc.rounding == SW_BLOOD_ROUNDING_HASHED) return high + (low > swBloodRoundingBits(texel, axis, pc.substep) ? 1u : 0u);
     return high + (low >> 31);
 }
 #endif
@@ -34,21 +41,23 @@ void main() {
         uint back;
         if (out_.step.x != 0 && !neighbourAcross(texel, out_.step.x > 0 ? SIDE_POS_X : SIDE_NEG_X, targetX, back)) out_.step.x = 0;
         if (out_.step.y != 0 && !neighbourAcross(texel, out_.step.y > 0 ? SIDE_POS_Y : SIDE_NEG_Y, targetY, back)) out_.step.y = 0;
-        // A full neighbour (>= 2^31 steps, 128 units) accepts nothing, and one flux is
-        // capped, so a fixed-point amount can never wrap; fp32 follows the same rule so
+        // A flux brings a texel at most a quarter of its room, so no amount passes the
+        // capacity and a fixed-point amount can never wrap; fp32 follows the same rule so
         // that all storages run one scheme.
-        if (out_.step.x != 0 && loadAmount(texelIndex(targetX)) >= ACCEPT_LIMIT) out_.step.x = 0;
-        if (out_.step.y != 0 && loadAmount(texelIndex(targetY)) >= ACCEPT_LIMIT) out_.step.y = 0;
+        // A side the outflow does not cross has no target: its index is never read.
+        Amount headroomX = Amount(0), headroomY = Amount(0);
+        if (out_.step.x != 0) headroomX = headroomOf(texelIndex(targetX));
+        if (out_.step.y != 0) headroomY = headroomOf(texelIndex(targetY));
 #ifdef BLOOD_STORAGE_FLOAT
-        const float sendX = out_.step.x != 0 ? min(amount * out_.fraction.x, MAX_FLUX) : 0.0;
-        float sendY = out_.step.y != 0 ? min(amount * out_.fraction.y, MAX_FLUX) : 0.0;
+        const float sendX = out_.step.x != 0 ? min(amount * out_.fraction.x, headroomX) : 0.0;
+        float sendY = out_.step.y != 0 ? min(amount * out_.fraction.y, headroomY) : 0.0;
         sendY = min(sendY, amount - sendX); // rounding must not take more than is there
         flux = vec2(float(out_.step.x) * sendX, float(out_.step.y) * sendY);
 #else
         const uint fractionX = uint(min(out_.fraction.x * 4294967296.0, 4294967040.0));
         const uint fractionY = uint(min(out_.fraction.y * 4294967296.0, 4294967040.0));
-        const uint sendX = out_.step.x != 0 ? min(scaledRounded(amount, fractionX), MAX_FLUX) : 0u;
-        uint sendY = out_.step.y != 0 ? min(scaledRounded(amount, fractionY), MAX_FLUX) : 0u;
+        const uint sendX = out_.step.x != 0 ? min(scaledRounded(amount, fractionX, index, 0u), headroomX) : 0u;
+        uint sendY = out_.step.y != 0 ? min(scaledRounded(amount, fractionY, index, 1u), headroomY) : 0u;
         sendY = min(sendY, amount - sendX); // rounding up twice must not take more than is there
         flux = ivec2(out_.step.x * int(sendX), out_.step.y * int(sendY));
 #endif

@@ -14,11 +14,20 @@ using uint = uint32_t;
 
 // Fixed-point amounts: 1.0 unit of blood is 2^24 integer steps (one step ~6e-8).
 #define SW_BLOOD_FIXED_ONE 16777216.0
-// A texel holding 2^31 steps (128 units) or more accepts no inflow, and one flux moves
-// at most 2^29 steps: with at most four inflows a texel below 2^31 ends below 2^32,
-// so an amount can never wrap around, whatever the field does. Mass stays exact.
-#define SW_BLOOD_ACCEPT_LIMIT 2147483648u
-#define SW_BLOOD_MAX_FLUX 536870912u
+// A texel holds at most 2^31 steps (128 units). A flux into a texel moves at most a
+// quarter of the room it has left, floor((capacity - amount) / 4): with at most four
+// inflows a texel never passes the capacity, so an amount can never wrap around. The cap
+// is continuous in the target's amount (no amount at which a whole flux is refused):
+// two fields a rounding apart stay a rounding apart near a full texel.
+#define SW_BLOOD_TEXEL_CAPACITY 2147483648u
+
+// How a flux is rounded to a whole step (BloodPushConstants::rounding). Nearest rounds
+// half up; hashed rounds up with a probability equal to the fraction dropped, the random
+// bits a hash of (texel, axis, substep): unbiased, and uncorrelated between neighbours
+// and substeps, so rounding errors cancel instead of adding up over a long run, while
+// the field stays bit-identical between runs and between the GPU and the CPU model.
+#define SW_BLOOD_ROUNDING_NEAREST 0u
+#define SW_BLOOD_ROUNDING_HASHED 1u
 
 // Descriptor bindings of the one set every blood pass uses.
 #define SW_BLOOD_BINDING_AMOUNTS 0   // uint (fixed) or float (fp32) per texel, in place
@@ -70,7 +79,33 @@ struct BloodPushConstants {
     uint dryFraction32;   // drying pass: the part of a texel's wet blood that dries this frame, 0.32 fixed point
     int surface;          // deposit pass: the surface index this field takes deposits for
     uint depositCapacity; // deposit pass: entries in the deposit list
+    uint rounding;        // flux pass (fixed storage): SW_BLOOD_ROUNDING_*
+    uint substep;         // flux pass: the field's substep count, an input of the hashed rounding
 };
+
+#ifdef __cplusplus
+#define SW_SHARED_FUNCTION inline
+#else
+#define SW_SHARED_FUNCTION
+#endif
+
+// An integer hash with full avalanche (the "lowbias32" constants of C. Wellons' hash
+// prospector); the same bits in C++ and GLSL, where uint arithmetic wraps alike.
+SW_SHARED_FUNCTION uint swBloodMix(uint x) {
+    x ^= x >> 16u;
+    x *= 0x7feb352du;
+    x ^= x >> 15u;
+    x *= 0x846ca68bu;
+    x ^= x >> 16u;
+    return x;
+}
+
+// The hashed rounding's threshold for the flux of `texel` along `axis` (0: x, 1: y) in
+// substep `substep`: the flux rounds up when the fraction dropped, in 0.32 fixed point,
+// is above it.
+SW_SHARED_FUNCTION uint swBloodRoundingBits(uint texel, uint axis, uint substep) {
+    return swBloodMix(texel ^ swBloodMix(substep * 2u + axis));
+}
 
 // The deposit pass's input: a count (as the particle pool counted it, possibly above the
 // capacity), then the deposits.

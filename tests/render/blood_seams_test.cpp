@@ -83,7 +83,8 @@ std::vector<uint32_t> runDownTheWall(const sw::sims::BloodSurface& surface) {
     params.gravityX = params.gravityY = 0.0f; // the atlas holds the gravity along each face
     params.speed = 30.0;
     params.threshold = 0.01;
-    for (int frame = 0; frame < 480; ++frame) sw::sims::advanceFixed(amounts, surface, params, 1.0 / 60);
+    uint32_t substep = 0;
+    for (int frame = 0; frame < 480; ++frame) sw::sims::advanceFixed(amounts, surface, params, 1.0 / 60, substep);
     return amounts;
 }
 
@@ -135,7 +136,8 @@ TEST(BloodSeams, OnTheCrateBloodRunsDownTheLidAndOnDownTheFront) {
     params.gravityX = params.gravityY = 0.0f;
     params.speed = 30.0;
     params.threshold = 0.01;
-    for (int frame = 0; frame < 900; ++frame) sw::sims::advanceFixed(amounts, atlas.surface, params, 1.0 / 60);
+    uint32_t substep = 0;
+    for (int frame = 0; frame < 900; ++frame) sw::sims::advanceFixed(amounts, atlas.surface, params, 1.0 / 60, substep);
     EXPECT_EQ(std::accumulate(amounts.begin(), amounts.end(), uint64_t{0}), start) << "mass exact";
     uint64_t onFront = 0;
     for (uint32_t y = 0; y < 80; ++y)

@@ -10,7 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 using namespace sw::sims;
 
@@ -68,18 +70,86 @@ TEST(BloodFixedCpu, ConservesEveryStep) {
     const uint64_t before = totalSteps(steps);
     BloodParams params;
     params.gravityY = -3.0f;
+    uint32_t substep = 0;
     for (int i = 0; i < 500; ++i) {
-        advanceFixed(steps, surface, params, cflStep(params.speed));
+        advanceFixed(steps, surface, params, cflStep(params.speed), substep);
         ASSERT_EQ(totalSteps(steps), before) << "step " << i;
     }
     EXPECT_LE(*std::max_element(steps.begin(), steps.end()), before);
+}
+
+// `steps` CFL substeps of the fixed mirror from `start` (quantised), in `rounding`.
+std::vector<double> runFixedCpu(const BloodSurface& surface, const std::vector<double>& start, BloodParams params,
+                                BloodRounding rounding, int steps, uint32_t firstSubstep = 0) {
+    params.rounding = rounding;
+    std::vector<uint32_t> amounts(start.size());
+    std::transform(start.begin(), start.end(), amounts.begin(), toFixed);
+    uint32_t substep = firstSubstep;
+    for (int i = 0; i < steps; ++i) advanceFixed(amounts, surface, params, cflStep(params.speed), substep);
+    EXPECT_EQ(substep, firstSubstep + static_cast<uint32_t>(steps)) << "one substep per CFL step";
+    return toUnits(amounts);
+}
+
+std::string scientific(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value);
+    return text;
+}
+
+std::vector<double> runReference(const BloodSurface& surface, std::vector<double> amounts, const BloodParams& params,
+                                 int steps) {
+    for (int i = 0; i < steps; ++i) advanceReference(amounts, surface, params, cflStep(params.speed));
+    return amounts;
+}
+
+TEST(BloodFixedCpu, NearAFullTexelTheFieldStaysARoundingFromTheReference) {
+    // 4,096 units run down into the bottom row's sinks, far past a texel's capacity of 128.
+    // A hard cut (a full texel refuses a whole flux) made the one-step-apart fields take
+    // different sides of it and drift 1e-2 apart; the cap at a quarter of the room left
+    // is continuous, so they stay a rounding apart.
+    const BloodSurface surface = scenes::noisySurface(64, 64, 1.0f);
+    const std::vector<double> start = scenes::blob(surface, 0.25, 4.0);
+    const BloodParams params;
+    const int steps = 3000;
+    const std::vector<double> reference = runReference(surface, start, params, steps);
+    const double capacity = SW_BLOOD_TEXEL_CAPACITY / kFixedOne;
+    EXPECT_GT(*std::max_element(reference.begin(), reference.end()), 0.9 * capacity) << "the cap must act";
+    EXPECT_LE(*std::max_element(reference.begin(), reference.end()), capacity);
+    const double l1 = relativeL1(runFixedCpu(surface, start, params, BloodRounding::Hashed, steps), reference);
+    RecordProperty("relative_l1_near_capacity", scientific(l1));
+    EXPECT_LE(l1, 1e-5);
+}
+
+TEST(BloodFixedCpu, HashedRoundingErrorsCancelWhereNearestOnesAddUp) {
+    // A smooth flow rounds alike from texel to texel and substep to substep: rounded to
+    // nearest, the errors add up with the step count; hashed, they cancel.
+    const BloodSurface surface = scenes::noisySurface(64, 64, 1.0f, 5);
+    const std::vector<double> start = scenes::blob(surface, 0.25, 1.0);
+    const BloodParams params;
+    const int steps = 8000;
+    const std::vector<double> reference = runReference(surface, start, params, steps);
+    const double nearest = relativeL1(runFixedCpu(surface, start, params, BloodRounding::Nearest, steps), reference);
+    const double hashed = relativeL1(runFixedCpu(surface, start, params, BloodRounding::Hashed, steps), reference);
+    RecordProperty("relative_l1_nearest", scientific(nearest));
+    RecordProperty("relative_l1_hashed", scientific(hashed));
+    EXPECT_LT(hashed, nearest / 2);
+}
+
+TEST(BloodFixedCpu, HashedRoundingIsDeterministicAndDrawsOnTheSubstep) {
+    const BloodSurface surface = scenes::noisySurface(40, 40, 1.0f, 9);
+    const std::vector<double> start = scenes::blob(surface, 0.3, 1.0);
+    const BloodParams params;
+    const auto first = runFixedCpu(surface, start, params, BloodRounding::Hashed, 200);
+    EXPECT_EQ(first, runFixedCpu(surface, start, params, BloodRounding::Hashed, 200)) << "the same bits on every run";
+    EXPECT_NE(first, runFixedCpu(surface, start, params, BloodRounding::Hashed, 200, 1000)) << "the substep is an input";
+    EXPECT_NE(first, runFixedCpu(surface, start, params, BloodRounding::Nearest, 200));
 }
 
 TEST(BloodFixedPoint, ConversionsRoundAndRejectNonsense) {
     EXPECT_EQ(toFixed(1.0), 1u << 24);
     EXPECT_EQ(toFixed(-1.0), 0u);
     EXPECT_EQ(toFixed(std::numeric_limits<double>::quiet_NaN()), 0u);
-    EXPECT_LT(toFixed(1e9), SW_BLOOD_ACCEPT_LIMIT);
+    EXPECT_LT(toFixed(1e9), SW_BLOOD_TEXEL_CAPACITY);
     EXPECT_EQ(thresholdSteps(0.0), 1u);
     EXPECT_DOUBLE_EQ(fromFixed(toFixed(0.375)), 0.375);
 }

@@ -12,6 +12,8 @@
 
 using namespace sw::sims;
 using sw::sims::testing::BloodGpuTest;
+using sw::sims::testing::fixedOnCpu;
+using sw::sims::testing::fixedOnGpu;
 using sw::sims::testing::quantised;
 
 namespace {
@@ -58,6 +60,21 @@ TEST_F(BloodGpuTest, HundredfoldGravityStaysExactAndBounded) {
     EXPECT_GT(corner, 0.5 * totalMass(start));
 }
 
+TEST_F(BloodGpuTest, TexelsFilledToTheCapacityNeverWrap) {
+    // 60 units in each of 512 texels pour into the bottom row's sinks: far more than a
+    // texel holds (128 units). Inflows are capped at a quarter of the room left, so the
+    // fullest texels stop at the capacity, mass stays exact, and nothing wraps.
+    const BloodSurface surface = scenes::noisySurface(32, 32, 1.0f, 23);
+    const auto start = scenes::blob(surface, 0.5, 60.0);
+    const BloodParams params;
+    const auto field = fixedOnGpu(*context, surface, start, params, 1.0 / 60, 300);
+    expectSaneFixedField(field, totalSteps(quantised(start)));
+    const uint32_t fullest = *std::max_element(field.begin(), field.end());
+    EXPECT_LE(fullest, SW_BLOOD_TEXEL_CAPACITY);
+    EXPECT_GT(fullest, SW_BLOOD_TEXEL_CAPACITY / 10 * 9) << "the test must fill texels to near the capacity";
+    EXPECT_EQ(field, fixedOnCpu(surface, start, params, 1.0 / 60, 300));
+}
+
 TEST_F(BloodGpuTest, NaNAndInfInTheNormalMapStopOnlyThoseTexels) {
     // Contained by cleaning: a texel whose N + G is not finite sends nothing (it keeps
     // its blood, and may still receive); amounts are integers and cannot hold a NaN.
@@ -66,17 +83,12 @@ TEST_F(BloodGpuTest, NaNAndInfInTheNormalMapStopOnlyThoseTexels) {
     surface.normals[2 * nanTexel] = kNaN;
     surface.normals[2 * infTexel + 1] = -kInf;
     const auto start = scenes::blob(surface, 0.4, 1.0);
-    BloodParams params;
-    std::vector<uint32_t> cpu = quantised(start);
-    for (int i = 0; i < 100; ++i) advanceFixed(cpu, surface, params, 1.0 / 60);
-    GpuBlood blood(*context, surface, BloodStorage::Fixed32);
-    blood.setAmounts(start);
-    blood.advance(1.0 / 60, params, 100);
-    const auto field = blood.fixedAmounts();
+    const BloodParams params;
+    const auto field = fixedOnGpu(*context, surface, start, params, 1.0 / 60, 100);
     expectSaneFixedField(field, totalSteps(quantised(start)));
     EXPECT_GE(field[nanTexel], toFixed(1.0)) << "the NaN texel sends nothing";
     EXPECT_GE(field[infTexel], toFixed(1.0)) << "the Inf texel sends nothing";
-    EXPECT_EQ(field, cpu);
+    EXPECT_EQ(field, fixedOnCpu(surface, start, params, 1.0 / 60, 100));
 
     GpuBlood floats(*context, surface, BloodStorage::Fp32);
     floats.setAmounts(start);

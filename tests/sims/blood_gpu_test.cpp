@@ -13,6 +13,8 @@
 
 using namespace sw::sims;
 using sw::sims::testing::BloodGpuTest;
+using sw::sims::testing::fixedOnCpu;
+using sw::sims::testing::fixedOnGpu;
 using sw::sims::testing::quantised;
 
 namespace {
@@ -36,22 +38,13 @@ TEST_F(BloodGpuTest, FixedPointMassIsExactAfterManySteps) {
 
 namespace {
 
-// Runs `frames` frames of `dt` on the GPU in fixed point and returns the field.
-std::vector<uint32_t> runFixed(sw::vk::Context& context, const BloodSurface& surface, const std::vector<double>& start,
-                               const BloodParams& params, double dt, uint32_t frames) {
-    GpuBlood blood(context, surface, BloodStorage::Fixed32);
-    blood.setAmounts(start);
-    blood.advance(dt, params, frames);
-    return blood.fixedAmounts();
-}
-
 TEST_F(BloodGpuTest, TwoRunsAreBitIdentical) {
     const BloodSurface surface = scenes::noisySurface(80, 72, 2.0f, 7);
     const auto start = scenes::blob(surface, 0.3, 0.8);
     BloodParams params;
     params.threshold = 0.05;
-    const auto first = runFixed(*context, surface, start, params, 1.0 / 60, 300);
-    const auto second = runFixed(*context, surface, start, params, 1.0 / 60, 300);
+    const auto first = fixedOnGpu(*context, surface, start, params, 1.0 / 60, 300);
+    const auto second = fixedOnGpu(*context, surface, start, params, 1.0 / 60, 300);
     EXPECT_EQ(first, second);
     EXPECT_NE(first, quantised(start));
 }
@@ -61,12 +54,15 @@ TEST_F(BloodGpuTest, FixedPointMatchesTheCpuModelBitForBit) {
     // that skipping idle tiles changes nothing. 70x50 has partial tiles at two edges.
     const BloodSurface surface = scenes::noisySurface(70, 50, 1.2f, 3);
     const auto start = scenes::blob(surface, 0.15, 1.0);
-    BloodParams params;
-    params.threshold = 0.02;
-    params.gravityX = 0.4f;
-    std::vector<uint32_t> cpu = quantised(start);
-    for (int i = 0; i < 400; ++i) advanceFixed(cpu, surface, params, 1.0 / 60);
-    EXPECT_EQ(runFixed(*context, surface, start, params, 1.0 / 60, 400), cpu);
+    for (const BloodRounding rounding : {BloodRounding::Hashed, BloodRounding::Nearest}) {
+        BloodParams params;
+        params.threshold = 0.02;
+        params.gravityX = 0.4f;
+        params.rounding = rounding;
+        EXPECT_EQ(fixedOnGpu(*context, surface, start, params, 1.0 / 60, 400),
+                  fixedOnCpu(surface, start, params, 1.0 / 60, 400))
+            << roundingName(rounding);
+    }
 }
 
 TEST_F(BloodGpuTest, FixedPointMatchesTheDoubleReferenceWhereTheThresholdDoesNotAct) {
@@ -76,7 +72,7 @@ TEST_F(BloodGpuTest, FixedPointMatchesTheDoubleReferenceWhereTheThresholdDoesNot
     std::vector<double> reference = start;
     const double dt = cflStep(params.speed);
     for (int i = 0; i < 1000; ++i) advanceReference(reference, surface, params, dt);
-    const double l1 = relativeL1(toUnits(runFixed(*context, surface, start, params, dt, 1000)), reference);
+    const double l1 = relativeL1(toUnits(fixedOnGpu(*context, surface, start, params, dt, 1000)), reference);
     RecordProperty("relative_l1_fixed_vs_double", std::to_string(l1));
     EXPECT_LE(l1, 1e-5);
     EXPECT_GT(relativeL1(start, reference), 1e-2) << "the comparison is only worth something if the blood moved";
@@ -140,8 +136,9 @@ TEST_F(BloodGpuTest, DryingMovesWetBloodIntoTheStainExactlyAndMatchesTheCpu) {
     std::vector<uint32_t> wet = quantised(start), stains(wet.size(), 0);
     const uint32_t fraction = dryFraction32(params.dryRate, dt);
     ASSERT_GT(fraction, 0u);
+    uint32_t substep = 0;
     for (int i = 0; i < 120; ++i) {
-        advanceFixed(wet, surface, params, dt);
+        advanceFixed(wet, surface, params, dt, substep);
         dryFixed(wet, stains, fraction);
     }
     EXPECT_EQ(blood.fixedAmounts(), wet);

@@ -104,7 +104,8 @@ TEST(BloodSeamCpu, BloodCrossesTheSeamAndMassStaysExact) {
     const auto start = quantised(bloodHighOnTheWall());
     const BloodParams params = surfaceFlowOnly();
     std::vector<uint32_t> amounts = start;
-    for (int i = 0; i < 240; ++i) advanceFixed(amounts, surface, params, 1.0 / 60);
+    uint32_t substep = 0;
+    for (int i = 0; i < 240; ++i) advanceFixed(amounts, surface, params, 1.0 / 60, substep);
     EXPECT_EQ(total(amounts), total(start));
     EXPECT_GT(onTheFloor(amounts), total(start) / 2) << "most of the blood ran down the wall and onto the floor";
     // Nothing reached the gutter: the seam took it, the gutter's sides are walls.
@@ -116,15 +117,10 @@ TEST_F(BloodGpuTest, AcrossASeamTheGpuEqualsTheCpuModelBitForBit) {
     const BloodSurface surface = wallAndTurnedFloor();
     const auto start = bloodHighOnTheWall();
     const BloodParams params = surfaceFlowOnly();
-    std::vector<uint32_t> cpu = quantised(start);
-    for (int i = 0; i < 240; ++i) advanceFixed(cpu, surface, params, 1.0 / 60);
-    GpuBlood blood(*context, surface, BloodStorage::Fixed32);
-    blood.setAmounts(start);
-    blood.advance(1.0 / 60, params, 240);
-    const auto gpu = blood.fixedAmounts();
+    const auto gpu = sw::sims::testing::fixedOnGpu(*context, surface, start, params, 1.0 / 60, 240);
     EXPECT_EQ(total(gpu), total(quantised(start))) << "mass exact on the GPU too";
     EXPECT_GT(onTheFloor(gpu), 0u);
-    EXPECT_EQ(gpu, cpu) << "active tiles across the seam were dispatched, and each side's inflow taken as on the CPU";
+    EXPECT_EQ(gpu, sw::sims::testing::fixedOnCpu(surface, start, params, 1.0 / 60, 240)) << "active tiles across the seam were dispatched, and each side's inflow taken as on the CPU";
 }
 
 TEST_F(BloodGpuTest, AcrossASeamFp32EqualsTheCpuModelBitForBit) {
