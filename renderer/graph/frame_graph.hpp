@@ -29,6 +29,7 @@ public:
     const FramePlan& lastPlan() const { return plan_; }
     std::string describe() const;
     size_t transientImagesCreated() const { return pool_.imagesCreated(); }
+    size_t transientImagesHeld() const { return pool_.imagesHeld(); }
 
 private:
     void realiseTransients();

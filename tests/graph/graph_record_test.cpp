@@ -205,5 +205,35 @@ TEST_F(GraphRecord, TransientsFollowTheOutputSize) {
     EXPECT_EQ(context.validationMessages(), 0);
 }
 
+TEST_F(GraphRecord, ATransientNoFrameAsksForAnyMoreIsReleased) {
+    // A post effect switched off: its image is not declared again, and its memory returns
+    // once no frame in flight can use it; switched on again, it is made anew.
+    const auto frame = [&](bool withGlow) {
+        GraphBuilder& builder = graph.begin({64, 64});
+        ImageRef color = builder.createImage("colour", {VK_FORMAT_R8G8B8A8_UNORM});
+        color = builder.addPass("lit", PassKind::Graphics).color(color, Load::Clear);
+        if (withGlow) {
+            ImageRef glow = builder.createImage("glow", {VK_FORMAT_R8G8B8A8_UNORM});
+            PassBuilder bright = builder.addPass("glow", PassKind::Graphics);
+            bright.sample(color);
+            builder.exportImage(bright.color(glow, Load::Clear), Use::TransferSource);
+        }
+        builder.exportImage(color, Use::TransferSource);
+        run();
+    };
+    frame(true);
+    ASSERT_EQ(graph.transientImagesHeld(), 2u);
+    const VkDeviceSize withGlow = context.allocator().stats().usedBytes;
+    for (uint64_t i = 0; i < TransientPool::kReleaseAfterUnusedFrames; ++i) frame(false);
+    EXPECT_EQ(graph.transientImagesHeld(), 2u) << "kept while a pass may skip a few frames";
+    for (uint32_t i = 0; i < 4; ++i) frame(false);
+    EXPECT_EQ(graph.transientImagesHeld(), 1u);
+    EXPECT_LT(context.allocator().stats().usedBytes, withGlow) << "its memory went back";
+    frame(true);
+    EXPECT_EQ(graph.transientImagesHeld(), 2u);
+    EXPECT_EQ(graph.transientImagesCreated(), 3u);
+    EXPECT_EQ(context.validationMessages(), 0);
+}
+
 } // namespace
 } // namespace sw::graph
