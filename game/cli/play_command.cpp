@@ -2,6 +2,7 @@
 
 #include "play/headless_play.hpp"
 #include "play/playable_level.hpp"
+#include "play/soak_play.hpp"
 #include "play/windowed_play.hpp"
 #include "window.hpp"
 
@@ -35,6 +36,11 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
     app.add_option("--cycle-settings", options.cycleSettings,
                    "in a window, test aid: every N steps switch to the next tier and post effects as the pause menu would")
         ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
+    app.add_option("--random-input", options.randomInput,
+                   "headless: play the level with seeded random input (the soak), restarting it on death or at the exit")
+        ->type_name("SEED");
+    app.add_option("--frames", options.frames, "headless with --random-input: frames to play (default 2000)")
+        ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 32));
     app.add_flag("!--no-sound", options.sound, "in a window: no sound (it is also silent without an audio device)");
     app.add_option("--settings", options.settingsFile,
                    "settings file (default: $XDG_CONFIG_HOME/sweetwater/settings.json)");
@@ -78,11 +84,34 @@ int reportValidation(const vk::Context& context) {
     return 3;
 }
 
+int runSoak(const PlayCommandOptions& options) {
+    if (!options.replay.empty()) throw std::runtime_error("--random-input plays without a replay: drop --replay");
+    vk::Context context(contextOptions(options.render));
+    render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());
+    SoakOptions soak;
+    soak.settings = renderSettings(options.render);
+    soak.seed = *options.randomInput;
+    if (options.frames) soak.frames = options.frames;
+    const SoakResult result = playSoak(context, shaders, soak, options.render.tiers);
+    std::printf("sweetwater: soak of %llu frames (seed %llu): %u restarts, %u tier, %u post and %u lighting switches, "
+                "%u pauses\n",
+                static_cast<unsigned long long>(result.frames), static_cast<unsigned long long>(soak.seed), result.restarts,
+                result.tierSwitches, result.postSwitches, result.lightingSwitches, result.pauses);
+    std::printf("  resident %.1f -> %.1f MiB, device memory in use %.1f -> %.1f MiB (frames %llu -> %llu)\n",
+                result.warm.rssMib, result.end.rssMib, result.warm.deviceUsedMib, result.end.deviceUsedMib,
+                static_cast<unsigned long long>(result.warm.frame), static_cast<unsigned long long>(result.end.frame));
+    if (!options.summary.empty()) {
+        writeSoakSummary(options.summary, result, context.validationMessages());
+        std::printf("  wrote %s\n", options.summary.c_str());
+    }
+    return reportValidation(context);
+}
+
 } // namespace
 
 int runPlay(const PlayCommandOptions& options) {
     highestAllowedTier(options.render.tiers); // refuse a tier above the profile before any work
-    const bool headless = options.headless || !render::displayAvailable();
+    const bool headless = options.headless || options.randomInput || !render::displayAvailable();
     const auto switchTier = parseSwitchTier(options.switchTier);
     // Read (and so checked) on every run: a broken file is reported, never replaced.
     const std::filesystem::path settingsFile =
@@ -129,6 +158,8 @@ int runPlay(const PlayCommandOptions& options) {
         return reportValidation(context);
     }
 
+    if (options.randomInput) return runSoak(options);
+    if (options.frames) throw std::runtime_error("--frames: only with --random-input (a replay plays all its steps)");
     const Replay replay = readReplay(options.replay.empty() ? bundledDemo() : std::filesystem::path(options.replay));
     vk::Context context(contextOptions(options.render));
     render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());

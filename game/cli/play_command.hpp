@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 namespace sw::game {
@@ -24,6 +26,8 @@ struct PlayCommandOptions {
     uint64_t toggleVsync = 0;     // in a window, test aid: the step at which vsync flips
     uint64_t cycleSettings = 0;   // in a window, test aid: every N steps, the next tier and post effects
     std::string settingsFile;     // default: the XDG config location
+    std::optional<uint64_t> randomInput; // headless: the soak's seed (soak_play.hpp) instead of a replay
+    uint64_t frames = 0;          // headless with --random-input: frames to play
     bool sound = true;
 };
 

@@ -121,4 +121,9 @@ void GameEffects::observeStep(const World& world) {
     }
 }
 
+uint32_t GameEffects::particlesInUse() {
+    auto& pool = particles_.pool();
+    return pool.capacity() - std::min(pool.counters().dead, pool.capacity());
+}
+
 } // namespace sw::game

@@ -30,6 +30,9 @@ public:
 
     uint64_t emitted() const { return emitted_; }
     uint64_t framesSimulated() const { return framesSimulated_; }
+    // The pool's slots in use now (a read-back: waits for the device) and its size.
+    uint32_t particlesInUse();
+    uint32_t particleCapacity() { return particles_.pool().capacity(); }
     // The particles' step and draw, and the blood field's pass, when there is work.
     void beforeScene(render::FrameState& frame) override;
 

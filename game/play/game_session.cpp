@@ -50,6 +50,11 @@ const GameEffects& GameSession::effects() const {
     return *presentation_->effects;
 }
 
+GameEffects& GameSession::effects() {
+    if (!presentation_) throw std::logic_error("GameSession: no presentation yet");
+    return *presentation_->effects;
+}
+
 void GameSession::step(const InputFrame& input) {
     renderer(); // a presentation exists: its layers observe the step
     world_.step(input);

@@ -47,6 +47,7 @@ public:
     void applySettings(const render::RenderSettings& settings);
 
     const GameEffects& effects() const;
+    GameEffects& effects();
     LevelBlood& blood() { return blood_; }
 
 private:

@@ -61,6 +61,8 @@ struct RenderSettings {
     // The post effects asked for (post_effect.hpp); one a tier does not have is left out.
     std::vector<PostEffectChoice> post;
     bool vsync = true; // in a window
+
+    bool operator==(const RenderSettings&) const = default;
 };
 
 } // namespace sw::render

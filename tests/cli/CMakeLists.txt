@@ -1,6 +1,6 @@
 # The sweetwater command line end to end: help, bad flags, bad files, a broken shader,
 # a headless screenshot, tier selection and profiles, and 100 window resizes under Xvfb.
-foreach(case help bad-flags bad-files bad-shader screenshot tiers auto effect glow blood play settings window-play window-resize
+foreach(case help bad-flags bad-files bad-shader screenshot tiers auto effect glow blood play soak settings window-play window-resize
              window-screenshot window-tier-switch window-settings-cycle frame-graph)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case} $<TARGET_FILE:sweetwater> ${SW_SOURCE_ROOT} ${SW_SHARED_ROOT})

@@ -229,6 +229,27 @@ PY
   expect_error 1 "bad.replay:5: " --headless --replay "$work/bad.replay"
   expect_error 1 "nothing.replay" --headless --replay "$work/nothing.replay"
   expect_error 1 "screenshot-every" --headless --screenshot-every 0 "$work/x" ;;
+soak)
+  # A short soak (tools/reliability/soak.sh runs 100,000 frames): random play with restarts,
+  # pauses and switches under validation; nothing the renderer holds on the device grows.
+  "$sweetwater" --headless --random-input 1 --frames 2000 --width 320 --height 240 --tier ps2.0 \
+    --summary "$work/soak.json" >"$work/out" 2>"$work/err" || fail "the soak exited $?: $(cat "$work/err")"
+  python3 - "$work/soak.json" <<'PY' || fail "soak summary: $(cat "$work/soak.json")"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["frames"] == 2000 and s["steps"] > 2000 and s["validation_messages"] == 0, s
+assert s["switches"]["tier"] > 0 and s["switches"]["post"] > 0 and s["pauses"] > 0, s
+assert s["restarts"] > 0, "seed 1 dies within 2,000 frames: a restart must have been played"
+assert s["warm"]["frame"] == 200 and s["end"]["frame"] == 2000, s
+assert s["end"]["live_allocations"] == s["warm"]["live_allocations"], s
+assert abs(s["growth"]["device_used"]) <= 0.01, s["growth"]
+assert s["growth"]["rss"] < 0.5, s["growth"]  # the 1% bound is the long soak's; here variants still compile
+assert 0 < s["pools"]["particles_in_use_high_water"] <= s["pools"]["particle_capacity"], s["pools"]
+print(f"ok: soak of {s['frames']} frames, {s['restarts']} restarts, rss {s['growth']['rss']:+.1%}, device {s['growth']['device_used']:+.1%}")
+PY
+  expect_error 1 "frames: only with --random-input" --headless --frames 10
+  expect_error 1 "random-input plays without a replay" --headless --random-input 1 --replay "$work/x.replay"
+  expect_error 2 "random-input" --headless --random-input one ;;
 auto)
   # --tier auto measures every configuration (tier, ps1.1 lighting, render scale), prints
   # the front and chooses one that no other entry beats on both time and error; a second

@@ -1,0 +1,55 @@
+#pragma once
+// The soak: `sweetwater --headless --random-input SEED --frames N` plays the level for N
+// frames with a seeded random player (random_player.hpp), restarting the level whenever
+// the player dies or reaches the exit, pausing, and switching the tier, the post effects
+// and the ps1.1 lighting as the pause menu does. It measures what a long session must not
+// grow: the process's resident memory, the device memory the renderer holds, and the
+// particle pool's use, at the end of the warm-up and at the end.
+#include "context.hpp"
+#include "render_settings.hpp"
+#include "shader_library.hpp"
+#include "../cli/tier_selection.hpp"
+
+#include <cstdint>
+#include <filesystem>
+
+namespace sw::game {
+
+struct SoakOptions {
+    render::RenderSettings settings; // the first presentation's (its tier from the TierOptions)
+    uint64_t seed = 1;
+    uint64_t frames = 2000;
+    uint32_t stepsPerFrame = 2; // the headless 30 Hz frame rate
+    // The first frames fill what a session fills once (shader variants, pipelines, the
+    // blood field's first wet tiles); growth is measured from their end. 0: a tenth.
+    uint64_t warmupFrames = 0;
+};
+
+// What the soak watches, at one moment.
+struct SoakSample {
+    uint64_t frame = 0;
+    double rssMib = 0.0;          // the process's resident set
+    double heapMib = 0.0;         // what malloc has handed out and not had back (glibc)
+    double deviceUsedMib = 0.0;   // sub-allocated device memory in use (vk::Allocator)
+    double deviceReservedMib = 0.0; // the blocks it holds from the driver
+    uint32_t liveAllocations = 0;
+};
+
+struct SoakResult {
+    uint64_t frames = 0, steps = 0;
+    uint32_t restarts = 0, deaths = 0, completions = 0;
+    uint32_t pauses = 0, tierSwitches = 0, postSwitches = 0, lightingSwitches = 0;
+    SoakSample warm, end;
+    uint32_t particlesInUseHighWater = 0; // of the pool's capacity, over the samples (every second)
+    uint32_t particleCapacity = 0;
+    uint64_t particlesEmitted = 0;
+    uint64_t stateHash = 0; // the last session's world
+};
+
+SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, const SoakOptions& options,
+                    const TierOptions& tiers);
+
+// `--summary` for a soak: the counts, the two samples, their growth and the validation count.
+void writeSoakSummary(const std::filesystem::path& file, const SoakResult& result, int validationMessages);
+
+} // namespace sw::game
