@@ -157,7 +157,15 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
                 menuPost = video.post;
                 requests.newSwapchain = video.vsync != requests.vsync;
                 requests.vsync = video.vsync;
-                if (!options.settingsFile.empty()) saveSettings(options.settingsFile, menu.settings());
+                // A full disk or a read-only folder costs the save, never the game: the old
+                // file stays as it was (saveSettings replaces it whole or not at all).
+                if (!options.settingsFile.empty()) {
+                    try {
+                        saveSettings(options.settingsFile, menu.settings());
+                    } catch (const SettingsError& error) {
+                        std::fprintf(stderr, "sweetwater: settings not saved: %s\n", error.what());
+                    }
+                }
             }
         } else {
             menuKeys.sample(window, pad); // keep the edges current while playing

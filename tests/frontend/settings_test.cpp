@@ -6,6 +6,15 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
+#include <sched.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -127,4 +136,83 @@ TEST(KeyNames, EveryNameMapsBackToItself) {
     EXPECT_FALSE(keyCode("a").has_value()); // names are upper case, as the file writes them
     EXPECT_FALSE(keyCode("SPACEBAR").has_value());
     EXPECT_EQ(keyName(-1), "");
+}
+
+namespace {
+
+// A small tmpfs at `dir`, in a mount namespace of this process's own: true when the
+// system lets us (root, or unprivileged user namespaces), so the disk-full and read-only
+// cases run for real instead of pretending.
+bool mountPrivateTmpfs(const fs::path& dir, const char* size) {
+    if (::unshare(CLONE_NEWNS) != 0) return false;
+    if (::mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) return false;
+    const std::string options = std::string("size=") + size;
+    return ::mount("tmpfs", dir.c_str(), "tmpfs", 0, options.c_str()) == 0;
+}
+
+bool mountsAllowed() {
+    const fs::path dir = freshDirectory("probe");
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(mountPrivateTmpfs(dir, "16k") ? 0 : 1);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// In the death test's child: a settings file on a tmpfs, then the fault `injure` makes,
+// then a save that must fail with `expected` in its message and leave the file as it was.
+[[noreturn]] void saveUnder(const fs::path& dir, void (*injure)(const fs::path&), const char* expected) {
+    if (!mountPrivateTmpfs(dir, "32k")) {
+        std::fprintf(stderr, "cannot mount a tmpfs at %s\n", dir.c_str());
+        std::_Exit(2);
+    }
+    const fs::path file = dir / "settings.json";
+    Settings old;
+    old.video.width = 640;
+    saveSettings(file, old);
+    const std::string before = readAll(file);
+    injure(dir);
+    Settings changed;
+    changed.video.width = 1920;
+    std::string message;
+    try {
+        saveSettings(file, changed);
+    } catch (const SettingsError& error) {
+        message = error.what();
+    }
+    std::fprintf(stderr, "save: %s\n", message.c_str());
+    const bool named = message.find(file.string()) != std::string::npos || message.find(dir.string()) != std::string::npos;
+    const bool kept = readAll(file) == before;
+    size_t entries = 0;
+    for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;
+    const bool clean = entries == 1 || (entries == 2 && fs::exists(dir / "filler"));
+    std::fprintf(stderr, "named %d, reason %d, kept %d, no temporary %d\n", named,
+                 message.find(expected) != std::string::npos, kept, clean);
+    std::_Exit(named && message.find(expected) != std::string::npos && kept && clean ? 0 : 1);
+}
+
+void fillTheDisk(const fs::path& dir) {
+    std::ofstream filler(dir / "filler", std::ios::binary);
+    const std::string block(4096, 'x');
+    while (filler.write(block.data(), static_cast<std::streamsize>(block.size()))) {}
+}
+
+void makeReadOnly(const fs::path& dir) {
+    if (::mount("tmpfs", dir.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) != 0) std::_Exit(3);
+}
+
+} // namespace
+
+TEST(SettingsFaults, AFullDiskFailsTheSaveWithItsReasonAndKeepsTheOldFile) {
+    if (!mountsAllowed()) GTEST_SKIP() << "no mount namespace here (needs root or user namespaces): the disk cannot be filled safely";
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    const fs::path dir = freshDirectory("full");
+    EXPECT_EXIT(saveUnder(dir, fillTheDisk, std::strerror(ENOSPC)), ::testing::ExitedWithCode(0), "");
+}
+
+TEST(SettingsFaults, AReadOnlyFolderFailsTheSaveWithItsReasonAndKeepsTheOldFile) {
+    if (!mountsAllowed()) GTEST_SKIP() << "no mount namespace here (needs root or user namespaces)";
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    const fs::path dir = freshDirectory("readonly");
+    EXPECT_EXIT(saveUnder(dir, makeReadOnly, std::strerror(EROFS)), ::testing::ExitedWithCode(0), "");
 }
