@@ -69,6 +69,7 @@ void FrameRing::readTimes(FrameSlot& slot) {
     if (!slot.submitted || slot.timesRead) return;
     lastTimes_ = slot.timer->read();
     history_.push_back(lastTimes_);
+    if (history_.size() > kHistoryFrames) history_.pop_front();
     slot.timesRead = true;
 }
 

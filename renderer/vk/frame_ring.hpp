@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "gpu_timer.hpp"
 
+#include <deque>
 #include <memory>
 #include <vector>
 
@@ -37,15 +38,17 @@ public:
     uint32_t size() const { return static_cast<uint32_t>(slots_.size()); }
     // Timings of the most recently completed frame.
     const std::vector<PassTime>& lastTimes() const { return lastTimes_; }
-    // Every completed frame's timings, oldest first (each frame once).
-    const std::vector<std::vector<PassTime>>& history() const { return history_; }
+    // The completed frames' timings, oldest first (each frame once): the last
+    // kHistoryFrames of them, so that hours of play do not hold every frame's.
+    static constexpr size_t kHistoryFrames = 4096;
+    std::vector<std::vector<PassTime>> history() const { return {history_.begin(), history_.end()}; }
 
 private:
     const Device& device_;
     std::vector<FrameSlot> slots_;
     uint32_t current_ = 0;
     std::vector<PassTime> lastTimes_;
-    std::vector<std::vector<PassTime>> history_;
+    std::deque<std::vector<PassTime>> history_;
     void readTimes(FrameSlot& slot);
 };
 

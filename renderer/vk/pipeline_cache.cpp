@@ -51,8 +51,9 @@ uint64_t checksum(const CacheHeader& header, const std::vector<char>& data) {
     return hash;
 }
 
-// The blob of `file` for `device`, or nothing: no file, another device or driver (quietly:
-// a driver update makes that every time), or a damaged file (with a warning naming it).
+// The blob of `file` for `device`, or nothing: no file, a whole file for another device or
+// driver (quietly: a driver update makes that every time), or a damaged file, header
+// included (with a warning naming it).
 std::vector<char> readBlob(const std::filesystem::path& file, const CacheHeader& device) {
     std::error_code error;
     if (file.empty() || !std::filesystem::exists(file, error)) return {};
@@ -64,7 +65,6 @@ std::vector<char> readBlob(const std::filesystem::path& file, const CacheHeader&
     CacheHeader stored;
     if (!in.read(reinterpret_cast<char*>(&stored), sizeof stored)) return damaged("shorter than its header");
     if (stored.magic != device.magic) return damaged("not a pipeline cache of this version");
-    if (!sameDevice(stored, device)) return {};
     const uintmax_t size = std::filesystem::file_size(file, error);
     if (error || stored.dataSize >= (256u << 20) || size != sizeof stored + stored.dataSize + sizeof(uint64_t))
         return damaged("a damaged cache (its size)");
@@ -73,6 +73,9 @@ std::vector<char> readBlob(const std::filesystem::path& file, const CacheHeader&
     if (!in.read(data.data(), static_cast<std::streamsize>(data.size())) || !in.read(reinterpret_cast<char*>(&sum), sizeof sum))
         return damaged("cannot be read");
     if (sum != checksum(stored, data)) return damaged("a damaged cache (its checksum)");
+    // Whole and for another device or driver: the checksum covers the header, so this is
+    // a file written elsewhere (or before a driver update), not damage.
+    if (!sameDevice(stored, device)) return {};
     return data;
 }
 

@@ -1,5 +1,6 @@
 // The Vulkan backend on the real device (lavapipe in CI), validation layer on.
 #include "context.hpp"
+#include "frame_ring.hpp"
 #include "resources.hpp"
 
 #include <gtest/gtest.h>
@@ -103,7 +104,16 @@ TEST(PipelineCache, ADamagedFileIsNeverHandedToTheDriver) {
     ASSERT_TRUE(fs::exists(file));
     const auto size = fs::file_size(file);
     ASSERT_GT(size, 48u); // our header (40 bytes), the blob, the checksum (8)
+    const auto flipAt = [&](std::streamoff offset) {
+        std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekg(offset);
+        const char byte = static_cast<char>(f.get());
+        f.seekp(offset);
+        f.put(static_cast<char>(byte ^ 0x20));
+    };
     const std::vector<std::pair<const char*, std::function<void()>>> damages{
+        {"our header's magic", [&] { flipAt(1); }},
+        {"the device UUID in our header", [&] { flipAt(20); }},
         {"the blob", [&] {
              std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
              f.seekp(44);
@@ -158,6 +168,30 @@ TEST(Device, ValidationMessagesAreCounted) {
     if (result == VK_SUCCESS) vkDestroyBuffer(context.device().get(), buffer, nullptr);
     EXPECT_GE(context.validationMessages(), 1);
     EXPECT_NE(printed.find("[vulkan error]"), std::string::npos);
+}
+
+} // namespace
+
+namespace {
+
+TEST(FrameRing, KeepsTheLastFramesTimingsNotEveryFramesForEver) {
+    // Hours of play must not hold every frame's timings: the ring keeps a window.
+    Context context(validated());
+    FrameRing ring(context.device(), 2);
+    const size_t frames = FrameRing::kHistoryFrames + 100;
+    for (size_t i = 0; i < frames; ++i) {
+        FrameSlot& slot = ring.begin();
+        slot.timer->reset(slot.cmd);
+        slot.timer->begin(slot.cmd, "frame");
+        slot.timer->end(slot.cmd);
+        ring.submit(slot);
+    }
+    ring.waitAll();
+    const auto history = ring.history();
+    EXPECT_EQ(history.size(), FrameRing::kHistoryFrames);
+    ASSERT_FALSE(history.back().empty());
+    EXPECT_EQ(history.back().front().name, "frame");
+    EXPECT_EQ(context.validationMessages(), 0);
 }
 
 } // namespace
