@@ -5,6 +5,7 @@
 #include "game_session.hpp"
 #include "input_mapping.hpp"
 #include "sim/fixed_step.hpp"
+#include "sim/replay_recorder.hpp"
 #include "window_presenter.hpp"
 
 #include <GLFW/glfw3.h>
@@ -113,9 +114,8 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
     audio.startMusic();
     GameSounds sounds;
 
-    Replay recording;
-    recording.seed = seed;
-    recording.levelId = session.world().level().id;
+    std::optional<ReplayRecorder> recording;
+    if (!options.record.empty()) recording.emplace(options.record, seed, session.world().level().id);
     FixedStepClock clock;
     PauseMenu menu(options.settings);
     Requests requests{menu.settings().video.tier, {}, settings.vsync};
@@ -197,7 +197,7 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
                                                world.player().facing);
             session.step(input);
             for (const SoundCue& cue : sounds.cues(world)) audio.play(cue.sound, cue.pan, cue.gain);
-            recording.frames.push_back(input);
+            if (recording) recording->record(input, world);
         }
         session.prepareFrame(plan.alpha, static_cast<float>(steps) * kStepSeconds, paused ? &menu : nullptr);
         const bool running = stepsLeft() && world.status() != WorldStatus::Complete;
@@ -249,7 +249,7 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
         }
     }
     presenter.waitIdle();
-    if (!options.record.empty()) writeReplay(options.record, recording);
+    if (recording) recording->flush(world);
     if (!options.screenshot.empty() && !captured && !quit)
         throw std::runtime_error(options.screenshot.string() + ": the window closed before the screenshot was taken");
 

@@ -9,6 +9,7 @@ add_library(sw_game_sim STATIC
   fixed_step.cpp      # FixedStepClock: real frame time -> steps to run + render alpha
   input.cpp           # InputFrame buttons, their names, press edges
   replay_file.cpp     # the text replay format: header + run-length input lines
+  replay_recorder.cpp # a replay written while it is played, flushed every second
   aabb.cpp            # Aabb and ray-vs-box (slab test)
   collision.cpp       # axis-separated swept-box movement against level solids
   level.cpp           # Level queries: line of sight, ray vs level, ground probes

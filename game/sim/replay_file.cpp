@@ -138,18 +138,20 @@ Replay readReplay(const std::filesystem::path& path) {
     return parseReplay(contents.str(), path.string());
 }
 
+std::string formatReplayRun(std::uint64_t repeat, const InputFrame& frame) {
+    char number[64];
+    std::snprintf(number, sizeof number, " %.9g %.9g\n", static_cast<double>(frame.aim.x), static_cast<double>(frame.aim.y));
+    return std::to_string(repeat) + " " + buttonsToText(frame.buttons) + number;
+}
+
 std::string formatReplay(const Replay& replay) {
     std::string text = "sweetwater-replay " + std::to_string(replay.version) + "\n";
     text += "seed " + std::to_string(replay.seed) + "\n";
     text += "level " + replay.levelId + "\n";
-    char number[64];
     for (std::size_t i = 0; i < replay.frames.size();) {
         std::size_t run = 1;
         while (i + run < replay.frames.size() && replay.frames[i + run] == replay.frames[i]) ++run;
-        const InputFrame& frame = replay.frames[i];
-        text += std::to_string(run) + " " + buttonsToText(frame.buttons);
-        std::snprintf(number, sizeof number, " %.9g %.9g\n", static_cast<double>(frame.aim.x), static_cast<double>(frame.aim.y));
-        text += number;
+        text += formatReplayRun(run, replay.frames[i]);
         i += run;
     }
     return text;

@@ -37,6 +37,8 @@ public:
 Replay parseReplay(std::string_view text, const std::string& sourceName);
 Replay readReplay(const std::filesystem::path& path);
 std::string formatReplay(const Replay& replay);
+// One input line: `repeat` steps of `frame`, newline included.
+std::string formatReplayRun(std::uint64_t repeat, const InputFrame& frame);
 // Writes to a temporary beside the target and renames it: a crash leaves the old file.
 void writeReplay(const std::filesystem::path& path, const Replay& replay);
 

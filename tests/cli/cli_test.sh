@@ -326,6 +326,39 @@ PY
   view_auto --render-scale 0.5 --summary "$work/view-half.json" >"$work/out" 2>"$work/err" || fail "--render-scale 0.5 exited $?: $(cat "$work/err")"
   check_front "$work/view-half.json" false 0.5 || fail "--render-scale 0.5: $(cat "$work/view-half.json")"
   echo "ok: auto chooses from its measured front, reads it back, measures again when the cache is damaged" ;;
+window-record)
+  # A replay recorded in a window: a finished one and one whose game was killed with
+  # SIGKILL both replay headless to the state hash their last flush recorded.
+  command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
+  check_replay() { # FILE: replays it headless, compares with its last "# state STEP HASH"
+    local state; state=$(grep '^# state ' "$1" | tail -n 1)
+    [ -n "$state" ] || fail "$1 has no state line: $(head -c 400 "$1")"
+    "$sweetwater" --headless --replay "$1" --width 64 --height 64 --summary "$work/replayed.json" >"$work/out" 2>"$work/err" ||
+      fail "replaying $1 exited $?: $(cat "$work/err")"
+    python3 - "$work/replayed.json" $state <<'PY' || fail "$1 replays elsewhere: $(cat "$work/replayed.json")"
+import json, sys
+s = json.load(open(sys.argv[1]))
+step, hash_ = int(sys.argv[4]), sys.argv[5]
+assert s["steps"] == step and s["state_hash"] == hash_, (s["steps"], s["state_hash"], step, hash_)
+PY
+    echo "ok: $1 replays to step $(echo $state | cut -d' ' -f3), state $(echo $state | cut -d' ' -f4)"
+  }
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" --max-steps 240 --no-vsync --width 160 --height 90 --no-sound \
+    --record "$work/finished.replay" >"$work/out" 2>"$work/err" || fail "windowed play exited $?: $(tail -n 20 "$work/err")"
+  grep -q "state $(grep '^# state ' "$work/finished.replay" | tail -n 1 | cut -d' ' -f4)" "$work/out" ||
+    fail "the last state line is not the game's end: $(cat "$work/out") / $(tail -n 2 "$work/finished.replay")"
+  check_replay "$work/finished.replay"
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" --no-vsync --width 160 --height 90 --no-sound --steps-per-frame 2 \
+    --record "$work/killed.replay" >"$work/out" 2>"$work/err" &
+  for _ in $(seq 1 60); do # until a few flushes are in (a second apart), at most a minute
+    [ "$(grep -c '^# state ' "$work/killed.replay" 2>/dev/null)" -ge 3 ] && break
+    sleep 1
+  done
+  # The game only (anchored at its path): xvfb-run then stops its server as usual.
+  pkill -KILL -f -- "^$sweetwater .*--record $work/killed.replay" ||
+    fail "the recording game was not running: $(tail -n 20 "$work/err")"
+  wait
+  check_replay "$work/killed.replay" ;;
 window-play)
   command -v xvfb-run >/dev/null || fail "xvfb-run is missing (Debian: xvfb)"
   xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" --max-steps 240 --no-vsync --width 320 --height 180 \

@@ -10,6 +10,7 @@ add_executable(sw_game_sim_tests
   pickups_test.cpp
   enemy_ai_test.cpp
   replay_file_test.cpp
+  replay_recorder_test.cpp
   determinism_test.cpp)
 target_link_libraries(sw_game_sim_tests PRIVATE sw_game_sim sw_warnings nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(sw_game_sim_tests PRIVATE

@@ -1,0 +1,138 @@
+// A replay recorded while it is played: killed with SIGKILL at a random moment, the file
+// still holds every step up to its last flush, and replays to the hash it recorded there.
+#include "test_support.hpp"
+
+#include "sim/replay_file.hpp"
+#include "sim/replay_recorder.hpp"
+#include "sim/test_level.hpp"
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace sw::game {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path freshFile(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("sw-recorder-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path file = dir / name;
+    fs::remove(file);
+    return file;
+}
+
+std::string readAll(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+struct StateLine {
+    uint64_t step = 0, hash = 0;
+};
+
+// The last `# state STEP HASH` comment.
+std::optional<StateLine> lastState(const std::string& text) {
+    const auto at = text.rfind("# state ");
+    if (at == std::string::npos) return std::nullopt;
+    std::istringstream line(text.substr(at + 8));
+    StateLine state;
+    std::string hash;
+    line >> state.step >> hash;
+    std::from_chars(hash.data(), hash.data() + hash.size(), state.hash, 16);
+    return state;
+}
+
+uint64_t replayedHash(const Replay& replay) {
+    World world(makeTestLevel(), test::shippedWeapons(), replay.seed);
+    for (const InputFrame& input : replay.frames) world.step(input);
+    return world.stateHash();
+}
+
+// Back and forth near the spawn, jumping and firing: a game that never ends (the world
+// stops counting steps at the exit), recorded as it is played until the process is killed.
+InputFrame restless(uint64_t step) {
+    InputFrame input;
+    input.press((step / 40) % 2 == 0 ? Button::Right : Button::Left);
+    if (step % 25 == 0) input.press(Button::Jump);
+    if ((step / 7) % 3 == 0) input.press(Button::Fire);
+    input.aim = {1.0f, static_cast<float>(step % 11) * 0.1f - 0.5f};
+    return input;
+}
+
+[[noreturn]] void recordForEver(const fs::path& file) {
+    World world(makeTestLevel(), test::shippedWeapons(), 77);
+    ReplayRecorder recorder(file, 77, makeTestLevel().id, std::chrono::milliseconds(20));
+    for (uint64_t i = 0;; ++i) {
+        const InputFrame input = restless(i);
+        world.step(input);
+        recorder.record(input, world);
+        if (i % 64 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1)); // a game's pace, roughly
+    }
+}
+
+TEST(ReplayRecorder, AKillAtAnyMomentLeavesAReplayOfEveryFlushedStep) {
+    for (const int milliseconds : {150, 330, 610}) {
+        const fs::path file = freshFile("killed.replay");
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) recordForEver(file);
+        std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));
+        ::kill(child, SIGKILL);
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+
+        const std::string text = readAll(file);
+        ASSERT_FALSE(text.empty());
+        EXPECT_EQ(text.back(), '\n') << "a flush writes whole lines";
+        const Replay replay = parseReplay(text, file.string());
+        const auto state = lastState(text);
+        ASSERT_TRUE(state) << "at least one flush in " << milliseconds << " ms";
+        // Steps after the last flush were never written: the file ends at that flush.
+        EXPECT_EQ(replay.frames.size(), state->step) << milliseconds << " ms";
+        EXPECT_EQ(replayedHash(replay), state->hash) << "the replay plays to the state recorded with it";
+    }
+}
+
+TEST(ReplayRecorder, AFinishedRecordingHoldsEveryStepAndReadsBackAsTheGameWasPlayed) {
+    const fs::path file = freshFile("finished.replay");
+    const Replay demo = makeTestLevelDemo();
+    World world(makeTestLevel(), test::shippedWeapons(), demo.seed);
+    {
+        ReplayRecorder recorder(file, demo.seed, demo.levelId, std::chrono::hours(1)); // no flush until the end
+        for (const InputFrame& input : demo.frames) {
+            world.step(input);
+            recorder.record(input, world);
+        }
+        recorder.flush(world);
+    }
+    const Replay read = readReplay(file);
+    EXPECT_EQ(read.frames, demo.frames);
+    EXPECT_EQ(read.seed, demo.seed);
+    EXPECT_EQ(lastState(readAll(file))->hash, world.stateHash());
+}
+
+TEST(ReplayRecorder, AFileThatCannotBeCreatedIsRefusedByName) {
+    const fs::path file = freshFile("dir") / "no" / "such" / "folder.replay";
+    try {
+        ReplayRecorder recorder(file, 1, "test_level");
+        FAIL() << "created " << file;
+    } catch (const ReplayError& error) {
+        EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
+    }
+}
+
+} // namespace
+} // namespace sw::game
