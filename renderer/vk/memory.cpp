@@ -3,11 +3,25 @@
 #include "check.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace sw::vk {
 namespace {
 VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) { return (value + alignment - 1) / alignment * alignment; }
+
+std::string mebibytes(VkDeviceSize bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f MiB", static_cast<double>(bytes) / (1024.0 * 1024.0));
+    return text;
+}
 } // namespace
+
+VkDeviceSize Allocator::reservedIn(uint32_t heap) const {
+    VkDeviceSize reserved = 0;
+    for (const Block& block : blocks_)
+        if (block.memory && device_.memoryProperties().memoryTypes[block.memoryType].heapIndex == heap) reserved += block.size;
+    return reserved;
+}
 
 Allocator::Allocator(const Device& device, VkDeviceSize blockSize)
     : device_(device), blockSize_(blockSize),
@@ -42,10 +56,10 @@ bool Allocator::tryAllocate(Block& block, VkDeviceSize size, VkDeviceSize alignm
 }
 
 Allocation Allocator::allocate(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags required,
-                               VkMemoryPropertyFlags preferred) {
+                               VkMemoryPropertyFlags preferred, const std::string& what) {
     uint32_t type = findMemoryType(requirements.memoryTypeBits, required | preferred);
     if (type == UINT32_MAX) type = findMemoryType(requirements.memoryTypeBits, required);
-    if (type == UINT32_MAX) throw std::runtime_error("no memory type fits the resource");
+    if (type == UINT32_MAX) throw std::runtime_error(what + ": no memory type fits the resource");
 
     const VkDeviceSize alignment = std::max(requirements.alignment, granularity_);
     const VkDeviceSize size = alignUp(requirements.size, granularity_);
@@ -64,7 +78,22 @@ Allocation Allocator::allocate(const VkMemoryRequirements& requirements, VkMemor
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = block.size;
     info.memoryTypeIndex = type;
-    check(vkAllocateMemory(device_.get(), &info, nullptr, &block.memory), "vkAllocateMemory");
+    // Refused here rather than asked of the driver: an allocation past the heap is never
+    // going to succeed, and some drivers abort or overcommit rather than refuse it.
+    const uint32_t heap = device_.memoryProperties().memoryTypes[type].heapIndex;
+    const VkDeviceSize heapSize = device_.memoryProperties().memoryHeaps[heap].size;
+    const auto doesNotFit = [&](const char* why) {
+        return DeviceMemoryError(what + ": " + mebibytes(requirements.size) + " of device memory " + why + " (heap " +
+                                 std::to_string(heap) + " holds " + mebibytes(heapSize) + ", this program has " +
+                                 mebibytes(reservedIn(heap)) + " of it)");
+    };
+    const VkDeviceSize room = heapSize - std::min(heapSize, reservedIn(heap));
+    if (size > room) throw doesNotFit("does not fit");
+    block.size = std::min(block.size, room); // near the heap's end, a block just the resource's size
+    const VkResult result = vkAllocateMemory(device_.get(), &info, nullptr, &block.memory);
+    if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
+        throw doesNotFit("could not be allocated");
+    check(result, "vkAllocateMemory");
     deviceAllocations_++;
     if (device_.memoryProperties().memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)
         check(vkMapMemory(device_.get(), block.memory, 0, VK_WHOLE_SIZE, 0, &block.mapped), "vkMapMemory");

@@ -5,6 +5,8 @@
 
 #include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace sw::vk {
@@ -27,6 +29,13 @@ struct AllocatorStats {
     uint64_t deviceAllocations = 0; // vkAllocateMemory calls so far
 };
 
+// A resource that does not fit in device memory: the message names the resource, its
+// size, the heap and what this program already holds there.
+class DeviceMemoryError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 class Allocator {
 public:
     explicit Allocator(const Device& device, VkDeviceSize blockSize = VkDeviceSize{64} << 20);
@@ -34,8 +43,10 @@ public:
     Allocator(const Allocator&) = delete;
     Allocator& operator=(const Allocator&) = delete;
 
+    // `what` names the resource for the error when it does not fit (DeviceMemoryError):
+    // larger than its heap, or refused by the driver as out of memory.
     Allocation allocate(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags required,
-                        VkMemoryPropertyFlags preferred = 0);
+                        VkMemoryPropertyFlags preferred, const std::string& what);
     void free(const Allocation& allocation);
     AllocatorStats stats() const;
 
@@ -50,6 +61,7 @@ private:
     };
     uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const;
     bool tryAllocate(Block& block, VkDeviceSize size, VkDeviceSize alignment, VkDeviceSize& offset);
+    VkDeviceSize reservedIn(uint32_t heap) const; // the blocks held from `heap`
 
     const Device& device_;
     VkDeviceSize blockSize_;

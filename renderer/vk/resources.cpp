@@ -40,7 +40,7 @@ GpuBuffer::GpuBuffer(const Device& device, Allocator& allocator, VkDeviceSize si
     device.setName(handle, name);
     VkMemoryRequirements requirements;
     vkGetBufferMemoryRequirements(device.get(), handle, &requirements);
-    allocation_ = allocator.allocate(requirements, requiredFlags(use), preferredFlags(use));
+    allocation_ = allocator.allocate(requirements, requiredFlags(use), preferredFlags(use), name);
     check(vkBindBufferMemory(device.get(), handle, allocation_.memory, allocation_.offset), "vkBindBufferMemory");
 }
 
@@ -114,7 +114,7 @@ GpuImage::GpuImage(const Device& device, Allocator& allocator, const ImageDesc& 
     device.setName(handle, name);
     VkMemoryRequirements requirements;
     vkGetImageMemoryRequirements(device.get(), handle, &requirements);
-    allocation_ = allocator.allocate(requirements, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    allocation_ = allocator.allocate(requirements, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, name);
     check(vkBindImageMemory(device.get(), handle, allocation_.memory, allocation_.offset), "vkBindImageMemory");
 
     VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};

@@ -195,3 +195,32 @@ TEST(FrameRing, KeepsTheLastFramesTimingsNotEveryFramesForEver) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Allocator, AResourceThatDoesNotFitTheHeapIsRefusedByName) {
+    // Never asked of the driver: a clear error naming the resource, the sizes and the heap.
+    Context context(validated());
+    const VkDeviceSize heap = context.device().memoryProperties().memoryHeaps[0].size;
+    const VkDeviceSize part = heap / 8 * 3; // two fit, a third does not
+    std::vector<GpuBuffer> held;
+    for (int i = 0; i < 2; ++i)
+        held.emplace_back(context.device(), context.allocator(), part, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                          MemoryUse::DeviceLocal, "part " + std::to_string(i));
+    try {
+        GpuBuffer third(context.device(), context.allocator(), part, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal,
+                        "the third part");
+        FAIL() << "three eighths of the heap three times over were allocated";
+    } catch (const DeviceMemoryError& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("the third part: "), std::string::npos) << message;
+        EXPECT_NE(message.find("does not fit"), std::string::npos) << message;
+        EXPECT_NE(message.find("heap 0 holds"), std::string::npos) << message;
+    }
+    held.clear();
+    GpuBuffer again(context.device(), context.allocator(), part, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal,
+                    "after the others were freed");
+    EXPECT_EQ(context.validationMessages(), 0);
+}
+
+} // namespace
