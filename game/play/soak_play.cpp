@@ -18,7 +18,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
+#include <string>
+#include <vector>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -74,7 +75,7 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, const 
                     const TierOptions& tiers) {
     SoakResult result;
     RandomPlayer player(options.seed);
-    const uint64_t warmup = options.warmupFrames ? options.warmupFrames : options.frames / 10;
+    const uint64_t warmup = std::max<uint64_t>(1, options.warmupFrames ? options.warmupFrames : options.frames / 10);
     render::RenderSettings settings = options.settings;
     auto session = std::make_unique<GameSession>(context, shaders, kDefaultLevelId, kSeedOfTheLevel);
     // A presentation at `tier`, as the pause menu's switch makes it (no calibration: auto
@@ -108,7 +109,10 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, const 
     const PauseMenu menu{Settings{}};
     uint64_t pausedFrames = 0;
     int deathsBefore = 0;
-    static const std::array<const char*, 3> kTiers = {"ps1.1", "ps2.0", "ps3.0"};
+    // The tiers a switch may ask for: those the profile allows, as the menu offers them.
+    std::vector<std::string> switchable;
+    for (const tiers::Tier tier : {tiers::Tier::PS11, tiers::Tier::PS20, tiers::Tier::PS30})
+        if (tier <= highestAllowedTier(tiers)) switchable.emplace_back(tiers::tierName(tier));
 
     for (uint64_t frame = 0; frame < options.frames; ++frame) {
         const SoakAction action = pausedFrames ? SoakAction::None : player.nextFrame();
@@ -119,14 +123,19 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, const 
             presenter.waitIdle(); // as the windowed game does before a new presentation
             if (action == SoakAction::SwitchTier) {
                 ++result.tierSwitches;
-                present(kTiers[player.pick(kTiers.size())]);
+                present(switchable[player.pick(static_cast<uint32_t>(switchable.size()))]);
             } else {
                 if (action == SoakAction::SwitchPost) {
                     ++result.postSwitches;
+                    // The plain switches step on; an effect given with a file (a grade table) stays.
                     std::vector<std::string> switched;
-                    for (const auto& choice : settings.post) switched.push_back(choice.name);
-                    settings.post.clear();
-                    for (const auto& name : render::stepSwitchedPostEffects(switched, +1)) settings.post.push_back({name, ""});
+                    std::vector<render::PostEffectChoice> post;
+                    for (const auto& choice : settings.post) {
+                        if (choice.argument.empty()) switched.push_back(choice.name);
+                        else post.push_back(choice);
+                    }
+                    for (const auto& name : render::stepSwitchedPostEffects(switched, +1)) post.push_back({name, ""});
+                    settings.post = post;
                 } else {
                     ++result.lightingSwitches;
                     settings.ps11Lighting = settings.ps11Lighting == render::Ps11Lighting::SinglePass ? render::Ps11Lighting::Multipass
@@ -170,7 +179,7 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, const 
         if (frame + 1 == warmup) result.warm = sampleAtBaseline();
     }
     result.end = sampleAtBaseline();
-    if (warmup >= options.frames) result.warm = result.end;
+    if (warmup >= options.frames) result.warm = result.end; // no frame after the warm-up: nothing to compare
     result.particlesEmitted += session->effects().emitted();
     result.particleCapacity = session->effects().particleCapacity();
     result.stateHash = session->world().stateHash();

@@ -10,8 +10,6 @@
 namespace sw::game {
 namespace {
 
-// Ten hours at 60 Hz: a replay longer than this is a corrupt file, not a game.
-constexpr std::uint64_t kMaxReplayFrames = 10ull * 3600ull * 60ull;
 
 class LineReader {
 public:

@@ -20,6 +20,8 @@
 namespace sw::game {
 
 inline constexpr int kReplayFormatVersion = 1;
+// Ten hours at 60 Hz: a replay longer than this is a corrupt file, not a game.
+inline constexpr std::uint64_t kMaxReplayFrames = 10ull * 3600ull * 60ull;
 
 struct Replay {
     int version = kReplayFormatVersion;

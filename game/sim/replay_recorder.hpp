@@ -4,7 +4,8 @@
 // after the last step written, as a comment (`# state STEP HASH`, which readers skip). A
 // process killed at any moment leaves a replay of every step up to its last flush, and
 // that replay plays to the hash the comment names. A write that fails (a full disk) stops
-// the recording with one message; the game goes on.
+// the recording with one message, the file cut back to its last whole flush; the game
+// goes on. Ten hours (kMaxReplayFrames) end the recording the same way.
 #include "sim/input.hpp"
 #include "sim/world.hpp"
 
@@ -20,7 +21,7 @@ public:
     // Throws ReplayError naming the file when it cannot be created.
     ReplayRecorder(std::filesystem::path path, uint64_t seed, const std::string& levelId,
                    std::chrono::milliseconds flushEvery = std::chrono::seconds(1));
-    ~ReplayRecorder(); // without a world to hash: call flush() at the end
+    ~ReplayRecorder(); // drops the steps since the last flush: call flush() at the end
     ReplayRecorder(const ReplayRecorder&) = delete;
     ReplayRecorder& operator=(const ReplayRecorder&) = delete;
 
@@ -32,6 +33,7 @@ public:
 
 private:
     void writePending();
+    void stop(const std::string& reason);
 
     std::filesystem::path path_;
     std::chrono::milliseconds flushEvery_;
@@ -40,6 +42,8 @@ private:
     std::string pending_; // whole lines not yet written
     InputFrame run_;
     uint64_t runLength_ = 0;
+    uint64_t steps_ = 0;      // recorded
+    uint64_t committed_ = 0;  // bytes of the file written whole
 };
 
 } // namespace sw::game

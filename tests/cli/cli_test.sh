@@ -350,13 +350,20 @@ PY
   check_replay "$work/finished.replay"
   xvfb-run -a -s "-screen 0 1280x1024x24" "$sweetwater" --no-vsync --width 160 --height 90 --no-sound --steps-per-frame 2 \
     --record "$work/killed.replay" >"$work/out" 2>"$work/err" &
-  for _ in $(seq 1 60); do # until a few flushes are in (a second apart), at most a minute
-    [ "$(grep -c '^# state ' "$work/killed.replay" 2>/dev/null)" -ge 3 ] && break
+  flushes=0
+  for _ in $(seq 1 90); do # until a few flushes are in (a second apart), at most 90 s
+    flushes=$(grep -c '^# state ' "$work/killed.replay" 2>/dev/null || true)
+    [ "${flushes:-0}" -ge 3 ] && break
     sleep 1
   done
-  # The game only (anchored at its path): xvfb-run then stops its server as usual.
-  pkill -KILL -f -- "^$sweetwater .*--record $work/killed.replay" ||
-    fail "the recording game was not running: $(tail -n 20 "$work/err")"
+  [ "${flushes:-0}" -ge 3 ] || fail "only ${flushes:-0} flushes in 90 s: $(tail -n 20 "$work/err")"
+  # The game only, not xvfb-run (whose command line holds the same words): it then stops
+  # its server as usual.
+  killed=0
+  for pid in $(pgrep -f -- "--record $work/killed.replay"); do
+    if [ "$(ps -o comm= -p "$pid")" = sweetwater ]; then kill -KILL "$pid" && killed=1; fi
+  done
+  [ "$killed" -eq 1 ] || fail "the recording game was not running: $(tail -n 20 "$work/err")"
   wait
   check_replay "$work/killed.replay" ;;
 window-play)

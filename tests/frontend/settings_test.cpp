@@ -141,7 +141,7 @@ TEST(KeyNames, EveryNameMapsBackToItself) {
 namespace {
 
 // A small tmpfs at `dir`, in a mount namespace of this process's own: true when the
-// system lets us (root, or unprivileged user namespaces), so the disk-full and read-only
+// system lets us (root, or CAP_SYS_ADMIN in a container), so the disk-full and read-only
 // cases run for real instead of pretending.
 bool mountPrivateTmpfs(const fs::path& dir, const char* size) {
     if (::unshare(CLONE_NEWNS) != 0) return false;
@@ -204,14 +204,14 @@ void makeReadOnly(const fs::path& dir) {
 } // namespace
 
 TEST(SettingsFaults, AFullDiskFailsTheSaveWithItsReasonAndKeepsTheOldFile) {
-    if (!mountsAllowed()) GTEST_SKIP() << "no mount namespace here (needs root or user namespaces): the disk cannot be filled safely";
+    if (!mountsAllowed()) GTEST_SKIP() << "no mount namespace here (needs root): the disk cannot be filled safely";
     GTEST_FLAG_SET(death_test_style, "threadsafe");
     const fs::path dir = freshDirectory("full");
     EXPECT_EXIT(saveUnder(dir, fillTheDisk, std::strerror(ENOSPC)), ::testing::ExitedWithCode(0), "");
 }
 
 TEST(SettingsFaults, AReadOnlyFolderFailsTheSaveWithItsReasonAndKeepsTheOldFile) {
-    if (!mountsAllowed()) GTEST_SKIP() << "no mount namespace here (needs root or user namespaces)";
+    if (!mountsAllowed()) GTEST_SKIP() << "no mount namespace here (needs root)";
     GTEST_FLAG_SET(death_test_style, "threadsafe");
     const fs::path dir = freshDirectory("readonly");
     EXPECT_EXIT(saveUnder(dir, makeReadOnly, std::strerror(EROFS)), ::testing::ExitedWithCode(0), "");

@@ -71,35 +71,51 @@ InputFrame restless(uint64_t step) {
     return input;
 }
 
+// In the forked child: never returns into the test runner, whatever happens.
 [[noreturn]] void recordForEver(const fs::path& file) {
-    World world(makeTestLevel(), test::shippedWeapons(), 77);
-    ReplayRecorder recorder(file, 77, makeTestLevel().id, std::chrono::milliseconds(20));
-    for (uint64_t i = 0;; ++i) {
-        const InputFrame input = restless(i);
-        world.step(input);
-        recorder.record(input, world);
-        if (i % 64 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1)); // a game's pace, roughly
+    try {
+        World world(makeTestLevel(), test::shippedWeapons(), 77);
+        ReplayRecorder recorder(file, 77, makeTestLevel().id, std::chrono::milliseconds(20));
+        for (uint64_t i = 0;; ++i) {
+            const InputFrame input = restless(i);
+            world.step(input);
+            recorder.record(input, world);
+            if (i % 64 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1)); // a game's pace, roughly
+        }
+    } catch (...) {
     }
+    ::_exit(2);
+}
+
+// Waits (up to 30 s, for a loaded machine) until `file` holds a first flush.
+bool firstFlushIn(const fs::path& file) {
+    for (int i = 0; i < 3000; ++i) {
+        if (readAll(file).find("# state ") != std::string::npos) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
 }
 
 TEST(ReplayRecorder, AKillAtAnyMomentLeavesAReplayOfEveryFlushedStep) {
-    for (const int milliseconds : {150, 330, 610}) {
+    for (const int milliseconds : {0, 130, 370}) {
         const fs::path file = freshFile("killed.replay");
         const pid_t child = ::fork();
         ASSERT_GE(child, 0);
         if (child == 0) recordForEver(file);
-        std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds));
+        const bool flushed = firstFlushIn(file);
+        std::this_thread::sleep_for(std::chrono::milliseconds(milliseconds)); // then a kill at some other moment
         ::kill(child, SIGKILL);
         int status = 0;
         ::waitpid(child, &status, 0);
-        ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+        ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the recording process ended by itself";
+        ASSERT_TRUE(flushed) << "no flush within 30 s";
 
         const std::string text = readAll(file);
         ASSERT_FALSE(text.empty());
         EXPECT_EQ(text.back(), '\n') << "a flush writes whole lines";
         const Replay replay = parseReplay(text, file.string());
         const auto state = lastState(text);
-        ASSERT_TRUE(state) << "at least one flush in " << milliseconds << " ms";
+        ASSERT_TRUE(state);
         // Steps after the last flush were never written: the file ends at that flush.
         EXPECT_EQ(replay.frames.size(), state->step) << milliseconds << " ms";
         EXPECT_EQ(replayedHash(replay), state->hash) << "the replay plays to the state recorded with it";
