@@ -1,6 +1,7 @@
 // sweetwater: the game, and the tools that render through the same renderer.
 #include "cli/play_command.hpp"
 #include "cli/view_command.hpp"
+#include "play/freed_memory.hpp"
 
 #include "instance.hpp"
 
@@ -8,6 +9,7 @@
 #include <exception>
 
 int main(int argc, char** argv) {
+    sw::game::keepLargeBlocksOutOfTheHeap();
     CLI::App app{"Sweet Water: a 2.5D platform shooter on a tiered Vulkan renderer"};
     app.require_subcommand(0, 1);
     sw::game::ViewOptions view;

@@ -1,5 +1,7 @@
 #include "play_command.hpp"
 
+#include "output_files.hpp"
+
 #include "play/headless_play.hpp"
 #include "play/playable_level.hpp"
 #include "play/soak_play.hpp"
@@ -7,6 +9,8 @@
 #include "window.hpp"
 
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -37,9 +41,13 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
                    "in a window, test aid: every N steps switch to the next tier and post effects as the pause menu would")
         ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
     app.add_option("--random-input", options.randomInput,
-                   "headless: play the level with seeded random input (the soak), restarting it on death or at the exit")
+                   "play the level with seeded random input (the soak), restarting it on death or at the exit; in a "
+                   "window the player also resizes and minimises it")
         ->type_name("SEED");
     app.add_option("--frames", options.frames, "headless with --random-input: frames to play (default 2000)")
+        ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 32));
+    app.add_option("--warmup-frames", options.warmupFrames,
+                   "with --random-input: frames played before the soak's first sample (default a tenth of --frames)")
         ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 32));
     app.add_flag("!--no-sound", options.sound, "in a window: no sound (it is also silent without an audio device)");
     app.add_option("--settings", options.settingsFile,
@@ -84,15 +92,28 @@ int reportValidation(const vk::Context& context) {
     return 3;
 }
 
-int runSoak(const PlayCommandOptions& options) {
+// The soak, off screen or (with a display and without --headless) in a window.
+int runSoak(const PlayCommandOptions& options, bool headless) {
     if (!options.replay.empty()) throw std::runtime_error("--random-input plays without a replay: drop --replay");
-    vk::Context context(contextOptions(options.render));
+    if (!options.record.empty()) throw std::runtime_error("--record: not with --random-input (the seed replays it)");
+    std::optional<render::WindowSystem> windows; // GLFW stays untouched on the headless path
+    if (!headless) windows.emplace();
+    vk::Context context(contextOptions(options.render, windows ? windows->requiredInstanceExtensions() : std::vector<const char*>{}));
     render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());
     SoakOptions soak;
     soak.settings = renderSettings(options.render);
     soak.seed = *options.randomInput;
     if (options.frames) soak.frames = options.frames;
-    const SoakResult result = playSoak(context, shaders, soak, options.render.tiers);
+    if (options.warmupFrames >= soak.frames)
+        throw std::runtime_error("--warmup-frames " + std::to_string(options.warmupFrames) + ": must be fewer than --frames (" +
+                                 std::to_string(soak.frames) + "), or nothing is measured after it");
+    soak.warmupFrames = options.warmupFrames;
+    const VkExtent2D size{soak.settings.width, soak.settings.height};
+    std::unique_ptr<SoakScreen> screen;
+    if (windows) screen = std::make_unique<WindowSoakScreen>(*windows, context, size, soak.settings.framesInFlight);
+    else screen = std::make_unique<HeadlessSoakScreen>(context, size, soak.settings.framesInFlight);
+    const SoakResult result = playSoak(context, shaders, *screen, soak, options.render.tiers);
+    screen.reset(); // the window goes before the context
     std::printf("sweetwater: soak of %llu frames (seed %llu): %u restarts, %u tier, %u post and %u lighting switches, "
                 "%u pauses\n",
                 static_cast<unsigned long long>(result.frames), static_cast<unsigned long long>(soak.seed), result.restarts,
@@ -101,7 +122,7 @@ int runSoak(const PlayCommandOptions& options) {
                 result.warm.rssMib, result.end.rssMib, result.warm.deviceUsedMib, result.end.deviceUsedMib,
                 static_cast<unsigned long long>(result.warm.frame), static_cast<unsigned long long>(result.end.frame));
     if (!options.summary.empty()) {
-        writeSoakSummary(options.summary, result, context.validationMessages());
+        writeSoakSummary(options.summary, result, context.instance().validationEnabled(), context.validationMessages());
         std::printf("  wrote %s\n", options.summary.c_str());
     }
     return reportValidation(context);
@@ -111,8 +132,15 @@ int runSoak(const PlayCommandOptions& options) {
 
 int runPlay(const PlayCommandOptions& options) {
     highestAllowedTier(options.render.tiers); // refuse a tier above the profile before any work
-    const bool headless = options.headless || options.randomInput || !render::displayAvailable();
+    const bool headless = options.headless || !render::displayAvailable();
     const auto switchTier = parseSwitchTier(options.switchTier);
+    if (headless && !options.record.empty())
+        throw std::runtime_error("--record: only in a window (a headless run plays a replay or random input)");
+    checkOutputFile("--summary", options.summary);
+    checkOutputFile("--record", options.record);
+    checkOutputFile("--window-screenshot", options.windowScreenshot);
+    if (options.screenshotEvery.size() == 2) checkOutputFolder("--screenshot-every", options.screenshotEvery[1]);
+    if (options.randomInput) return runSoak(options, headless);
     // Read (and so checked) on every run: a broken file is reported, never replaced.
     const std::filesystem::path settingsFile =
         options.settingsFile.empty() ? defaultSettingsPath() : std::filesystem::path(options.settingsFile);
@@ -158,8 +186,8 @@ int runPlay(const PlayCommandOptions& options) {
         return reportValidation(context);
     }
 
-    if (options.randomInput) return runSoak(options);
     if (options.frames) throw std::runtime_error("--frames: only with --random-input (a replay plays all its steps)");
+    if (options.warmupFrames) throw std::runtime_error("--warmup-frames: only with --random-input");
     const Replay replay = readReplay(options.replay.empty() ? bundledDemo() : std::filesystem::path(options.replay));
     vk::Context context(contextOptions(options.render));
     render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());

@@ -28,6 +28,7 @@ struct PlayCommandOptions {
     std::string settingsFile;     // default: the XDG config location
     std::optional<uint64_t> randomInput; // headless: the soak's seed (soak_play.hpp) instead of a replay
     uint64_t frames = 0;          // headless with --random-input: frames to play
+    uint64_t warmupFrames = 0;    // with --random-input: the frames before growth is measured (0: a tenth)
     bool sound = true;
 };
 

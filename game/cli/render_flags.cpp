@@ -38,6 +38,11 @@ void addRenderFlags(CLI::App& command, RenderFlags& flags) {
         ->each([&flags](const std::string&) { flags.tiers.renderScaleGiven = true; });
     addPostEffectOptions(command, flags.post);
     command.add_option("--device", flags.device, "use the first Vulkan device whose name contains this text");
+    command.add_option("--device-memory", flags.deviceMemoryMib,
+                       "use at most this many MiB of each device memory heap, as a smaller card would; a resource "
+                       "that does not fit is refused by name")
+        ->type_name("MIB")
+        ->check(CLI::Range(1u, 1u << 20));
     command.add_flag("--validation,!--no-validation", flags.validation,
                      "enable the Khronos validation layer (default: on when SW_VALIDATION=1); any message fails the run");
     command.add_option("--cache-dir", flags.cacheDir, "SPIR-V and pipeline cache folder (default: XDG cache)");
@@ -55,6 +60,7 @@ vk::ContextOptions contextOptions(const RenderFlags& flags, std::vector<const ch
     vk::ContextOptions options;
     options.validation = flags.validation;
     options.deviceName = flags.device;
+    options.deviceMemoryLimit = VkDeviceSize{flags.deviceMemoryMib} << 20;
     options.cacheDirectory = flags.cacheDir.empty() ? shader::SpirvCache::defaultDirectory() : std::filesystem::path(flags.cacheDir);
     options.swapchain = !windowExtensions.empty();
     options.instanceExtensions = std::move(windowExtensions);

@@ -1,7 +1,7 @@
 #pragma once
 // The flags every command that renders takes, added by one helper: the output size, the
 // tier (--tier, --profile, --target-fps), --ps11-lighting, a flag per post effect, vsync,
-// the frames in flight, the device, validation, the cache folder and --frame-graph.
+// the frames in flight, the device and its memory, validation, the cache folder and --frame-graph.
 #include "post_effect_options.hpp"
 #include "tier_selection.hpp"
 
@@ -19,6 +19,7 @@ struct RenderFlags {
     TierOptions tiers;
     PostEffectFlags post;
     std::string device;
+    uint32_t deviceMemoryMib = 0; // --device-memory: each heap at most this (0: the driver's)
     bool validation = false;
     std::string cacheDir;
     bool frameGraph = false;

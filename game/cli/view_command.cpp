@@ -7,6 +7,7 @@
 #include "effect_runner.hpp"
 #include "auto_front_cache.hpp"
 #include "json_file.hpp"
+#include "output_files.hpp"
 #include "view_loop.hpp"
 
 #include <nlohmann/json.hpp>
@@ -86,6 +87,18 @@ TierChoice chooseSettings(const ViewOptions& options, vk::Context& context, rend
     return choice;
 }
 
+// Whether a node of the default scene, or one below it, holds a mesh: a viewer of a model
+// with nothing in it would render an empty frame and say nothing.
+bool drawsSomething(const scene::Scene& scene) {
+    std::vector<int> nodes = scene.roots;
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        const scene::Node& node = scene.nodes.at(static_cast<size_t>(nodes[i]));
+        if (node.mesh >= 0) return true;
+        nodes.insert(nodes.end(), node.children.begin(), node.children.end());
+    }
+    return false;
+}
+
 } // namespace
 // The effect runs at the centre of the model, stepped at 60 Hz per frame.
 std::unique_ptr<render::EffectRunner> startEffect(const ViewOptions& options, vk::Context& context,
@@ -109,7 +122,10 @@ std::unique_ptr<render::BloodRunner> startBlood(const ViewOptions& options, vk::
 
 int runView(const ViewOptions& options) {
     highestAllowedTier(options.render.tiers); // refuse a tier above the profile before any work
+    checkOutputFile("--summary", options.summary);
+    checkOutputFile("--screenshot", options.screenshot);
     const scene::Scene scene = scene::loadGltf(options.file);
+    if (!drawsSomething(scene)) throw std::runtime_error(options.file + ": its scene has no mesh to draw");
     const render::RenderWorld world(scene);
     const bool headless = options.headless || !options.screenshot.empty() || !render::displayAvailable();
     if (!headless) {

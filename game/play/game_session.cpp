@@ -1,6 +1,7 @@
 #include "game_session.hpp"
 
 #include "cli/auto_front_cache.hpp"
+#include "freed_memory.hpp"
 
 #include <stdexcept>
 
@@ -32,6 +33,7 @@ GameSession::~GameSession() = default;
 
 void GameSession::applySettings(const render::RenderSettings& settings) {
     presentation_.reset();
+    returnFreedMemory(); // the old renderer's, before the new one is built
     settings_ = settings;
     auto presentation = std::make_unique<Presentation>();
     presentation->renderer = std::make_unique<render::SceneRenderer>(context_, shaders_, view_, settings);

@@ -17,12 +17,17 @@ constexpr uint32_t kShortestPause = 10, kPauseSpread = 50; // frames
 constexpr float kTierSwitchPerFrame = 1.0f / 300;
 constexpr float kPostSwitchPerFrame = 1.0f / 300;
 constexpr float kLightingSwitchPerFrame = 1.0f / 600;
+// In a window only: a resize every five seconds or so at 30 Hz, a minimise every half minute.
+constexpr float kResizePerFrame = 1.0f / 150;
+constexpr float kMinimisePerFrame = 1.0f / 900;
+constexpr uint32_t kShortestMinimise = 5, kMinimiseSpread = 40; // frames
+constexpr uint32_t kSmallestSide = 96, kSideSpread = 544;        // pixels: 96 to 639
 
 uint16_t bit(Button button) { return static_cast<uint16_t>(button); }
 
 } // namespace
 
-RandomPlayer::RandomPlayer(uint64_t seed) : rng_(seed, 0x50a4u) {}
+RandomPlayer::RandomPlayer(uint64_t seed, bool windowed) : rng_(seed, 0x50a4u), windowed_(windowed) {}
 
 InputFrame RandomPlayer::nextStep() {
     if (runSteps_ == 0) {
@@ -56,9 +61,19 @@ SoakAction RandomPlayer::nextFrame() {
     if (roll < (below += kTierSwitchPerFrame)) return SoakAction::SwitchTier;
     if (roll < (below += kPostSwitchPerFrame)) return SoakAction::SwitchPost;
     if (roll < (below += kLightingSwitchPerFrame)) return SoakAction::SwitchLighting;
+    if (!windowed_) return SoakAction::None; // the same roll: a headless soak plays as before
+    if (roll < (below += kResizePerFrame)) return SoakAction::Resize;
+    if (roll < (below += kMinimisePerFrame)) return SoakAction::Minimise;
     return SoakAction::None;
 }
 
 uint32_t RandomPlayer::pauseFrames() { return kShortestPause + rng_.nextBelow(kPauseSpread); }
+
+uint32_t RandomPlayer::minimisedFrames() { return kShortestMinimise + rng_.nextBelow(kMinimiseSpread); }
+
+VkExtent2D RandomPlayer::windowSize() {
+    const uint32_t width = kSmallestSide + rng_.nextBelow(kSideSpread);
+    return {width, kSmallestSide + rng_.nextBelow(kSideSpread)};
+}
 
 } // namespace sw::game

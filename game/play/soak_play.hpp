@@ -8,10 +8,12 @@
 #include "context.hpp"
 #include "render_settings.hpp"
 #include "shader_library.hpp"
+#include "soak_screen.hpp"
 #include "../cli/tier_selection.hpp"
 
 #include <cstdint>
 #include <filesystem>
+#include <vector>
 
 namespace sw::game {
 
@@ -23,6 +25,16 @@ struct SoakOptions {
     // The first frames fill what a session fills once (shader variants, pipelines, the
     // blood field's first wet tiles); growth is measured from their end. 0: a tenth.
     uint64_t warmupFrames = 0;
+    // The warm-up first plays this many frames in each configuration the switches reach
+    // (0: no tour; the random switches alone see them).
+    uint32_t tourFramesPerConfiguration = 8;
+    // Samples taken on the way (in whatever configuration is shown), for the trend.
+    uint32_t seriesSamples = 50;
+};
+
+// The resident set by kind of mapping, in MiB (soak_play.cpp says which is which).
+struct ResidentParts {
+    double heapSegmentMib = 0.0, anonymousMib = 0.0, compiledCodeMib = 0.0, sharedMib = 0.0, filesMib = 0.0;
 };
 
 // What the soak watches, at one moment.
@@ -30,26 +42,34 @@ struct SoakSample {
     uint64_t frame = 0;
     double rssMib = 0.0;          // the process's resident set
     double heapMib = 0.0;         // what malloc has handed out and not had back (glibc)
+    double heapFreeMib = 0.0;     // what it has had back and keeps
+    ResidentParts resident;       // the resident set by kind of mapping
     double deviceUsedMib = 0.0;   // sub-allocated device memory in use (vk::Allocator)
     double deviceReservedMib = 0.0; // the blocks it holds from the driver
     uint32_t liveAllocations = 0;
+    uint32_t restarts = 0, switches = 0; // so far: what the growth between two samples went with
 };
 
 struct SoakResult {
     uint64_t frames = 0, steps = 0;
     uint32_t restarts = 0, deaths = 0, completions = 0;
+    uint64_t seed = 0;
     uint32_t pauses = 0, tierSwitches = 0, postSwitches = 0, lightingSwitches = 0;
+    bool windowed = false;
+    uint32_t resizes = 0, minimises = 0, swapchainRecreations = 0, framesNotDrawn = 0; // in a window
+    uint32_t tourConfigurations = 0; // the warm-up's tour
     SoakSample warm, end;
+    std::vector<SoakSample> series; // every frames / seriesSamples frames, as it plays
     uint32_t particlesInUseHighWater = 0; // of the pool's capacity, over the samples (every second)
     uint32_t particleCapacity = 0;
     uint64_t particlesEmitted = 0;
     uint64_t stateHash = 0; // the last session's world
 };
 
-SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, const SoakOptions& options,
+SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakScreen& screen, const SoakOptions& options,
                     const TierOptions& tiers);
 
 // `--summary` for a soak: the counts, the two samples, their growth and the validation count.
-void writeSoakSummary(const std::filesystem::path& file, const SoakResult& result, int validationMessages);
+void writeSoakSummary(const std::filesystem::path& file, const SoakResult& result, bool validation, int validationMessages);
 
 } // namespace sw::game

@@ -230,8 +230,9 @@ WindowedPlayResult playWindowed(const render::WindowSystem& windows, vk::Context
             }
             last = std::chrono::steady_clock::now();
         }
-        if (!presenter.ready()) { // minimised
+        if (!presenter.ready()) { // minimised: until it is shown again, and that time is no game time
             windows.waitEvents();
+            last = std::chrono::steady_clock::now();
             continue;
         }
         session.renderer().resize(presenter.extent().width, presenter.extent().height); // the HUD lays out at this size

@@ -1,6 +1,7 @@
 #include "spirv_cache.hpp"
 
 #include <atomic>
+#include <cerrno>
 #include <cstring>
 #include <cstdio>
 #include <cstdlib>
@@ -107,8 +108,14 @@ std::optional<std::vector<uint32_t>> SpirvCache::load(const std::string& key) co
 void SpirvCache::store(const std::string& key, const std::vector<uint32_t>& spirv) const {
     std::error_code error;
     const auto dir = directory_ / "spirv";
+    // A cache that cannot be written only costs time: said once, the shaders compiled on.
+    const auto unwritable = [&](const std::string& why) {
+        if (!warnedUnwritable_.exchange(true))
+            std::fprintf(stderr, "warning: %s: the SPIR-V cache cannot be written (%s); shaders are compiled every run\n",
+                         dir.string().c_str(), why.c_str());
+    };
     std::filesystem::create_directories(dir, error);
-    if (error) return; // a cache that cannot be written only costs time
+    if (error) return unwritable(error.message());
     const auto final = dir / (hex64(fnv1a64(key)) + ".spv");
     std::string bytes;
     bytes.reserve(entrySize(key.size(), spirv.size()));
@@ -129,12 +136,16 @@ void SpirvCache::store(const std::string& key, const std::vector<uint32_t>& spir
         out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         out.close();
         if (!out) {
+            const int reason = errno;
             std::filesystem::remove(temp, error);
-            return;
+            return unwritable(std::strerror(reason));
         }
     }
     std::filesystem::rename(temp, final, error); // atomic: readers never see half a file
-    if (error) std::filesystem::remove(temp, error);
+    if (error) {
+        unwritable(error.message());
+        std::filesystem::remove(temp, error);
+    }
 }
 
 } // namespace sw::shader

@@ -3,6 +3,7 @@
 // and the compiler version, so a changed header or a new glslang never serves stale code.
 #include "shader_compiler.hpp"
 
+#include <atomic>
 #include <filesystem>
 #include <optional>
 
@@ -26,6 +27,7 @@ private:
     void store(const std::string& key, const std::vector<uint32_t>& spirv) const;
 
     std::filesystem::path directory_;
+    mutable std::atomic<bool> warnedUnwritable_{false};
 };
 
 // 64-bit FNV-1a; the cache file name is the key's hash, and the file repeats the key to rule out collisions.

@@ -258,7 +258,9 @@ const vk::GpuImage& GpuScene::textureImage(const scene::Scene& scene, int textur
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     auto [it, inserted] = images_.emplace(
         key, vk::GpuImage(context_.device(), context_.allocator(), desc,
-                          "image " + std::to_string(image) + " " + source.name + (srgb ? " (sRGB)" : "")));
+                          "texture image " + std::to_string(image) + (source.name.empty() ? "" : " '" + source.name + "'") +
+                              " (" + std::to_string(source.width) + "x" + std::to_string(source.height) +
+                              (srgb ? ", sRGB)" : ")")));
     std::vector<std::span<const std::byte>> levels;
     for (const auto& level : chain.levels) levels.push_back(bytesOf(level));
     context_.uploader().toImage(it->second, levels);

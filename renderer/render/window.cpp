@@ -80,6 +80,13 @@ void Window::requestSize(uint32_t width, uint32_t height) {
     glfwSetWindowSize(window_, static_cast<int>(width), static_cast<int>(height));
 }
 
+bool Window::minimised() const {
+    return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) || !glfwGetWindowAttrib(window_, GLFW_VISIBLE);
+}
+
+void Window::hide() { glfwHideWindow(window_); }
+void Window::show() { glfwShowWindow(window_); }
+
 bool Window::takeResized() {
     const bool resized = resized_;
     resized_ = false;

@@ -45,6 +45,10 @@ public:
     VkExtent2D framebufferSize() const;
     bool shouldClose() const;
     void requestSize(uint32_t width, uint32_t height);
+    // Minimised by the window manager, or unmapped (hidden): nothing of it can be seen.
+    bool minimised() const;
+    void hide();
+    void show();
     // True once after the framebuffer changed size.
     bool takeResized();
     // Input state, by GLFW key and mouse-button codes; the cursor in framebuffer pixels.

@@ -49,7 +49,8 @@ void WindowPresenter::recreate() {
 bool WindowPresenter::ready() {
     if (window_.takeResized()) stale_ = true;
     const VkExtent2D size = window_.framebufferSize();
-    if (size.width == 0 || size.height == 0) return false; // minimised: nothing to present to
+    // Minimised: nothing to present to (a zero size on some systems, unmapped on X11).
+    if (size.width == 0 || size.height == 0 || window_.minimised()) return false;
     if (stale_) recreate();
     return true;
 }

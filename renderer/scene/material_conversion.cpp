@@ -123,6 +123,8 @@ std::vector<Image> convertImages(const LoadContext& context, const std::string& 
         }
         Image image;
         if (std::string problem; !convertToRgba8(source, image, problem)) context.fail(element, problem);
+        // What an error about the image (one too large for device memory) calls it.
+        image.name = !source.name.empty() ? source.name : source.uri.rfind("data:", 0) == 0 ? "" : source.uri;
         images.push_back(std::move(image));
     }
     return images;

@@ -18,6 +18,7 @@ struct ContextOptions {
     std::vector<const char*> instanceExtensions; // surface extensions when windowed
     bool swapchain = false;
     std::filesystem::path cacheDirectory; // pipeline cache lives here; empty: memory only
+    VkDeviceSize deviceMemoryLimit = 0;   // each heap looks at most this large (0: as the driver says)
 };
 
 class Context {

@@ -4,7 +4,6 @@
 #include "commands.hpp"
 #include "gpu_timer.hpp"
 
-#include <deque>
 #include <memory>
 #include <vector>
 
@@ -41,14 +40,18 @@ public:
     // The completed frames' timings, oldest first (each frame once): the last
     // kHistoryFrames of them, so that hours of play do not hold every frame's.
     static constexpr size_t kHistoryFrames = 4096;
-    std::vector<std::vector<PassTime>> history() const { return {history_.begin(), history_.end()}; }
+    std::vector<std::vector<PassTime>> history() const;
 
 private:
     const Device& device_;
     std::vector<FrameSlot> slots_;
     uint32_t current_ = 0;
     std::vector<PassTime> lastTimes_;
-    std::deque<std::vector<PassTime>> history_;
+    // A ring of kHistoryFrames frames written in place: once it is full a frame's timings
+    // reuse the buffers of the frame they replace, so no allocation outlives its frame
+    // (long-lived blocks made every frame fragment the heap: docs/reliability.md).
+    std::vector<std::vector<PassTime>> history_;
+    size_t historyNext_ = 0;
     void readTimes(FrameSlot& slot);
 };
 

@@ -23,10 +23,10 @@ VkDeviceSize Allocator::reservedIn(uint32_t heap) const {
     return reserved;
 }
 
-Allocator::Allocator(const Device& device, VkDeviceSize blockSize)
+Allocator::Allocator(const Device& device, VkDeviceSize blockSize, VkDeviceSize heapLimit)
     : device_(device), blockSize_(blockSize),
       // Linear and optimal resources share blocks, so every allocation honours the granularity.
-      granularity_(std::max<VkDeviceSize>(device.properties().limits.bufferImageGranularity, 16)) {}
+      granularity_(std::max<VkDeviceSize>(device.properties().limits.bufferImageGranularity, 16)), heapLimit_(heapLimit) {}
 
 Allocator::~Allocator() {
     for (auto& block : blocks_)
@@ -81,10 +81,11 @@ Allocation Allocator::allocate(const VkMemoryRequirements& requirements, VkMemor
     // Refused here rather than asked of the driver: an allocation past the heap is never
     // going to succeed, and some drivers abort or overcommit rather than refuse it.
     const uint32_t heap = device_.memoryProperties().memoryTypes[type].heapIndex;
-    const VkDeviceSize heapSize = device_.memoryProperties().memoryHeaps[heap].size;
+    const VkDeviceSize driverHeapSize = device_.memoryProperties().memoryHeaps[heap].size;
+    const VkDeviceSize heapSize = heapLimit_ ? std::min(heapLimit_, driverHeapSize) : driverHeapSize;
     const auto doesNotFit = [&](const char* why) {
         return DeviceMemoryError(what + ": " + mebibytes(requirements.size) + " of device memory " + why + " (heap " +
-                                 std::to_string(heap) + " holds " + mebibytes(heapSize) + ", this program has " +
+                                 std::to_string(heap) + " holds " + mebibytes(heapSize) + (heapSize < driverHeapSize ? " under the limit" : "") + ", this program has " +
                                  mebibytes(reservedIn(heap)) + " of it)");
     };
     const VkDeviceSize room = heapSize - std::min(heapSize, reservedIn(heap));

@@ -38,7 +38,9 @@ public:
 
 class Allocator {
 public:
-    explicit Allocator(const Device& device, VkDeviceSize blockSize = VkDeviceSize{64} << 20);
+    // `heapLimit` (0: none) makes every heap look at most that large, as a smaller card's
+    // would: what does not fit in it is refused by name as if the heap were full.
+    explicit Allocator(const Device& device, VkDeviceSize blockSize = VkDeviceSize{64} << 20, VkDeviceSize heapLimit = 0);
     ~Allocator();
     Allocator(const Allocator&) = delete;
     Allocator& operator=(const Allocator&) = delete;
@@ -66,6 +68,7 @@ private:
     const Device& device_;
     VkDeviceSize blockSize_;
     VkDeviceSize granularity_;
+    VkDeviceSize heapLimit_;
     std::vector<Block> blocks_;
     uint64_t deviceAllocations_ = 0;
 };

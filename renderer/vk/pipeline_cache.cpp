@@ -2,6 +2,7 @@
 
 #include "check.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -110,7 +111,12 @@ void PipelineCache::save() const {
     CacheHeader header = headerFor(device_.properties());
     header.dataSize = size;
     std::error_code error;
+    const auto unwritable = [&](const std::string& why) {
+        std::fprintf(stderr, "warning: %s: the pipeline cache cannot be written (%s); pipelines are built anew next run\n",
+                     file_.string().c_str(), why.c_str());
+    };
     std::filesystem::create_directories(file_.parent_path(), error);
+    if (error) return unwritable(error.message());
     const auto temp = file_.string() + ".tmp-" + std::to_string(::getpid()); // processes may share the folder
     {
         std::ofstream out(temp, std::ios::binary);
@@ -120,12 +126,16 @@ void PipelineCache::save() const {
         out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
         out.close();
         if (!out) {
+            const int reason = errno;
             std::filesystem::remove(temp, error);
-            return;
+            return unwritable(std::strerror(reason));
         }
     }
     std::filesystem::rename(temp, file_, error); // atomic: a reader never sees half a file
-    if (error) std::filesystem::remove(temp, error);
+    if (error) {
+        unwritable(error.message());
+        std::filesystem::remove(temp, error);
+    }
 }
 
 } // namespace sw::vk

@@ -2,6 +2,7 @@
 // with its name and field, and saves that replace the file whole.
 #include "settings/settings.hpp"
 #include "settings/key_names.hpp"
+#include "../private_tmpfs.hpp"
 
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
@@ -140,24 +141,10 @@ TEST(KeyNames, EveryNameMapsBackToItself) {
 
 namespace {
 
-// A small tmpfs at `dir`, in a mount namespace of this process's own: true when the
-// system lets us (root, or CAP_SYS_ADMIN in a container), so the disk-full and read-only
-// cases run for real instead of pretending.
-bool mountPrivateTmpfs(const fs::path& dir, const char* size) {
-    if (::unshare(CLONE_NEWNS) != 0) return false;
-    if (::mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) return false;
-    const std::string options = std::string("size=") + size;
-    return ::mount("tmpfs", dir.c_str(), "tmpfs", 0, options.c_str()) == 0;
-}
+using sw::test::fillTheDisk;
+using sw::test::mountPrivateTmpfs;
 
-bool mountsAllowed() {
-    const fs::path dir = freshDirectory("probe");
-    const pid_t child = ::fork();
-    if (child == 0) ::_exit(mountPrivateTmpfs(dir, "16k") ? 0 : 1);
-    int status = 0;
-    ::waitpid(child, &status, 0);
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
+bool mountsAllowed() { return sw::test::privateMountsAllowed(freshDirectory("probe")); }
 
 // In the death test's child: a settings file on a tmpfs, then the fault `injure` makes,
 // then a save that must fail with `expected` in its message and leave the file as it was.
@@ -189,12 +176,6 @@ bool mountsAllowed() {
     std::fprintf(stderr, "named %d, reason %d, kept %d, no temporary %d\n", named,
                  message.find(expected) != std::string::npos, kept, clean);
     std::_Exit(named && message.find(expected) != std::string::npos && kept && clean ? 0 : 1);
-}
-
-void fillTheDisk(const fs::path& dir) {
-    std::ofstream filler(dir / "filler", std::ios::binary);
-    const std::string block(4096, 'x');
-    while (filler.write(block.data(), static_cast<std::streamsize>(block.size()))) {}
 }
 
 void makeReadOnly(const fs::path& dir) {

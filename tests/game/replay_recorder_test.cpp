@@ -5,6 +5,7 @@
 #include "sim/replay_file.hpp"
 #include "sim/replay_recorder.hpp"
 #include "sim/test_level.hpp"
+#include "../private_tmpfs.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,8 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -150,5 +153,49 @@ TEST(ReplayRecorder, AFileThatCannotBeCreatedIsRefusedByName) {
     }
 }
 
+// In the death test's child: a recording on a 32 KiB tmpfs, flushed once, then the disk
+// filled. The replay's last page still has room, so the next flush is cut short part-way
+// (a partial write), not refused: the file must go back to its first flush, whole.
+[[noreturn]] void recordOntoAFullDisk(const fs::path& dir) {
+    if (!sw::test::mountPrivateTmpfs(dir, "32k")) {
+        std::fprintf(stderr, "cannot mount a tmpfs at %s\n", dir.c_str());
+        std::_Exit(2);
+    }
+    const fs::path file = dir / "full.replay";
+    World world(makeTestLevel(), test::shippedWeapons(), 77);
+    ReplayRecorder recorder(file, 77, makeTestLevel().id, std::chrono::hours(1)); // flushes only when asked
+    uint64_t step = 0;
+    const auto play = [&](uint64_t steps) {
+        for (const uint64_t end = step + steps; step < end; ++step) {
+            const InputFrame input = restless(step);
+            world.step(input);
+            recorder.record(input, world);
+        }
+    };
+    play(200);
+    recorder.flush(world);
+    const std::string flushed = readAll(file);
+    sw::test::fillTheDisk(dir);
+    play(5000); // far more than a page of lines
+    recorder.flush(world);
+    const std::string text = readAll(file);
+    const auto state = lastState(text);
+    const Replay replay = parseReplay(text, file.string());
+    const bool stopped = !recorder.recording(), kept = text == flushed;
+    const bool replays = state && replay.frames.size() == state->step && replayedHash(replay) == state->hash;
+    std::fprintf(stderr, "stopped %d, the first flush kept whole %d (%zu bytes, %zu before), replays %d\n", stopped, kept,
+                 text.size(), flushed.size(), replays);
+    std::_Exit(stopped && kept && replays ? 0 : 1);
+}
+
 } // namespace
+
+TEST(ReplayRecorderFaults, AFullDiskEndsTheRecordingAtItsLastWholeFlush) {
+    const fs::path dir = freshFile("full-disk");
+    fs::create_directories(dir);
+    if (!sw::test::privateMountsAllowed(dir)) GTEST_SKIP() << "no mount namespace here (needs root): the disk cannot be filled safely";
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    EXPECT_EXIT(recordOntoAFullDisk(dir), ::testing::ExitedWithCode(0), "recording stopped: .*full.replay: .*No space left");
+}
+
 } // namespace sw::game

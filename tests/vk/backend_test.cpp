@@ -182,15 +182,18 @@ TEST(FrameRing, KeepsTheLastFramesTimingsNotEveryFramesForEver) {
     for (size_t i = 0; i < frames; ++i) {
         FrameSlot& slot = ring.begin();
         slot.timer->reset(slot.cmd);
-        slot.timer->begin(slot.cmd, "frame");
+        slot.timer->begin(slot.cmd, "frame " + std::to_string(i));
         slot.timer->end(slot.cmd);
         ring.submit(slot);
     }
     ring.waitAll();
     const auto history = ring.history();
-    EXPECT_EQ(history.size(), FrameRing::kHistoryFrames);
-    ASSERT_FALSE(history.back().empty());
-    EXPECT_EQ(history.back().front().name, "frame");
+    ASSERT_EQ(history.size(), FrameRing::kHistoryFrames);
+    // Oldest first, each once: the ring wraps in place and reads back in order.
+    for (size_t i = 0; i < history.size(); ++i) {
+        ASSERT_EQ(history[i].size(), 1u) << i;
+        EXPECT_EQ(history[i].front().name, "frame " + std::to_string(frames - FrameRing::kHistoryFrames + i)) << i;
+    }
     EXPECT_EQ(context.validationMessages(), 0);
 }
 
@@ -220,6 +223,30 @@ TEST(Allocator, AResourceThatDoesNotFitTheHeapIsRefusedByName) {
     held.clear();
     GpuBuffer again(context.device(), context.allocator(), part, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal,
                     "after the others were freed");
+    EXPECT_EQ(context.validationMessages(), 0);
+}
+
+TEST(Allocator, ADeviceMemoryLimitMakesEveryHeapLookThatSmall) {
+    // --device-memory: a card with 8 MiB; blocks shrink to what is left, then a resource is refused.
+    ContextOptions options = validated();
+    options.deviceMemoryLimit = VkDeviceSize{8} << 20;
+    Context context(options);
+    const VkDeviceSize mib = VkDeviceSize{1} << 20;
+    GpuBuffer first(context.device(), context.allocator(), 5 * mib, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal,
+                    "five of the eight");
+    EXPECT_LE(context.allocator().stats().reservedBytes, 8 * mib) << "a block larger than the limit was taken";
+    try {
+        GpuBuffer second(context.device(), context.allocator(), 4 * mib, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                         MemoryUse::DeviceLocal, "four more");
+        FAIL() << "9 MiB were allocated under an 8 MiB limit";
+    } catch (const DeviceMemoryError& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("four more: 4.0 MiB of device memory does not fit (heap 0 holds 8.0 MiB under the limit"),
+                  std::string::npos)
+            << message;
+    }
+    GpuBuffer small(context.device(), context.allocator(), 2 * mib, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal,
+                    "two that fit");
     EXPECT_EQ(context.validationMessages(), 0);
 }
 
