@@ -44,7 +44,7 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
                    "play the level with seeded random input (the soak), restarting it on death or at the exit; in a "
                    "window the player also resizes and minimises it")
         ->type_name("SEED");
-    app.add_option("--frames", options.frames, "headless with --random-input: frames to play (default 2000)")
+    app.add_option("--frames", options.frames, "with --random-input: frames to play (default 2000)")
         ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 32));
     app.add_option("--warmup-frames", options.warmupFrames,
                    "with --random-input: frames played before the soak's first sample (default a tenth of --frames)")
@@ -96,18 +96,26 @@ int reportValidation(const vk::Context& context) {
 int runSoak(const PlayCommandOptions& options, bool headless) {
     if (!options.replay.empty()) throw std::runtime_error("--random-input plays without a replay: drop --replay");
     if (!options.record.empty()) throw std::runtime_error("--record: not with --random-input (the seed replays it)");
-    std::optional<render::WindowSystem> windows; // GLFW stays untouched on the headless path
-    if (!headless) windows.emplace();
-    vk::Context context(contextOptions(options.render, windows ? windows->requiredInstanceExtensions() : std::vector<const char*>{}));
-    render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());
     SoakOptions soak;
     soak.settings = renderSettings(options.render);
     soak.seed = *options.randomInput;
     if (options.frames) soak.frames = options.frames;
-    if (options.warmupFrames >= soak.frames)
-        throw std::runtime_error("--warmup-frames " + std::to_string(options.warmupFrames) + ": must be fewer than --frames (" +
-                                 std::to_string(soak.frames) + "), or nothing is measured after it");
     soak.warmupFrames = options.warmupFrames;
+    // Refused before anything starts: a warm-up as long as the soak measures nothing.
+    const uint64_t tour = soakTourFrames(soak, options.render.tiers), warmup = soakWarmupFrames(soak, options.render.tiers);
+    if (options.warmupFrames && options.warmupFrames <= tour)
+        throw std::runtime_error("--warmup-frames " + std::to_string(options.warmupFrames) + ": the warm-up's tour of every " +
+                                 "configuration alone takes " + std::to_string(tour) + " frames");
+    if (warmup >= soak.frames)
+        throw std::runtime_error(options.warmupFrames ? "--warmup-frames " + std::to_string(warmup) + ": must be fewer than --frames (" +
+                                                            std::to_string(soak.frames) + "), or nothing is measured after it"
+                                                      : "--frames " + std::to_string(soak.frames) + ": the warm-up (a tour of every "
+                                                            "configuration, " + std::to_string(tour) + " frames) takes " +
+                                                            std::to_string(warmup) + ", so nothing would be measured after it");
+    std::optional<render::WindowSystem> windows; // GLFW stays untouched on the headless path
+    if (!headless) windows.emplace();
+    vk::Context context(contextOptions(options.render, windows ? windows->requiredInstanceExtensions() : std::vector<const char*>{}));
+    render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());
     const VkExtent2D size{soak.settings.width, soak.settings.height};
     std::unique_ptr<SoakScreen> screen;
     if (windows) screen = std::make_unique<WindowSoakScreen>(*windows, context, size, soak.settings.framesInFlight);
@@ -141,6 +149,9 @@ int runPlay(const PlayCommandOptions& options) {
     checkOutputFile("--window-screenshot", options.windowScreenshot);
     if (options.screenshotEvery.size() == 2) checkOutputFolder("--screenshot-every", options.screenshotEvery[1]);
     if (options.randomInput) return runSoak(options, headless);
+    // A replay, or a player, decides how long a game lasts.
+    if (options.frames) throw std::runtime_error("--frames: only with --random-input (a replay plays all its steps)");
+    if (options.warmupFrames) throw std::runtime_error("--warmup-frames: only with --random-input");
     // Read (and so checked) on every run: a broken file is reported, never replaced.
     const std::filesystem::path settingsFile =
         options.settingsFile.empty() ? defaultSettingsPath() : std::filesystem::path(options.settingsFile);
@@ -186,8 +197,6 @@ int runPlay(const PlayCommandOptions& options) {
         return reportValidation(context);
     }
 
-    if (options.frames) throw std::runtime_error("--frames: only with --random-input (a replay plays all its steps)");
-    if (options.warmupFrames) throw std::runtime_error("--warmup-frames: only with --random-input");
     const Replay replay = readReplay(options.replay.empty() ? bundledDemo() : std::filesystem::path(options.replay));
     vk::Context context(contextOptions(options.render));
     render::ShaderLibrary shaders(context.device(), render::sourceRoot() / "shaders", context.cacheDirectory());

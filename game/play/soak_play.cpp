@@ -115,7 +115,47 @@ nlohmann::json sampleJson(const SoakSample& s) {
 
 double growth(double from, double to) { return from > 0.0 ? (to - from) / from : 0.0; }
 
+// The tiers a switch may ask for: those the profile allows, as the menu offers them.
+std::vector<std::string> switchableTiers(const TierOptions& tiers) {
+    std::vector<std::string> switchable;
+    for (const tiers::Tier tier : {tiers::Tier::PS11, tiers::Tier::PS20, tiers::Tier::PS30})
+        if (tier <= highestAllowedTier(tiers)) switchable.emplace_back(tiers::tierName(tier));
+    return switchable;
+}
+
+// The warm-up opens with a tour of every configuration the switches reach (each tier,
+// each set of switched post effects, both ps1.1 lightings), a few frames of play each,
+// so that what the first sight of one costs (its pipelines, the driver's compiled code)
+// is paid before growth is measured.
+struct TourStop {
+    std::string tier;
+    std::vector<std::string> post;
+    render::Ps11Lighting lighting;
+};
+
+std::vector<TourStop> tourOf(const SoakOptions& options, const TierOptions& tiers) {
+    std::vector<TourStop> tour;
+    if (!options.tourFramesPerConfiguration) return tour;
+    std::vector<std::vector<std::string>> postSets{{}};
+    for (auto next = render::stepSwitchedPostEffects({}, +1); !next.empty(); next = render::stepSwitchedPostEffects(next, +1))
+        postSets.push_back(next);
+    for (const std::string& tier : switchableTiers(tiers))
+        for (const render::Ps11Lighting lighting : {render::Ps11Lighting::SinglePass, render::Ps11Lighting::Multipass})
+            if (tier == tiers::tierName(tiers::Tier::PS11) || lighting == options.settings.ps11Lighting)
+                for (const auto& post : postSets) tour.push_back({tier, post, lighting});
+    return tour;
+}
+
 } // namespace
+
+uint64_t soakTourFrames(const SoakOptions& options, const TierOptions& tiers) {
+    return tourOf(options, tiers).size() * options.tourFramesPerConfiguration;
+}
+
+uint64_t soakWarmupFrames(const SoakOptions& options, const TierOptions& tiers) {
+    return std::max<uint64_t>(soakTourFrames(options, tiers) + 1,
+                              options.warmupFrames ? options.warmupFrames : options.frames / 10);
+}
 
 SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakScreen& screen, const SoakOptions& options,
                     const TierOptions& tiers) {
@@ -175,33 +215,11 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
         return sampleNow();
     };
     const PauseMenu menu{Settings{}};
-    // The tiers a switch may ask for: those the profile allows, as the menu offers them.
-    std::vector<std::string> switchable;
-    for (const tiers::Tier tier : {tiers::Tier::PS11, tiers::Tier::PS20, tiers::Tier::PS30})
-        if (tier <= highestAllowedTier(tiers)) switchable.emplace_back(tiers::tierName(tier));
-
-    // The warm-up opens with a tour of every configuration the switches reach (each tier,
-    // each set of switched post effects, both ps1.1 lightings), a few frames of play each,
-    // so that what the first sight of one costs (its pipelines, the driver's compiled code)
-    // is paid before growth is measured.
-    struct TourStop {
-        std::string tier;
-        std::vector<std::string> post;
-        render::Ps11Lighting lighting;
-    };
-    std::vector<TourStop> tour;
-    if (options.tourFramesPerConfiguration) {
-        std::vector<std::vector<std::string>> postSets{{}};
-        for (auto next = render::stepSwitchedPostEffects({}, +1); !next.empty(); next = render::stepSwitchedPostEffects(next, +1))
-            postSets.push_back(next);
-        for (const std::string& tier : switchable)
-            for (const render::Ps11Lighting lighting : {render::Ps11Lighting::SinglePass, render::Ps11Lighting::Multipass})
-                if (tier == tiers::tierName(tiers::Tier::PS11) || lighting == settings.ps11Lighting)
-                    for (const auto& post : postSets) tour.push_back({tier, post, lighting});
-    }
+    const std::vector<std::string> switchable = switchableTiers(tiers);
+    const std::vector<TourStop> tour = tourOf(options, tiers);
     result.tourConfigurations = static_cast<uint32_t>(tour.size());
-    const uint64_t tourFrames = tour.size() * options.tourFramesPerConfiguration;
-    const uint64_t warmup = std::max<uint64_t>(tourFrames + 1, options.warmupFrames ? options.warmupFrames : options.frames / 10);
+    const uint64_t tourFrames = soakTourFrames(options, tiers);
+    const uint64_t warmup = soakWarmupFrames(options, tiers);
 
     for (uint64_t frame = 0; frame < options.frames; ++frame) {
         SoakAction action = SoakAction::None;
@@ -256,8 +274,8 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
             }
         }
         uint32_t steps = 0;
-        if (minimisedFrames) { // the game waits for the window to come back: no steps, nothing drawn
-            if (--minimisedFrames == 0) screen.setMinimised(false);
+        if (minimisedFrames) {
+            // The game waits for the window to come back: no steps, nothing drawn.
         } else if (pausedFrames) {
             --pausedFrames;
         } else {
@@ -266,6 +284,7 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
         }
         session->prepareFrame(1.0f, static_cast<float>(steps) * kStepSeconds, pausedFrames ? &menu : nullptr);
         screen.show(session->renderer());
+        if (minimisedFrames && --minimisedFrames == 0) screen.setMinimised(false);
         ++result.frames;
 
         if (frame % kFramesPerPoolSample == 0) {

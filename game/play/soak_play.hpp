@@ -66,6 +66,11 @@ struct SoakResult {
     uint64_t stateHash = 0; // the last session's world
 };
 
+// The frames the warm-up's tour plays, and the whole warm-up (at least the tour and one
+// frame): the command line refuses a soak that would measure nothing after it.
+uint64_t soakTourFrames(const SoakOptions& options, const TierOptions& tiers);
+uint64_t soakWarmupFrames(const SoakOptions& options, const TierOptions& tiers);
+
 SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakScreen& screen, const SoakOptions& options,
                     const TierOptions& tiers);
 

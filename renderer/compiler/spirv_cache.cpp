@@ -132,13 +132,14 @@ void SpirvCache::store(const std::string& key, const std::vector<uint32_t>& spir
     static std::atomic<uint32_t> counter{0};
     const auto temp = dir / (hex64(fnv1a64(key)) + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     {
+        errno = 0; // what the failing write sets, not an older call
         std::ofstream out(temp, std::ios::binary);
         out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         out.close();
         if (!out) {
             const int reason = errno;
             std::filesystem::remove(temp, error);
-            return unwritable(std::strerror(reason));
+            return unwritable(reason ? std::strerror(reason) : "the write failed");
         }
     }
     std::filesystem::rename(temp, final, error); // atomic: readers never see half a file

@@ -60,6 +60,7 @@ Window::Window(VkInstance instance, uint32_t width, uint32_t height, const std::
     if (!window_) throw std::runtime_error("cannot create a window");
     glfwSetWindowUserPointer(window_, this);
     glfwSetFramebufferSizeCallback(window_, onFramebufferSize);
+    glfwSetWindowIconifyCallback(window_, onIconify);
     vk::check(glfwCreateWindowSurface(instance, window_, nullptr, &surface_), "glfwCreateWindowSurface");
 }
 
@@ -80,12 +81,15 @@ void Window::requestSize(uint32_t width, uint32_t height) {
     glfwSetWindowSize(window_, static_cast<int>(width), static_cast<int>(height));
 }
 
-bool Window::minimised() const {
-    return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) || !glfwGetWindowAttrib(window_, GLFW_VISIBLE);
+void Window::hide() {
+    glfwHideWindow(window_);
+    hidden_ = true;
 }
 
-void Window::hide() { glfwHideWindow(window_); }
-void Window::show() { glfwShowWindow(window_); }
+void Window::show() {
+    glfwShowWindow(window_);
+    hidden_ = false;
+}
 
 bool Window::takeResized() {
     const bool resized = resized_;
@@ -100,6 +104,10 @@ void Window::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 
 void Window::onFramebufferSize(GLFWwindow* window, int, int) {
     static_cast<Window*>(glfwGetWindowUserPointer(window))->resized_ = true;
+}
+
+void Window::onIconify(GLFWwindow* window, int iconified) {
+    static_cast<Window*>(glfwGetWindowUserPointer(window))->iconified_ = iconified == GLFW_TRUE;
 }
 
 } // namespace sw::render

@@ -45,8 +45,9 @@ public:
     VkExtent2D framebufferSize() const;
     bool shouldClose() const;
     void requestSize(uint32_t width, uint32_t height);
-    // Minimised by the window manager, or unmapped (hidden): nothing of it can be seen.
-    bool minimised() const;
+    // Minimised by the window manager, or hidden by us: nothing of it can be seen. Kept
+    // from GLFW's callback and our own calls, so asking costs no trip to the server.
+    bool minimised() const { return iconified_ || hidden_; }
     void hide();
     void show();
     // True once after the framebuffer changed size.
@@ -59,10 +60,12 @@ public:
 
 private:
     static void onFramebufferSize(GLFWwindow* window, int width, int height);
+    static void onIconify(GLFWwindow* window, int iconified);
     VkInstance instance_;
     GLFWwindow* window_ = nullptr;
     VkSurfaceKHR surface_ = VK_NULL_HANDLE;
     bool resized_ = false;
+    bool iconified_ = false, hidden_ = false;
 };
 
 } // namespace sw::render

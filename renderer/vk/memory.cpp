@@ -75,22 +75,23 @@ Allocation Allocator::allocate(const VkMemoryRequirements& requirements, VkMemor
     Block block;
     block.size = std::max(blockSize_, size);
     block.memoryType = type;
-    VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    info.allocationSize = block.size;
-    info.memoryTypeIndex = type;
     // Refused here rather than asked of the driver: an allocation past the heap is never
     // going to succeed, and some drivers abort or overcommit rather than refuse it.
     const uint32_t heap = device_.memoryProperties().memoryTypes[type].heapIndex;
     const VkDeviceSize driverHeapSize = device_.memoryProperties().memoryHeaps[heap].size;
     const VkDeviceSize heapSize = heapLimit_ ? std::min(heapLimit_, driverHeapSize) : driverHeapSize;
     const auto doesNotFit = [&](const char* why) {
+        const std::string limited = heapSize < driverHeapSize ? " under the limit" : "";
         return DeviceMemoryError(what + ": " + mebibytes(requirements.size) + " of device memory " + why + " (heap " +
-                                 std::to_string(heap) + " holds " + mebibytes(heapSize) + (heapSize < driverHeapSize ? " under the limit" : "") + ", this program has " +
+                                 std::to_string(heap) + " holds " + mebibytes(heapSize) + limited + ", this program has " +
                                  mebibytes(reservedIn(heap)) + " of it)");
     };
     const VkDeviceSize room = heapSize - std::min(heapSize, reservedIn(heap));
     if (size > room) throw doesNotFit("does not fit");
     block.size = std::min(block.size, room); // near the heap's end, a block just the resource's size
+    VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    info.allocationSize = block.size; // what the stats count as reserved is what the driver is asked for
+    info.memoryTypeIndex = type;
     const VkResult result = vkAllocateMemory(device_.get(), &info, nullptr, &block.memory);
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
         throw doesNotFit("could not be allocated");

@@ -119,6 +119,7 @@ void PipelineCache::save() const {
     if (error) return unwritable(error.message());
     const auto temp = file_.string() + ".tmp-" + std::to_string(::getpid()); // processes may share the folder
     {
+        errno = 0; // what the failing write sets, not an older call
         std::ofstream out(temp, std::ios::binary);
         const uint64_t sum = checksum(header, data);
         out.write(reinterpret_cast<const char*>(&header), sizeof header);
@@ -128,7 +129,7 @@ void PipelineCache::save() const {
         if (!out) {
             const int reason = errno;
             std::filesystem::remove(temp, error);
-            return unwritable(std::strerror(reason));
+            return unwritable(reason ? std::strerror(reason) : "the write failed");
         }
     }
     std::filesystem::rename(temp, file_, error); // atomic: a reader never sees half a file

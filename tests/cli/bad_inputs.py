@@ -5,7 +5,8 @@ Each row is an input (a flag, a file kind, an environment variable), a bad value
 must happen. A `Run` row runs `sweetwater` here and checks its exit status, that it did not
 crash, that it printed one clear error matching the pattern, and that the files it was
 given are unchanged afterwards. A `Test` row is shown by a named GoogleTest or CTest case
-(the damage is made inside a test program); here it is only checked that the test exists.
+(the damage is made inside a test program): under CTest that test runs as its own entry,
+so here it is only checked that it exists; --run-tests (the docs generator) runs it too.
 
     bad_inputs.py SWEETWATER SOURCE_ROOT SHARED_ROOT BUILD [--report FILE] [--run-tests]
 
@@ -36,6 +37,7 @@ class Run:
     make: dict = field(default_factory=dict)  # files to write first: name -> bytes or str
     env: dict = field(default_factory=dict)   # environment added for the run
     prepare: object = None                    # a function(work, source) run before it
+    lines: int = 0  # lines of stderr allowed (0: one, two for the parser's, which adds "Run with --help")
 
 
 @dataclass
@@ -70,15 +72,17 @@ def remove_lit_frag(work, source):
     os.remove(os.path.join(work, "shaders", "lit.frag"))
 
 
-BOX = ["view", "{samples}/Box.gltf", "--headless", "--width", "64", "--height", "64"]
+BOX_ANY_SIZE = ["view", "{samples}/Box.gltf", "--headless"]
+BOX = BOX_ANY_SIZE + ["--width", "64", "--height", "64"]
 GAME = ["--headless", "--width", "64", "--height", "48"]
 
 ROWS = [
     # The command line.
     Run("a flag", "one that does not exist (--bogus)", BOX + ["--bogus"], 2, "bogus"),
     Run("the model (view)", "none given", ["view"], 2, "file"),
-    Run("--width, --height", "3 (below 16)", BOX + ["--width", "3"], 2, "width"),
-    Run("--width, --height", "99999 (above 8192)", BOX + ["--height", "99999"], 2, "height"),
+    Run("--width, --height", "3 (below 16)", BOX_ANY_SIZE + ["--width", "3"], 2, "--width: Value 3 not in range 16 to 8192"),
+    Run("--width, --height", "99999 (above 8192)", BOX_ANY_SIZE + ["--height", "99999"], 2,
+        "--height: Value 99999 not in range 16 to 8192"),
     Run("--tier", "ps4.0", BOX + ["--tier", "ps4.0"], 2, "tier"),
     Run("--tier with --profile", "ps3.0 on a geforce4", BOX + ["--profile", "geforce4", "--tier", "ps3.0"], 1,
         "above what --profile geforce4.*at most ps1.1"),
@@ -90,7 +94,8 @@ ROWS = [
     Run("--render-scale", "2 (above 1)", BOX + ["--render-scale", "2"], 2, "render-scale"),
     Run("--render-scale", "nan", BOX + ["--render-scale", "nan"], 2, "render-scale"),
     Run("--frames-in-flight", "9 (above 4)", BOX + ["--frames-in-flight", "9"], 2, "frames-in-flight"),
-    Run("--device", "a name no device has", BOX + ["--device", "no such gpu"], 1, "no such gpu"),
+    Run("--device", "a name no device has", BOX + ["--device", "no such gpu"], 1, "no such gpu",
+        lines=2),  # and a line per device present: lavapipe's one
     Run("--device-memory", "0", BOX + ["--device-memory", "0"], 2, "device-memory"),
     Run("--device-memory", "16 MiB for the level (too small)", GAME + ["--device-memory", "16"], 1,
         r"MiB of device memory does not fit \(heap [0-9]+ holds 16\.0 MiB under the limit"),
@@ -101,15 +106,20 @@ ROWS = [
     Run("--random-input", "not a number", GAME + ["--random-input", "one"], 2, "random-input"),
     Run("--random-input", "with --replay", GAME + ["--random-input", "1", "--replay", "{work}/x.replay"], 1,
         "random-input plays without a replay"),
-    Run("--warmup-frames", "as many as --frames", GAME + ["--random-input", "1", "--frames", "10", "--warmup-frames", "10"],
-        1, "warmup-frames 10: must be fewer than --frames"),
+    Run("--warmup-frames", "shorter than the tour of every configuration",
+        GAME + ["--random-input", "1", "--frames", "1000", "--warmup-frames", "10"], 1,
+        "warmup-frames 10: the warm-up's tour of every configuration alone takes [0-9]+ frames"),
+    Run("--warmup-frames", "as many as --frames", GAME + ["--random-input", "1", "--frames", "500", "--warmup-frames", "500"],
+        1, "warmup-frames 500: must be fewer than --frames"),
+    Run("--frames (the soak)", "no more than the warm-up", GAME + ["--random-input", "1", "--frames", "100"], 1,
+        r"--frames 100: the warm-up \(a tour of every configuration"),
     Run("--screenshot-every", "0 frames", GAME + ["--screenshot-every", "0", "{work}/shots"], 1, "screenshot-every"),
     Run("--switch-tier", "a tier that does not exist", GAME + ["--switch-tier", "5:ps9.0"], 1, "switch-tier: '5:ps9.0'"),
     # Output files: a missing folder is made; one that cannot be is refused before any work.
-    Run("--summary", "under a file, not a folder", BOX + ["--summary", "{work}/a-file/s.json"], 1, "a-file/s.json",
-        make={"a-file": "not a folder"}),
-    Run("--screenshot", "under a file, not a folder", BOX + ["--screenshot", "{work}/a-file/s.png"], 1, "a-file/s.png",
-        make={"a-file": "not a folder"}),
+    Run("--summary", "under a file, not a folder", BOX + ["--summary", "{work}/a-file/s.json"], 1,
+        r"--summary .*a-file/s.json: cannot be written \(.*the folder cannot be made", make={"a-file": "not a folder"}),
+    Run("--screenshot", "under a file, not a folder", BOX + ["--screenshot", "{work}/a-file/s.png"], 1,
+        r"--screenshot .*a-file/s.png: cannot be written \(.*the folder cannot be made", make={"a-file": "not a folder"}),
     Run("--screenshot-every", "a folder that is a file", GAME + ["--screenshot-every", "5", "{work}/a-file"], 1,
         "screenshot-every .*a-file: the folder cannot be made", make={"a-file": "not a folder"}),
     Run("--record", "headless (it records what a player does in a window)", GAME + ["--record", "{work}/r.replay"], 1,
@@ -158,7 +168,8 @@ ROWS = [
     Run("SW_SOURCE_ROOT", "a folder that does not exist", BOX, 1, "no/such/root",
         env={"SW_SOURCE_ROOT": "{work}/no/such/root"}),
     Run("--cache-dir, SW_CACHE_DIR", "a file where the folder should be", BOX + ["--cache-dir", "{work}/a-file"], 0,
-        "warning: .*a-file/spirv: the SPIR-V cache cannot be written", make={"a-file": "not a folder"}),
+        "warning: .*a-file/spirv: the SPIR-V cache cannot be written", make={"a-file": "not a folder"},
+        lines=2),  # one warning per cache: the SPIR-V and the pipeline cache
     # What the files hold is checked by the programs that read them; their tests:
     Test("level extras (the glTF's extras)", "no spawn, no exit, two spawns, unknown entity kind or weapon, missing or misspelt "
          "field, wrong types, unknown collision kind, flat box, extras not an object, broken JSON, missing file, duplicate names",
@@ -191,14 +202,18 @@ def fill(value, places):
     return value.format(**places) if isinstance(value, str) else value
 
 
+def file_hash(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
 def digest(folder):
     """Every file under `folder` with its contents' hash: what a run must leave as it was."""
     seen = {}
     for root, _, files in os.walk(folder):
         for name in files:
             path = os.path.join(root, name)
-            with open(path, "rb") as f:
-                seen[os.path.relpath(path, folder)] = hashlib.sha256(f.read()).hexdigest()
+            seen[os.path.relpath(path, folder)] = file_hash(path)
     return seen
 
 
@@ -237,19 +252,20 @@ def run_row(row, sweetwater, places, work):
     if row.prepare:
         row.prepare(work, places["source"])
     env = dict(os.environ)
-    env.setdefault("SW_CACHE_DIR", os.path.join(work, "cache"))
+    env.setdefault("SW_CACHE_DIR", os.path.join(os.path.dirname(work), "cache"))
     env["XDG_CONFIG_HOME"] = os.path.join(work, "config")
     env.pop("DISPLAY", None)
     env.pop("WAYLAND_DISPLAY", None)
     env.update({k: fill(v, places) for k, v in row.env.items()})
-    before = digest(work)
     args = [fill(a, places) for a in row.args]
+    inputs = [a for a in args if os.path.isfile(a) and not a.startswith(work)]
+    before = {**digest(work), **{a: file_hash(a) for a in inputs}}
     try:
         done = subprocess.run([sweetwater] + args, env=env, capture_output=True, text=True, timeout=300)
     except subprocess.TimeoutExpired:
         return {"ok": False, "why": "no answer in 300 s (a hang)"}
-    after = digest(work)
-    changed = sorted(k for k in before if before[k] != after.get(k) and not k.startswith("cache/"))
+    after = {**digest(work), **{a: file_hash(a) for a in inputs}}
+    changed = sorted(k for k in before if before[k] != after.get(k))
     message = done.stderr.strip()
     lines = [l for l in done.stderr.strip().splitlines() if l.strip()]
     first = next((l for l in message.splitlines() if re.search(row.pattern, l)), "")
@@ -260,7 +276,7 @@ def run_row(row, sweetwater, places, work):
         return {**seen, "ok": False, "why": f"exited {done.returncode}, expected {row.status}: {done.stderr[-400:]}"}
     if not first:
         return {**seen, "ok": False, "why": f"printed {message[-400:]!r}, expected /{row.pattern}/"}
-    if len(lines) > 2:
+    if len(lines) > (row.lines or (2 if row.status == 2 else 1)):
         return {**seen, "ok": False, "why": f"{len(lines)} lines of errors, expected one clear message: {done.stderr[-600:]}"}
     if changed:
         return {**seen, "ok": False, "why": f"the input files changed: {changed}"}
