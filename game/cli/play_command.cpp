@@ -25,7 +25,8 @@ void addPlayOptions(CLI::App& app, PlayCommandOptions& options) {
     app.add_option("--screenshot-every", options.screenshotEvery, "headless: write every Nth frame as PNG into DIR")
         ->expected(2)
         ->type_name("N DIR");
-    app.add_option("--max-steps", options.maxSteps, "in a window: quit after this many simulation steps");
+    app.add_option("--max-steps", options.maxSteps, "in a window: quit after this many simulation steps")
+        ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40));
     app.add_option("--steps-per-frame", options.stepsPerFrame,
                    "in a window: run this many steps per frame instead of following the clock (tests)")
         ->check(CLI::Range(1u, 16u));

@@ -1,9 +1,8 @@
 #include "render_flags.hpp"
 
+#include "number_checks.hpp"
 #include "spirv_cache.hpp"
 
-#include <cmath>
-#include <cstdlib>
 #include <map>
 
 namespace sw::game {
@@ -29,12 +28,7 @@ void addRenderFlags(CLI::App& command, RenderFlags& flags) {
                        "render the 3D frame at this times the output size and upscale it, the HUD at full size "
                        "(0.5 to 1, default 1)")
         ->check(CLI::Range(0.5f, 1.0f))
-        ->check(CLI::Validator(
-            [](const std::string& text) {
-                // CLI::Range lets "nan" through: it fails both of its comparisons.
-                return std::isfinite(std::strtof(text.c_str(), nullptr)) ? std::string() : "not a number: " + text;
-            },
-            "FINITE"))
+        ->check(finiteNumber())
         ->each([&flags](const std::string&) { flags.tiers.renderScaleGiven = true; });
     addPostEffectOptions(command, flags.post);
     command.add_option("--device", flags.device, "use the first Vulkan device whose name contains this text");

@@ -2,6 +2,7 @@
 
 #include "auto_calibration.hpp"
 #include "auto_front_cache.hpp"
+#include "number_checks.hpp"
 
 #include "sw/tiers/profiles.hpp"
 
@@ -16,7 +17,8 @@ void addTierOptions(CLI::App& command, TierOptions& options) {
     command.add_option("--profile", options.profile, "hardware profile that clamps the highest tier: geforce4, geforcefx, geforce6")
         ->check(CLI::IsMember({"geforce4", "geforcefx", "geforce6"}));
     command.add_option("--target-fps", options.targetFps, "frame rate that --tier auto must sustain (default 60)")
-        ->check(CLI::Range(1.0, 1000.0));
+        ->check(CLI::Range(1.0, 1000.0))
+        ->check(finiteNumber());
     command.add_flag("--recalibrate", options.recalibrate,
                      "with --tier auto: measure every configuration again instead of reading the cached front");
 }
