@@ -3,11 +3,23 @@
 #include "check.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <mutex>
 #include <vector>
 
 namespace sw::vk {
 namespace {
+
+// The devices that name their objects (validation on), with the entry point that does it:
+// forgetObjectName is called for every handle destroyed, from any Owned<>.
+struct NamingDevice {
+    VkDevice device;
+    PFN_vkSetDebugUtilsObjectNameEXT setName;
+};
+std::mutex namingMutex;
+std::vector<NamingDevice> namingDevices;
+std::atomic<size_t> namingDeviceCount{0};
 
 // discrete > integrated > virtual > CPU, as the issue asks.
 int typeRank(VkPhysicalDeviceType type) {
@@ -189,9 +201,19 @@ Device::Device(const Instance& instance, const DeviceOptions& options) : instanc
     }
     setName(graphics_.queue, "graphics queue");
     if (hasDedicatedCompute()) setName(compute_.queue, "compute queue");
+    if (fn_.setDebugUtilsObjectName) {
+        const std::lock_guard lock(namingMutex);
+        namingDevices.push_back({device_, fn_.setDebugUtilsObjectName});
+        namingDeviceCount = namingDevices.size();
+    }
 }
 
 Device::~Device() {
+    {
+        const std::lock_guard lock(namingMutex);
+        std::erase_if(namingDevices, [&](const NamingDevice& d) { return d.device == device_; });
+        namingDeviceCount = namingDevices.size();
+    }
     if (device_) {
         vkDeviceWaitIdle(device_);
         vkDestroyDevice(device_, nullptr);
@@ -205,6 +227,20 @@ bool Device::supportsFormat(VkFormat format, VkFormatFeatureFlags features, bool
     vkGetPhysicalDeviceFormatProperties(physical_, format, &props);
     const auto have = optimalTiling ? props.optimalTilingFeatures : props.linearTilingFeatures;
     return (have & features) == features;
+}
+
+void detail::forgetObjectName(VkDevice device, VkObjectType type, uint64_t handle) {
+    if (namingDeviceCount == 0) return; // no validation: nothing was named
+    const std::lock_guard lock(namingMutex);
+    for (const NamingDevice& naming : namingDevices) {
+        if (naming.device != device) continue;
+        VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+        info.objectType = type;
+        info.objectHandle = handle;
+        info.pObjectName = nullptr; // removes the name
+        naming.setName(device, &info); // best effort: a destroy must not throw
+        return;
+    }
 }
 
 void Device::setObjectName(VkObjectType type, uint64_t handle, const std::string& name) const {

@@ -3,9 +3,40 @@
 // function is part of the type, so a Buffer can never be freed as an Image.
 #include <vulkan/vulkan.h>
 
+#include <cstdint>
 #include <utility>
 
 namespace sw::vk {
+
+template <typename T> struct ObjectTypeOf;
+#define SW_OBJECT_TYPE(T, E) template <> struct ObjectTypeOf<T> { static constexpr VkObjectType value = E; };
+SW_OBJECT_TYPE(VkBuffer, VK_OBJECT_TYPE_BUFFER)
+SW_OBJECT_TYPE(VkImage, VK_OBJECT_TYPE_IMAGE)
+SW_OBJECT_TYPE(VkImageView, VK_OBJECT_TYPE_IMAGE_VIEW)
+SW_OBJECT_TYPE(VkSampler, VK_OBJECT_TYPE_SAMPLER)
+SW_OBJECT_TYPE(VkFence, VK_OBJECT_TYPE_FENCE)
+SW_OBJECT_TYPE(VkSemaphore, VK_OBJECT_TYPE_SEMAPHORE)
+SW_OBJECT_TYPE(VkCommandPool, VK_OBJECT_TYPE_COMMAND_POOL)
+SW_OBJECT_TYPE(VkCommandBuffer, VK_OBJECT_TYPE_COMMAND_BUFFER)
+SW_OBJECT_TYPE(VkQueryPool, VK_OBJECT_TYPE_QUERY_POOL)
+SW_OBJECT_TYPE(VkShaderModule, VK_OBJECT_TYPE_SHADER_MODULE)
+SW_OBJECT_TYPE(VkPipeline, VK_OBJECT_TYPE_PIPELINE)
+SW_OBJECT_TYPE(VkPipelineLayout, VK_OBJECT_TYPE_PIPELINE_LAYOUT)
+SW_OBJECT_TYPE(VkDescriptorSetLayout, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT)
+SW_OBJECT_TYPE(VkDescriptorPool, VK_OBJECT_TYPE_DESCRIPTOR_POOL)
+SW_OBJECT_TYPE(VkDescriptorSet, VK_OBJECT_TYPE_DESCRIPTOR_SET)
+SW_OBJECT_TYPE(VkDeviceMemory, VK_OBJECT_TYPE_DEVICE_MEMORY)
+SW_OBJECT_TYPE(VkQueue, VK_OBJECT_TYPE_QUEUE)
+SW_OBJECT_TYPE(VkPipelineCache, VK_OBJECT_TYPE_PIPELINE_CACHE)
+#undef SW_OBJECT_TYPE
+
+namespace detail {
+// Tells the validation layer to forget a handle's debug name before it is destroyed. The
+// layer keeps names by handle value until it is told, so without this every image, view
+// and pipeline a long session made and destroyed would stay in its table
+// (docs/reliability.md, "The soak"). Nothing happens where no device names its objects.
+void forgetObjectName(VkDevice device, VkObjectType type, uint64_t handle);
+} // namespace detail
 
 template <typename T, void (*Destroy)(VkDevice, T, const VkAllocationCallbacks*)>
 class Owned {
@@ -27,7 +58,10 @@ public:
     ~Owned() { reset(); }
 
     void reset() {
-        if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
+        if (handle_ != VK_NULL_HANDLE) {
+            detail::forgetObjectName(device_, ObjectTypeOf<T>::value, reinterpret_cast<uint64_t>(handle_));
+            Destroy(device_, handle_, nullptr);
+        }
         handle_ = VK_NULL_HANDLE;
     }
     T get() const { return handle_; }
@@ -54,26 +88,5 @@ using DescriptorSetLayout = Owned<VkDescriptorSetLayout, vkDestroyDescriptorSetL
 using DescriptorPool = Owned<VkDescriptorPool, vkDestroyDescriptorPool>;
 using DeviceMemory = Owned<VkDeviceMemory, vkFreeMemory>;
 
-template <typename T> struct ObjectTypeOf;
-#define SW_OBJECT_TYPE(T, E) template <> struct ObjectTypeOf<T> { static constexpr VkObjectType value = E; };
-SW_OBJECT_TYPE(VkBuffer, VK_OBJECT_TYPE_BUFFER)
-SW_OBJECT_TYPE(VkImage, VK_OBJECT_TYPE_IMAGE)
-SW_OBJECT_TYPE(VkImageView, VK_OBJECT_TYPE_IMAGE_VIEW)
-SW_OBJECT_TYPE(VkSampler, VK_OBJECT_TYPE_SAMPLER)
-SW_OBJECT_TYPE(VkFence, VK_OBJECT_TYPE_FENCE)
-SW_OBJECT_TYPE(VkSemaphore, VK_OBJECT_TYPE_SEMAPHORE)
-SW_OBJECT_TYPE(VkCommandPool, VK_OBJECT_TYPE_COMMAND_POOL)
-SW_OBJECT_TYPE(VkCommandBuffer, VK_OBJECT_TYPE_COMMAND_BUFFER)
-SW_OBJECT_TYPE(VkQueryPool, VK_OBJECT_TYPE_QUERY_POOL)
-SW_OBJECT_TYPE(VkShaderModule, VK_OBJECT_TYPE_SHADER_MODULE)
-SW_OBJECT_TYPE(VkPipeline, VK_OBJECT_TYPE_PIPELINE)
-SW_OBJECT_TYPE(VkPipelineLayout, VK_OBJECT_TYPE_PIPELINE_LAYOUT)
-SW_OBJECT_TYPE(VkDescriptorSetLayout, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT)
-SW_OBJECT_TYPE(VkDescriptorPool, VK_OBJECT_TYPE_DESCRIPTOR_POOL)
-SW_OBJECT_TYPE(VkDescriptorSet, VK_OBJECT_TYPE_DESCRIPTOR_SET)
-SW_OBJECT_TYPE(VkDeviceMemory, VK_OBJECT_TYPE_DEVICE_MEMORY)
-SW_OBJECT_TYPE(VkQueue, VK_OBJECT_TYPE_QUEUE)
-SW_OBJECT_TYPE(VkPipelineCache, VK_OBJECT_TYPE_PIPELINE_CACHE)
-#undef SW_OBJECT_TYPE
 
 } // namespace sw::vk

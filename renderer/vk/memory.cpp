@@ -30,7 +30,10 @@ Allocator::Allocator(const Device& device, VkDeviceSize blockSize, VkDeviceSize 
 
 Allocator::~Allocator() {
     for (auto& block : blocks_)
-        if (block.memory) vkFreeMemory(device_.get(), block.memory, nullptr);
+        if (block.memory) {
+            detail::forgetObjectName(device_.get(), VK_OBJECT_TYPE_DEVICE_MEMORY, reinterpret_cast<uint64_t>(block.memory));
+            vkFreeMemory(device_.get(), block.memory, nullptr);
+        }
 }
 
 uint32_t Allocator::findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags flags) const {
