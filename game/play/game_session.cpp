@@ -1,6 +1,5 @@
 #include "game_session.hpp"
 
-#include "cli/auto_front_cache.hpp"
 #include "freed_memory.hpp"
 
 #include <stdexcept>
@@ -19,15 +18,14 @@ struct GameSession::Presentation {
     }
 };
 
-std::string GameSession::sceneKey() const {
-    return "level " + world_.level().id + " " + (playable_.file.empty() ? "built-in" : sceneFingerprint(playable_.file));
-}
-
 GameSession::GameSession(vk::Context& context, render::ShaderLibrary& shaders, const std::string& levelId, uint64_t seed)
-    : context_(context), shaders_(shaders), playable_(loadPlayableLevel(levelId)),
-      world_(playable_.level, loadShippedWeapons(), seed), rigs_(loadCharacterRigs()),
-      level_(buildLevelScene(world_, playable_, rigs_)), view_(level_.scene),
-      characters_(rigs_, level_.player, level_.enemies), blood_(context, level_.scene) {}
+    : GameSession(context, shaders, loadGameAssets(levelId), seed) {}
+
+GameSession::GameSession(vk::Context& context, render::ShaderLibrary& shaders, std::shared_ptr<const GameAssets> assets,
+                         uint64_t seed)
+    : context_(context), shaders_(shaders), assets_(std::move(assets)), world_(assets_->playable.level, assets_->weapons, seed),
+      level_(buildLevelScene(world_, assets_->playable, assets_->rigs)), view_(level_.scene),
+      characters_(assets_->rigs, level_.player, level_.enemies), blood_(context, level_.scene) {}
 
 GameSession::~GameSession() = default;
 

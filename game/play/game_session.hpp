@@ -5,6 +5,7 @@
 // particles), rebuilt on a tier or post-effect switch while the game goes on. The loop
 // that drives it (a replay, or a window's input and clock) and the presenter are the caller's.
 #include "character_presenter.hpp"
+#include "game_assets.hpp"
 #include "game_effects.hpp"
 #include "hud_layer.hpp"
 #include "level_blood.hpp"
@@ -24,6 +25,8 @@ public:
     // The game without a presentation: applySettings() makes one before the first frame
     // (the tier may be chosen by measuring the level first: view()).
     GameSession(vk::Context& context, render::ShaderLibrary& shaders, const std::string& levelId, uint64_t seed);
+    // A session on assets loaded before (a restart of the level loads nothing again).
+    GameSession(vk::Context& context, render::ShaderLibrary& shaders, std::shared_ptr<const GameAssets> assets, uint64_t seed);
     ~GameSession();
     GameSession(const GameSession&) = delete;
     GameSession& operator=(const GameSession&) = delete;
@@ -33,7 +36,8 @@ public:
     const scene::Scene& scene() const { return level_.scene; }
     const LevelScene& level() const { return level_; }
     // What the auto tier's cache knows the level by: its id and its file's fingerprint.
-    std::string sceneKey() const;
+    const std::string& sceneKey() const { return assets_->sceneKey; }
+    const std::shared_ptr<const GameAssets>& assets() const { return assets_; }
     // One 60 Hz step: the world, then what follows its events (HUD, animation, particles).
     void step(const InputFrame& input);
     // Before a frame: what moves placed `alpha` of the way through the last step, `seconds`
@@ -54,9 +58,8 @@ private:
     struct Presentation;
     vk::Context& context_;
     render::ShaderLibrary& shaders_;
-    PlayableLevel playable_;
+    std::shared_ptr<const GameAssets> assets_;
     World world_;
-    CharacterRigs rigs_;
     LevelScene level_;
     render::RenderWorld view_;
     CharacterPresenter characters_;

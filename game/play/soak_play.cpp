@@ -164,7 +164,8 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
     result.windowed = screen.hasWindow();
     RandomPlayer player(options.seed, screen.hasWindow());
     render::RenderSettings settings = options.settings;
-    auto session = std::make_unique<GameSession>(context, shaders, kDefaultLevelId, kSeedOfTheLevel);
+    const std::shared_ptr<const GameAssets> assets = loadGameAssets(kDefaultLevelId); // once: a restart loads nothing
+    auto session = std::make_unique<GameSession>(context, shaders, assets, kSeedOfTheLevel);
     // A presentation at `tier`, as the pause menu's switch makes it (no calibration: auto
     // is chosen once, at the start).
     const auto present = [&](const std::string& tier) {
@@ -194,7 +195,7 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
         result.particlesEmitted += session->effects().emitted();
         session.reset();
         returnFreedMemory();
-        session = std::make_unique<GameSession>(context, shaders, kDefaultLevelId, kSeedOfTheLevel);
+        session = std::make_unique<GameSession>(context, shaders, assets, kSeedOfTheLevel);
         session->applySettings(settings);
     };
     // Both samples see the game in the same state: a fresh session in the first
