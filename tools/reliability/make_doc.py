@@ -166,16 +166,19 @@ def main() -> int:
     parser = argparse.ArgumentParser()
     parser.add_argument("--build", default=str(ROOT / "build"))
     parser.add_argument("--frames", type=int, default=100000)
-    parser.add_argument("--soak", action="append", help="a summary tools/reliability/soak.sh wrote, instead of running it")
+    parser.add_argument("--soak", action="append",
+                        help="[LABEL=]SUMMARY: a summary tools/reliability/soak.sh wrote, instead of running it (the label "
+                             "names its row, e.g. the build it ran)")
     parser.add_argument("--window-soak", help="a summary tools/reliability/window_soak.sh wrote, instead of running it")
     options = parser.parse_args()
     build = pathlib.Path(options.build).resolve()
     os.environ.setdefault("XDG_RUNTIME_DIR", tempfile.mkdtemp(prefix="sw-runtime-"))
 
     if options.soak:
-        headless = [json.loads(pathlib.Path(f).read_text()) for f in options.soak]
+        labelled = [(f.split("=", 1) if "=" in f else ("headless", f)) for f in options.soak]
+        headless = [(label, json.loads(pathlib.Path(f).read_text())) for label, f in labelled]
     else:
-        headless = [soak("soak.sh", [str(options.frames)], {"SW_SOAK_VALIDATION": v}) for v in ("0", "1")]
+        headless = [("headless", soak("soak.sh", [str(options.frames)], {"SW_SOAK_VALIDATION": v})) for v in ("0", "1")]
     window = (json.loads(pathlib.Path(options.window_soak).read_text()) if options.window_soak
               else soak("window_soak.sh", [], {}))
 
@@ -200,7 +203,7 @@ def main() -> int:
             shown = f"{cite(r['test'])}: {'passes' if r['ok'] else '**FAILS**'}"
         inputs.append(f"| {r['input']} | {r['bad']} | {outcome} | {shown} |")
 
-    longest = max(headless, key=lambda s: (s["frames"], not s["validation"]))
+    longest = max((s for _, s in headless), key=lambda s: (s["frames"], not s["validation"]))
     plotted = plot_series(longest, DOC.parent / "reliability_soak.png")
     machine = f"{platform.node() or 'this machine'}, {os.cpu_count()} cores, lavapipe"
     text = DOC.read_text()
@@ -220,7 +223,7 @@ first configuration (see "The soak"). The headless rows are `tools/reliability/s
 minimises among the inputs). The heap segment is the resident part of the main heap
 (`resident_parts_mib.heap_segment`), where fragmentation shows.
 
-{soak_table([('headless', s) for s in headless] + [('window (Xvfb)', window)])}
+{soak_table(headless + [('window (Xvfb)', window)])}
 {series_note(longest)}
 {'![memory against frames](reliability_soak.png)' if plotted else ''}
 
