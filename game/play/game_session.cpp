@@ -30,8 +30,10 @@ GameSession::GameSession(vk::Context& context, render::ShaderLibrary& shaders, s
 GameSession::~GameSession() = default;
 
 void GameSession::applySettings(const render::RenderSettings& settings) {
-    presentation_.reset();
-    returnFreedMemory(); // the old renderer's, before the new one is built
+    if (presentation_) {
+        presentation_.reset();
+        returnFreedMemory(); // the old renderer's, before the new one is built
+    }
     settings_ = settings;
     auto presentation = std::make_unique<Presentation>();
     presentation->renderer = std::make_unique<render::SceneRenderer>(context_, shaders_, view_, settings);

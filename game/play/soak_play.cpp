@@ -105,8 +105,8 @@ SoakSample sample(vk::Context& context, uint64_t frame) {
 }
 
 nlohmann::json sampleJson(const SoakSample& s) {
-    return {{"frame", s.frame}, {"rss_mib", s.rssMib}, {"heap_mib", s.heapMib}, {"heap_free_mib", s.heapFreeMib}, {"device_used_mib", s.deviceUsedMib},
-            {"device_reserved_mib", s.deviceReservedMib}, {"live_allocations", s.liveAllocations},
+    return {{"frame", s.frame}, {"rss_mib", s.rssMib}, {"heap_mib", s.heapMib}, {"heap_free_mib", s.heapFreeMib},
+            {"device_used_mib", s.deviceUsedMib}, {"device_reserved_mib", s.deviceReservedMib}, {"live_allocations", s.liveAllocations},
             {"restarts", s.restarts}, {"switches", s.switches},
             {"resident_parts_mib", {{"heap_segment", s.resident.heapSegmentMib}, {"anonymous", s.resident.anonymousMib},
                                     {"compiled_code", s.resident.compiledCodeMib}, {"shared", s.resident.sharedMib},
@@ -114,6 +114,17 @@ nlohmann::json sampleJson(const SoakSample& s) {
 }
 
 double growth(double from, double to) { return from > 0.0 ? (to - from) / from : 0.0; }
+
+// `post` with its plain switches replaced by `switched`; an effect given with a file (a
+// grade table) stays.
+std::vector<render::PostEffectChoice> withSwitchedPost(const std::vector<render::PostEffectChoice>& post,
+                                                       const std::vector<std::string>& switched) {
+    std::vector<render::PostEffectChoice> next;
+    for (const auto& choice : post)
+        if (!choice.argument.empty()) next.push_back(choice);
+    for (const auto& name : switched) next.push_back({name, ""});
+    return next;
+}
 
 // The tiers a switch may ask for: those the profile allows, as the menu offers them.
 std::vector<std::string> switchableTiers(const TierOptions& tiers) {
@@ -184,8 +195,6 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
         s.switches = result.tierSwitches + result.postSwitches + result.lightingSwitches;
         return s;
     };
-    // Frames rendered in it first, with the world held, let the frame graph release what
-    // the configuration before used (graph::TransientPool::kReleaseAfterUnusedFrames).
     uint64_t minimisedFrames = 0; // left of a minimise
     uint64_t pausedFrames = 0;
     int deathsBefore = 0;
@@ -199,7 +208,9 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
         session->applySettings(settings);
     };
     // Both samples see the game in the same state: a fresh session in the first
-    // configuration and size, so that what differs is only what the process kept.
+    // configuration and size, so that what differs is only what the process kept. Frames
+    // rendered in it first, with the world held, let the frame graph release what the
+    // configuration before used (graph::TransientPool::kReleaseAfterUnusedFrames).
     const auto sampleAtBaseline = [&] {
         screen.waitIdle();
         screen.restoreFirstSize();
@@ -228,11 +239,7 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
             if (frame % options.tourFramesPerConfiguration == 0) {
                 const TourStop& next = tour[frame / options.tourFramesPerConfiguration];
                 screen.waitIdle();
-                std::vector<render::PostEffectChoice> post;
-                for (const auto& choice : settings.post)
-                    if (!choice.argument.empty()) post.push_back(choice); // a grade table stays
-                for (const auto& name : next.post) post.push_back({name, ""});
-                settings.post = post;
+                settings.post = withSwitchedPost(settings.post, next.post);
                 settings.ps11Lighting = next.lighting;
                 present(next.tier);
             }
@@ -257,15 +264,10 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
             } else {
                 if (action == SoakAction::SwitchPost) {
                     ++result.postSwitches;
-                    // The plain switches step on; an effect given with a file (a grade table) stays.
                     std::vector<std::string> switched;
-                    std::vector<render::PostEffectChoice> post;
-                    for (const auto& choice : settings.post) {
+                    for (const auto& choice : settings.post)
                         if (choice.argument.empty()) switched.push_back(choice.name);
-                        else post.push_back(choice);
-                    }
-                    for (const auto& name : render::stepSwitchedPostEffects(switched, +1)) post.push_back({name, ""});
-                    settings.post = post;
+                    settings.post = withSwitchedPost(settings.post, render::stepSwitchedPostEffects(switched, +1));
                 } else {
                     ++result.lightingSwitches;
                     settings.ps11Lighting = settings.ps11Lighting == render::Ps11Lighting::SinglePass ? render::Ps11Lighting::Multipass
