@@ -1,5 +1,7 @@
 #include "freed_memory.hpp"
 
+#include <cstdlib> // before the test below: glibc defines __GLIBC__ in the headers it is included by
+
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
