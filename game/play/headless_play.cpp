@@ -29,7 +29,8 @@ PlayResult playHeadless(vk::Context& context, render::ShaderLibrary& shaders, co
     result.tier = std::string(tiers::tierName(result.settings.tier));
     noteUnavailablePostEffects(result.settings.post, result.settings.tier);
     session.applySettings(result.settings);
-    render::HeadlessPresenter presenter(context, session.renderer().outputExtent(), result.settings.framesInFlight);
+    render::HeadlessPresenter presenter(context, session.renderer().outputExtent(), result.settings.framesInFlight,
+                                        vk::FrameRing::kHistoryFrames);
     std::vector<double> frameMs;
     size_t input = 0;
     const World& world = session.world();

@@ -8,11 +8,12 @@
 
 namespace sw::render {
 
-HeadlessPresenter::HeadlessPresenter(vk::Context& context, VkExtent2D extent, uint32_t framesInFlight)
+HeadlessPresenter::HeadlessPresenter(vk::Context& context, VkExtent2D extent, uint32_t framesInFlight,
+                                     size_t historyFrames)
     : context_(context), extent_(extent),
       readback_(context.device(), context.allocator(), VkDeviceSize{extent.width} * extent.height * 4,
                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::HostReadback, "readback"),
-      ring_(context.device(), framesInFlight), graph_(context, framesInFlight) {}
+      ring_(context.device(), framesInFlight, historyFrames), graph_(context, framesInFlight) {}
 
 HeadlessPresenter::~HeadlessPresenter() {
     try {
@@ -42,7 +43,7 @@ std::optional<Rgba8Image> HeadlessPresenter::frame(SceneRenderer& renderer, bool
 }
 
 HeadlessResult renderHeadless(vk::Context& context, SceneRenderer& renderer, uint32_t frames) {
-    HeadlessPresenter presenter(context, renderer.outputExtent(), renderer.framesInFlight());
+    HeadlessPresenter presenter(context, renderer.outputExtent(), renderer.framesInFlight(), vk::FrameRing::kHistoryFrames);
     std::vector<double> frameMs;
     HeadlessResult result;
     frames = std::max(frames, 1u);

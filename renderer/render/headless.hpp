@@ -13,7 +13,8 @@ namespace sw::render {
 
 class HeadlessPresenter {
 public:
-    HeadlessPresenter(vk::Context& context, VkExtent2D extent, uint32_t framesInFlight);
+    // `historyFrames`: the frames whose timings ring().history() keeps (vk::FrameRing).
+    HeadlessPresenter(vk::Context& context, VkExtent2D extent, uint32_t framesInFlight, size_t historyFrames = 0);
     ~HeadlessPresenter();
     HeadlessPresenter(const HeadlessPresenter&) = delete;
     HeadlessPresenter& operator=(const HeadlessPresenter&) = delete;

@@ -11,8 +11,9 @@ std::atomic<uint32_t> ringsConstructed{0};
 
 uint32_t FrameRing::constructed() { return ringsConstructed.load(); }
 
-FrameRing::FrameRing(const Device& device, uint32_t framesInFlight) : device_(device) {
-    history_.reserve(kHistoryFrames); // a block of its own from the start, never moved
+FrameRing::FrameRing(const Device& device, uint32_t framesInFlight, size_t historyFrames)
+    : device_(device), historyFrames_(historyFrames) {
+    history_.reserve(historyFrames_); // a block of its own from the start, never moved
     ++ringsConstructed;
     slots_.resize(framesInFlight);
     for (uint32_t i = 0; i < framesInFlight; ++i) {
@@ -69,14 +70,16 @@ void FrameRing::submit(FrameSlot& slot, VkSemaphore wait, VkPipelineStageFlags2 
 void FrameRing::readTimes(FrameSlot& slot) {
     if (!slot.submitted || slot.timesRead) return;
     lastTimes_ = slot.timer->read();
-    if (history_.size() < kHistoryFrames) history_.push_back(lastTimes_);
-    else history_[historyNext_] = lastTimes_; // copy-assigned: the slot's vector and strings keep their buffers
-    historyNext_ = (historyNext_ + 1) % kHistoryFrames;
+    if (historyFrames_ > 0) {
+        if (history_.size() < historyFrames_) history_.push_back(lastTimes_);
+        else history_[historyNext_] = lastTimes_; // copy-assigned: the slot's vector and strings keep their buffers
+        historyNext_ = (historyNext_ + 1) % historyFrames_;
+    }
     slot.timesRead = true;
 }
 
 std::vector<std::vector<PassTime>> FrameRing::history() const {
-    if (history_.size() < kHistoryFrames) return history_;
+    if (history_.size() < historyFrames_) return history_;
     std::vector<std::vector<PassTime>> ordered(history_.begin() + static_cast<std::ptrdiff_t>(historyNext_), history_.end());
     ordered.insert(ordered.end(), history_.begin(), history_.begin() + static_cast<std::ptrdiff_t>(historyNext_));
     return ordered;

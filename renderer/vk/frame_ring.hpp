@@ -22,7 +22,9 @@ struct FrameSlot {
 
 class FrameRing {
 public:
-    FrameRing(const Device& device, uint32_t framesInFlight);
+    // `historyFrames`: how many completed frames' timings history() keeps (0: none, only
+    // the last frame's). Only a caller that reads them asks: a window's ring keeps none.
+    FrameRing(const Device& device, uint32_t framesInFlight, size_t historyFrames = 0);
 
     // Waits for the slot's previous use, reads its timings, resets it, begins recording.
     FrameSlot& begin();
@@ -38,8 +40,8 @@ public:
     // Timings of the most recently completed frame.
     const std::vector<PassTime>& lastTimes() const { return lastTimes_; }
     // The completed frames' timings, oldest first (each frame once): the last
-    // kHistoryFrames of them, so that hours of play do not hold every frame's.
-    static constexpr size_t kHistoryFrames = 4096;
+    // historyFrames of them, so that hours of play do not hold every frame's.
+    static constexpr size_t kHistoryFrames = 4096; // what a caller that reads the history asks for
     std::vector<std::vector<PassTime>> history() const;
 
 private:
@@ -47,9 +49,11 @@ private:
     std::vector<FrameSlot> slots_;
     uint32_t current_ = 0;
     std::vector<PassTime> lastTimes_;
-    // A ring of kHistoryFrames frames written in place: once it is full a frame's timings
-    // reuse the buffers of the frame they replace, so no allocation outlives its frame
-    // (long-lived blocks made every frame fragment the heap: docs/reliability.md).
+    // A ring of historyFrames_ frames written in place: once it is full a frame's timings
+    // reuse the buffers of the frame they replace. Its thousands of small blocks still
+    // move as the passes change (a longer name, a frame with more passes), so a ring
+    // nobody reads is not kept (docs/reliability.md).
+    size_t historyFrames_ = 0;
     std::vector<std::vector<PassTime>> history_;
     size_t historyNext_ = 0;
     void readTimes(FrameSlot& slot);

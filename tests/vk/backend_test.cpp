@@ -174,11 +174,8 @@ TEST(Device, ValidationMessagesAreCounted) {
 
 namespace {
 
-TEST(FrameRing, KeepsTheLastFramesTimingsNotEveryFramesForEver) {
-    // Hours of play must not hold every frame's timings: the ring keeps a window.
-    Context context(validated());
-    FrameRing ring(context.device(), 2);
-    const size_t frames = FrameRing::kHistoryFrames + 100;
+// `frames` frames of one timed pass each, named "frame N", then every one of them waited for.
+void submitNamedFrames(FrameRing& ring, size_t frames) {
     for (size_t i = 0; i < frames; ++i) {
         FrameSlot& slot = ring.begin();
         slot.timer->reset(slot.cmd);
@@ -187,6 +184,14 @@ TEST(FrameRing, KeepsTheLastFramesTimingsNotEveryFramesForEver) {
         ring.submit(slot);
     }
     ring.waitAll();
+}
+
+TEST(FrameRing, KeepsTheLastFramesTimingsNotEveryFramesForEver) {
+    // Hours of play must not hold every frame's timings: the ring keeps a window.
+    Context context(validated());
+    FrameRing ring(context.device(), 2, FrameRing::kHistoryFrames);
+    const size_t frames = FrameRing::kHistoryFrames + 100;
+    submitNamedFrames(ring, frames);
     const auto history = ring.history();
     ASSERT_EQ(history.size(), FrameRing::kHistoryFrames);
     // Oldest first, each once: the ring wraps in place and reads back in order.
@@ -194,6 +199,17 @@ TEST(FrameRing, KeepsTheLastFramesTimingsNotEveryFramesForEver) {
         ASSERT_EQ(history[i].size(), 1u) << i;
         EXPECT_EQ(history[i].front().name, "frame " + std::to_string(frames - FrameRing::kHistoryFrames + i)) << i;
     }
+    EXPECT_EQ(context.validationMessages(), 0);
+}
+
+TEST(FrameRing, ARingAskedForNoHistoryKeepsOnlyTheLastFramesTimings) {
+    // A window's ring, or the soak's: nobody reads a history, so none is kept.
+    Context context(validated());
+    FrameRing ring(context.device(), 2);
+    submitNamedFrames(ring, 5);
+    EXPECT_TRUE(ring.history().empty());
+    ASSERT_EQ(ring.lastTimes().size(), 1u);
+    EXPECT_EQ(ring.lastTimes().front().name, "frame 4");
     EXPECT_EQ(context.validationMessages(), 0);
 }
 
