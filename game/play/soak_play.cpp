@@ -105,8 +105,9 @@ SoakSample sample(vk::Context& context, uint64_t frame) {
 }
 
 nlohmann::json sampleJson(const SoakSample& s) {
-    return {{"frame", s.frame}, {"rss_mib", s.rssMib}, {"heap_mib", s.heapMib}, {"heap_free_mib", s.heapFreeMib},
+    return {{"frame", s.frame}, {"rss_mib", s.rssMib}, {"rss_with_freed_mib", s.rssWithFreedMib}, {"heap_mib", s.heapMib}, {"heap_free_mib", s.heapFreeMib},
             {"device_used_mib", s.deviceUsedMib}, {"device_reserved_mib", s.deviceReservedMib}, {"live_allocations", s.liveAllocations},
+            {"shader_variants", s.shaderVariants},
             {"restarts", s.restarts}, {"switches", s.switches},
             {"resident_parts_mib", {{"heap_segment", s.resident.heapSegmentMib}, {"anonymous", s.resident.anonymousMib},
                                     {"compiled_code", s.resident.compiledCodeMib}, {"shared", s.resident.sharedMib},
@@ -191,6 +192,7 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
     const render::RenderSettings baseline = settings;
     const auto sampleNow = [&] {
         SoakSample s = sample(context, result.frames);
+        s.shaderVariants = static_cast<uint32_t>(shaders.variantCount());
         s.restarts = result.restarts;
         s.switches = result.tierSwitches + result.postSwitches + result.lightingSwitches;
         return s;
@@ -224,7 +226,14 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
             screen.show(session->renderer());
         }
         screen.waitIdle();
-        return sampleNow();
+        // What malloc keeps of freed memory (the new session's pipeline builds churn
+        // through tens of MiB) is not what the process holds: it is returned first, and
+        // the resident set before that is kept beside it.
+        const double withFreed = residentMib();
+        returnFreedMemory();
+        SoakSample s = sampleNow();
+        s.rssWithFreedMib = withFreed;
+        return s;
     };
     const PauseMenu menu{Settings{}};
     const std::vector<std::string> switchable = switchableTiers(tiers);

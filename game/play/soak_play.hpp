@@ -40,13 +40,15 @@ struct ResidentParts {
 // What the soak watches, at one moment.
 struct SoakSample {
     uint64_t frame = 0;
-    double rssMib = 0.0;          // the process's resident set
+    double rssMib = 0.0;          // the process's resident set, once malloc has returned what it keeps freed
+    double rssWithFreedMib = 0.0; // the same before that: what malloc keeps of freed memory counted too
     double heapMib = 0.0;         // what malloc has handed out and not had back (glibc)
     double heapFreeMib = 0.0;     // what it has had back and keeps
     ResidentParts resident;       // the resident set by kind of mapping
     double deviceUsedMib = 0.0;   // sub-allocated device memory in use (vk::Allocator)
     double deviceReservedMib = 0.0; // the blocks it holds from the driver
     uint32_t liveAllocations = 0;
+    uint32_t shaderVariants = 0; // compiled so far (each kept for the life of the library)
     uint32_t restarts = 0, switches = 0; // so far: what the growth between two samples went with
 };
 

@@ -39,6 +39,8 @@ public:
 
     const LoadedShader& get(const ShaderVariant& variant);
     const std::filesystem::path& root() const { return root_; }
+    // Variants compiled so far: each keeps its module for the life of the library.
+    size_t variantCount() const { return shaders_.size(); }
 
 private:
     const vk::Device& device_;
