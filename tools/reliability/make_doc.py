@@ -93,10 +93,19 @@ def mib(value: float) -> str:
     return f"{value:.1f}"
 
 
+def with_freed(warm: dict, end: dict) -> str:
+    """The resident set before the sample returned what malloc keeps freed (absent in older summaries)."""
+    if "rss_with_freed_mib" not in warm:
+        return "—"
+    a, b = warm["rss_with_freed_mib"], end["rss_with_freed_mib"]
+    return f"{mib(a)} → {mib(b)} ({(b - a) / a:+.2%})"
+
+
 def soak_table(summaries: list[tuple[str, dict]]) -> str:
     head = ("| run | frames | validation | tour / restarts / switches | device memory (MiB) | live allocations | "
-            "heap in use (MiB) | heap segment (MiB) | resident (MiB) | validation messages |\n"
-            "|:---|---:|:---|---:|---:|---:|---:|---:|---:|---:|\n")
+            "heap in use (MiB) | heap segment (MiB) | resident (MiB) | resident with what malloc keeps freed (MiB) | "
+            "validation messages |\n"
+            "|:---|---:|:---|---:|---:|---:|---:|---:|---:|---:|---:|\n")
     rows = []
     for name, s in summaries:
         w, e, g = s["warm"], s["end"], s["growth"]
@@ -109,7 +118,8 @@ def soak_table(summaries: list[tuple[str, dict]]) -> str:
             f"{w['live_allocations']} → {e['live_allocations']} | "
             f"{mib(w['heap_mib'])} → {mib(e['heap_mib'])} ({g['heap']:+.2%}) | "
             f"{mib(w['resident_parts_mib']['heap_segment'])} → {mib(e['resident_parts_mib']['heap_segment'])} | "
-            f"{mib(w['rss_mib'])} → {mib(e['rss_mib'])} ({g['rss']:+.2%}) | {s['validation_messages']} |")
+            f"{mib(w['rss_mib'])} → {mib(e['rss_mib'])} ({g['rss']:+.2%}) | {with_freed(w, e)} | "
+            f"{s['validation_messages']} |")
     return head + "\n".join(rows) + "\n"
 
 
