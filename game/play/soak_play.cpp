@@ -192,6 +192,7 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
     const render::RenderSettings baseline = settings;
     const auto sampleNow = [&] {
         SoakSample s = sample(context, result.frames);
+        s.rssWithFreedMib = s.rssMib; // as it plays: nothing returned first (a baseline sample says otherwise)
         s.shaderVariants = static_cast<uint32_t>(shaders.variantCount());
         s.restarts = result.restarts;
         s.switches = result.tierSwitches + result.postSwitches + result.lightingSwitches;

@@ -40,8 +40,8 @@ struct ResidentParts {
 // What the soak watches, at one moment.
 struct SoakSample {
     uint64_t frame = 0;
-    double rssMib = 0.0;          // the process's resident set, once malloc has returned what it keeps freed
-    double rssWithFreedMib = 0.0; // the same before that: what malloc keeps of freed memory counted too
+    double rssMib = 0.0;          // the process's resident set; at warm and end, once malloc has returned what it keeps freed
+    double rssWithFreedMib = 0.0; // at warm and end, the same before that; in the series (never trimmed) the same as rssMib
     double heapMib = 0.0;         // what malloc has handed out and not had back (glibc)
     double heapFreeMib = 0.0;     // what it has had back and keeps
     ResidentParts resident;       // the resident set by kind of mapping

@@ -15,8 +15,13 @@
 #include <unistd.h>
 #endif
 
-#if defined(__SANITIZE_ADDRESS__)
-#define SW_MALLOC_REPLACED 1 // ASan brings its own malloc: mallopt and malloc_trim do not reach it
+// A sanitizer brings its own malloc: mallopt and malloc_trim do not reach it.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define SW_MALLOC_REPLACED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define SW_MALLOC_REPLACED 1
+#endif
 #endif
 
 namespace {
@@ -67,6 +72,7 @@ TEST(FreedMemory, FreePagesInsideTheHeapGoBackToTheSystem) {
 #else
 
 TEST(FreedMemory, LargeBlocksStayMappedOnTheirOwnAfterOneIsFreed) { GTEST_SKIP() << "glibc's malloc only"; }
+TEST(FreedMemory, FreePagesInsideTheHeapGoBackToTheSystem) { GTEST_SKIP() << "glibc's malloc only"; }
 
 #endif
 

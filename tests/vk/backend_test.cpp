@@ -187,17 +187,20 @@ void submitNamedFrames(FrameRing& ring, size_t frames) {
 }
 
 TEST(FrameRing, KeepsTheLastFramesTimingsNotEveryFramesForEver) {
-    // Hours of play must not hold every frame's timings: the ring keeps a window.
+    // Hours of play must not hold every frame's timings: the ring keeps the window it was
+    // asked for (the default's, and a small one that wraps more than once).
     Context context(validated());
-    FrameRing ring(context.device(), 2, FrameRing::kHistoryFrames);
-    const size_t frames = FrameRing::kHistoryFrames + 100;
-    submitNamedFrames(ring, frames);
-    const auto history = ring.history();
-    ASSERT_EQ(history.size(), FrameRing::kHistoryFrames);
-    // Oldest first, each once: the ring wraps in place and reads back in order.
-    for (size_t i = 0; i < history.size(); ++i) {
-        ASSERT_EQ(history[i].size(), 1u) << i;
-        EXPECT_EQ(history[i].front().name, "frame " + std::to_string(frames - FrameRing::kHistoryFrames + i)) << i;
+    for (const size_t kept : {FrameRing::kHistoryFrames, size_t{3}}) {
+        FrameRing ring(context.device(), 2, kept);
+        const size_t frames = kept * 2 + 2;
+        submitNamedFrames(ring, frames);
+        const auto history = ring.history();
+        ASSERT_EQ(history.size(), kept);
+        // Oldest first, each once: the ring wraps in place and reads back in order.
+        for (size_t i = 0; i < history.size(); ++i) {
+            ASSERT_EQ(history[i].size(), 1u) << i;
+            EXPECT_EQ(history[i].front().name, "frame " + std::to_string(frames - kept + i)) << kept << " kept, " << i;
+        }
     }
     EXPECT_EQ(context.validationMessages(), 0);
 }

@@ -95,7 +95,7 @@ def mib(value: float) -> str:
 
 def with_freed(warm: dict, end: dict) -> str:
     """The resident set before the sample returned what malloc keeps freed (absent in older summaries)."""
-    if "rss_with_freed_mib" not in warm:
+    if not warm.get("rss_with_freed_mib") or not end.get("rss_with_freed_mib"):
         return "—"
     a, b = warm["rss_with_freed_mib"], end["rss_with_freed_mib"]
     return f"{mib(a)} → {mib(b)} ({(b - a) / a:+.2%})"
@@ -134,7 +134,8 @@ def series_note(summary: dict) -> str:
     segment = (mean([p["resident_parts_mib"] for p in after[:half]], "heap_segment"),
                mean([p["resident_parts_mib"] for p in after[half:]], "heap_segment"))
     return (f"Over the {summary['frames']:,}-frame run{'' if summary['validation'] else ' without the layer'}, the "
-            f"series after the warm-up averages {rss[0]:.1f} MiB resident in its first half and {rss[1]:.1f} MiB in its "
+            f"series after the warm-up (taken as it plays: nothing returned to the system first) averages "
+            f"{rss[0]:.1f} MiB resident in its first half and {rss[1]:.1f} MiB in its "
             f"second ({(rss[1] - rss[0]) / rss[0]:+.2%}); the heap segment {segment[0]:.1f} and {segment[1]:.1f} MiB.\n")
 
 

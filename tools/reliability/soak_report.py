@@ -24,8 +24,10 @@ def main() -> int:
         w = summary["window"]
         print(f"  window: {w['resizes']} resizes, {w['minimises']} minimises ({w['frames_not_drawn']} frames not drawn), "
               f"{w['swapchain_recreations']} swapchains re-created")
+    before = (f"{warm['rss_with_freed_mib']:.1f} -> {end['rss_with_freed_mib']:.1f} MiB"
+              if warm.get("rss_with_freed_mib") and end.get("rss_with_freed_mib") else "—")
     print(f"  resident     {warm['rss_mib']:.1f} -> {end['rss_mib']:.1f} MiB ({g['rss']:+.2%}) once freed memory is returned;"
-          f" {warm.get('rss_with_freed_mib', 0):.1f} -> {end.get('rss_with_freed_mib', 0):.1f} MiB before")
+          f" {before} before")
     print(f"  heap         {warm['heap_mib']:.1f} -> {end['heap_mib']:.1f} MiB in use ({g['heap']:+.2%}), "
           f"{warm['heap_free_mib']:.1f} -> {end['heap_free_mib']:.1f} MiB free in it")
     print(f"  device used  {warm['device_used_mib']:.1f} -> {end['device_used_mib']:.1f} MiB ({g['device_used']:+.2%}), "
