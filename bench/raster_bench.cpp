@@ -183,7 +183,7 @@ RasterResult runRasterSetting(vk::Context& context, render::ShaderLibrary& shade
     const VkDescriptorSetLayoutBinding bindings[] = {
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
-    const vk::SingleSet set(device, bindings, {VK_SHADER_STAGE_FRAGMENT_BIT, 0, 4}, "raster probe set");
+    const vk::SingleSet set(context, bindings, {VK_SHADER_STAGE_FRAGMENT_BIT, 0, 4}, "raster probe set");
     const VkDescriptorImageInfo images[] = {
         {textureSampler.get(), texture.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
         {shadowSampler.get(), shadow.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
@@ -199,8 +199,8 @@ RasterResult runRasterSetting(vk::Context& context, render::ShaderLibrary& shade
     vk::GraphicsPipelineDesc desc;
     desc.layout = set.pipelineLayout.get();
     const std::vector<shader::Define> defines{{"PROBE", std::to_string(probe.shader)}};
-    desc.vertex = shaders.get({"bench/raster_probe.vert", shader::Stage::Vertex, defines, tiers::Tier::PS30}).module.get();
-    desc.fragment = shaders.get({"bench/raster_probe.frag", shader::Stage::Fragment, defines, tiers::Tier::PS30}).module.get();
+    desc.vertex = shaders.get({"bench/raster_probe.vert", shader::Stage::Vertex, defines, tiers::Tier::PS30}).code();
+    desc.fragment = shaders.get({"bench/raster_probe.frag", shader::Stage::Fragment, defines, tiers::Tier::PS30}).code();
     desc.bindings = {&binding, 1};
     desc.attributes = {&attribute, 1};
     desc.cull = VK_CULL_MODE_NONE;
@@ -208,7 +208,7 @@ RasterResult runRasterSetting(vk::Context& context, render::ShaderLibrary& shade
     desc.color = colourDesc.format;
     desc.depth = depthDesc.format;
     desc.name = probe.name;
-    const vk::Pipeline pipeline = vk::createGraphicsPipeline(context, desc);
+    const vk::StoredPipeline pipeline = vk::createGraphicsPipeline(context, desc);
 
     vk::GpuTimer timer(device, "raster probe timer");
     vk::OneShotCommands commands(device);

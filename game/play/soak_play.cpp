@@ -107,7 +107,7 @@ SoakSample sample(vk::Context& context, uint64_t frame) {
 nlohmann::json sampleJson(const SoakSample& s) {
     return {{"frame", s.frame}, {"rss_mib", s.rssMib}, {"rss_with_freed_mib", s.rssWithFreedMib}, {"heap_mib", s.heapMib}, {"heap_free_mib", s.heapFreeMib},
             {"device_used_mib", s.deviceUsedMib}, {"device_reserved_mib", s.deviceReservedMib}, {"live_allocations", s.liveAllocations},
-            {"shader_variants", s.shaderVariants},
+            {"shader_variants", s.shaderVariants}, {"pipelines_built", s.pipelinesBuilt}, {"pipelines_held", s.pipelinesHeld},
             {"restarts", s.restarts}, {"switches", s.switches},
             {"resident_parts_mib", {{"heap_segment", s.resident.heapSegmentMib}, {"anonymous", s.resident.anonymousMib},
                                     {"compiled_code", s.resident.compiledCodeMib}, {"shared", s.resident.sharedMib},
@@ -194,6 +194,9 @@ SoakResult playSoak(vk::Context& context, render::ShaderLibrary& shaders, SoakSc
         SoakSample s = sample(context, result.frames);
         s.rssWithFreedMib = s.rssMib; // as it plays: nothing returned first (a baseline sample says otherwise)
         s.shaderVariants = static_cast<uint32_t>(shaders.variantCount());
+        const vk::PipelineStoreCounts pipelines = context.pipelines().counts();
+        s.pipelinesBuilt = pipelines.pipelinesBuilt;
+        s.pipelinesHeld = pipelines.pipelinesHeld;
         s.restarts = result.restarts;
         s.switches = result.tierSwitches + result.postSwitches + result.lightingSwitches;
         return s;

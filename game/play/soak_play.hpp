@@ -49,6 +49,8 @@ struct SoakSample {
     double deviceReservedMib = 0.0; // the blocks it holds from the driver
     uint32_t liveAllocations = 0;
     uint32_t shaderVariants = 0; // compiled so far (each kept for the life of the library)
+    uint32_t pipelinesBuilt = 0; // by the driver so far: after the warm-up's tour, none should be
+    uint32_t pipelinesHeld = 0;  // in the context's store
     uint32_t restarts = 0, switches = 0; // so far: what the growth between two samples went with
 };
 

@@ -49,7 +49,7 @@ OverlayPass::OverlayPass(vk::Context& context, ShaderLibrary& shaders, tiers::Ti
 
     const VkDescriptorSetLayoutBinding binding{SW_OVERLAY_BINDING_FONT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                                VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    set_ = vk::SingleSet(device, {&binding, 1}, {VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(gpu::OverlayPush)}, "overlay set");
+    set_ = vk::SingleSet(context, {&binding, 1}, {VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(gpu::OverlayPush)}, "overlay set");
     const VkDescriptorImageInfo image{sampler, atlas_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = set_.set;
@@ -68,8 +68,8 @@ OverlayPass::OverlayPass(vk::Context& context, ShaderLibrary& shaders, tiers::Ti
         {3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(OverlayQuad, r)}};
     vk::GraphicsPipelineDesc desc;
     desc.layout = set_.pipelineLayout.get();
-    desc.vertex = shaders.get({"overlay.vert", shader::Stage::Vertex, {}, tier}).module.get();
-    desc.fragment = shaders.get({"overlay.frag", shader::Stage::Fragment, {}, tier}).module.get();
+    desc.vertex = shaders.get({"overlay.vert", shader::Stage::Vertex, {}, tier}).code();
+    desc.fragment = shaders.get({"overlay.frag", shader::Stage::Fragment, {}, tier}).code();
     desc.bindings = bindings;
     desc.attributes = attributes;
     desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;

@@ -33,7 +33,7 @@ private:
     vk::GpuImage atlas_;
     vk::Sampler sampler_;
     vk::SingleSet set_;
-    vk::Pipeline pipeline_;
+    vk::StoredPipeline pipeline_;
     vk::GpuBuffer corners_;
     std::vector<vk::GpuBuffer> instances_; // one per frame in flight, host-written
     uint64_t dropped_ = 0;

@@ -15,7 +15,7 @@
 namespace sw::render {
 namespace {
 
-vk::Pipeline buildPipeline(vk::Context& context, VkPipelineLayout layout, VkShaderModule vertex, VkShaderModule fragment,
+vk::StoredPipeline buildPipeline(vk::Context& context, VkPipelineLayout layout, vk::ShaderCode vertex, vk::ShaderCode fragment,
                            bool gloss, const TargetFormats& formats, const char* name) {
     const VkVertexInputBindingDescription binding{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
     std::vector<VkVertexInputAttributeDescription> attributes{
@@ -54,16 +54,16 @@ BloodFilmPass::BloodFilmPass(vk::Context& context, ShaderLibrary& shaders, tiers
     // The scene's push constants and frame set (set 0), shared with the lit pass.
     const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::DrawConstants)};
     const VkDescriptorSetLayout frame = layouts.frame.get();
-    set_ = vk::SingleSet(device, bindings, push, "blood film set", {&frame, 1}, framesInFlight);
+    set_ = vk::SingleSet(context, bindings, push, "blood film set", {&frame, 1}, framesInFlight);
 
     const VkPipelineLayout layout = set_.pipelineLayout.get();
-    stain_ = buildPipeline(context, layout, shaders.get({"blood_film.vert", shader::Stage::Vertex, {}, tier}).module.get(),
-                           shaders.get({"blood_stain.frag", shader::Stage::Fragment, {}, tier}).module.get(), false,
+    stain_ = buildPipeline(context, layout, shaders.get({"blood_film.vert", shader::Stage::Vertex, {}, tier}).code(),
+                           shaders.get({"blood_stain.frag", shader::Stage::Fragment, {}, tier}).code(), false,
                            formats, "blood stain");
     if (tier != tiers::Tier::PS11) {
         const std::vector<shader::Define> gloss{{"BLOOD_GLOSS", ""}};
-        gloss_ = buildPipeline(context, layout, shaders.get({"blood_film.vert", shader::Stage::Vertex, gloss, tier}).module.get(),
-                               shaders.get({"blood_gloss.frag", shader::Stage::Fragment, gloss, tier}).module.get(), true,
+        gloss_ = buildPipeline(context, layout, shaders.get({"blood_film.vert", shader::Stage::Vertex, gloss, tier}).code(),
+                               shaders.get({"blood_gloss.frag", shader::Stage::Fragment, gloss, tier}).code(), true,
                                formats, "blood gloss");
     }
 }

@@ -28,7 +28,7 @@ private:
     vk::Context& context_;
     vk::Sampler sampler_;
     vk::SingleSet set_;
-    vk::Pipeline stain_, gloss_;
+    vk::StoredPipeline stain_, gloss_;
 };
 
 } // namespace sw::render

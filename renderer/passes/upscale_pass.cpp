@@ -14,10 +14,10 @@ UpscalePass::UpscalePass(vk::Context& context, ShaderLibrary& shaders, tiers::Ti
     const VkDescriptorSetLayoutBinding binding{SW_UPSCALE_BINDING_FRAME, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                                VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::UpscalePush)};
-    set_ = vk::SingleSet(device, {&binding, 1u}, range, "upscale set", {}, framesInFlight);
+    set_ = vk::SingleSet(context_, {&binding, 1u}, range, "upscale set", {}, framesInFlight);
     pipeline_ = FullScreenTriangle::pipeline(
-        context_, set_.pipelineLayout.get(), shaders.get({"post_fullscreen.vert", shader::Stage::Vertex, {}, tier}).module.get(),
-        shaders.get({"post_upscale.frag", shader::Stage::Fragment, {}, tier}).module.get(), colorFormat_, "upscale");
+        context_, set_.pipelineLayout.get(), shaders.get({"post_fullscreen.vert", shader::Stage::Vertex, {}, tier}).code(),
+        shaders.get({"post_upscale.frag", shader::Stage::Fragment, {}, tier}).code(), colorFormat_, "upscale");
 }
 
 void UpscalePass::declare(FrameState& frame) {

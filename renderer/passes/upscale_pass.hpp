@@ -23,7 +23,7 @@ private:
     FullScreenTriangle triangle_;
     vk::Sampler sampler_;
     vk::SingleSet set_;
-    vk::Pipeline pipeline_;
+    vk::StoredPipeline pipeline_;
 };
 
 } // namespace sw::render

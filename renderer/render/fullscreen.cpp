@@ -16,8 +16,8 @@ FullScreenTriangle::FullScreenTriangle(vk::Context& context) : device_(context.d
     context.uploader().flush();
 }
 
-vk::Pipeline FullScreenTriangle::pipeline(vk::Context& context, VkPipelineLayout layout, VkShaderModule vertex,
-                                          VkShaderModule fragment, VkFormat color, const char* name) {
+vk::StoredPipeline FullScreenTriangle::pipeline(vk::Context& context, VkPipelineLayout layout, vk::ShaderCode vertex,
+                                          vk::ShaderCode fragment, VkFormat color, const char* name) {
     const VkVertexInputBindingDescription vertices = binding();
     const VkVertexInputAttributeDescription position = attribute();
     vk::GraphicsPipelineDesc desc;

@@ -19,8 +19,8 @@ public:
 
     // The pipeline of one full-screen step: the triangle's vertex input, no culling, no
     // depth, one colour attachment of `color`.
-    static vk::Pipeline pipeline(vk::Context& context, VkPipelineLayout layout, VkShaderModule vertex,
-                                 VkShaderModule fragment, VkFormat color, const char* name);
+    static vk::StoredPipeline pipeline(vk::Context& context, VkPipelineLayout layout, vk::ShaderCode vertex,
+                                 vk::ShaderCode fragment, VkFormat color, const char* name);
 
     // Binds the triangle's vertices, for a pass that begins its own rendering (vkCmdDraw 3).
     void bind(VkCommandBuffer cmd) const;

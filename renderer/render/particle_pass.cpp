@@ -36,8 +36,8 @@ static_assert(sizeof(gpu::BillboardPush) == 128, "within the 128 bytes every dev
 // The quad as a 4-vertex strip.
 constexpr float kCorners[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
 
-vk::Pipeline buildBillboardPipeline(vk::Context& context, VkPipelineLayout layout, VkShaderModule vertex,
-                                    VkShaderModule fragment, VkFormat color, VkFormat depthFormat) {
+vk::StoredPipeline buildBillboardPipeline(vk::Context& context, VkPipelineLayout layout, vk::ShaderCode vertex,
+                                    vk::ShaderCode fragment, VkFormat color, VkFormat depthFormat) {
     const VkVertexInputBindingDescription bindings[] = {
         {0, 2 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX},
         {1, sizeof(sims::gpu::ParticleInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
@@ -89,21 +89,21 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
                                         particles.emitterBuffer(), instances_.get()};
     expandBuffers.push_back(sort_->order());
     expandSet_ = std::make_unique<vk::StorageBufferSet>(
-        device, expandBuffers, static_cast<uint32_t>(sizeof(sims::gpu::ParticleExpandPushConstants)), "particle expand");
-    expandPipeline_ = vk::createComputePipeline(device, context.pipelineCache().get(), expandSet_->layout(),
+        context, expandBuffers, static_cast<uint32_t>(sizeof(sims::gpu::ParticleExpandPushConstants)), "particle expand");
+    expandPipeline_ = vk::createComputePipeline(context, expandSet_->layout(),
                                                 sims::compileSimsShader(context.cacheDirectory(), "particle_expand.comp", {}),
                                                 "particle expand");
 
     const VkDescriptorSetLayoutBinding depthBinding{SW_BILLBOARD_BINDING_SCENE_DEPTH, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                                     VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    drawSet_ = vk::SingleSet(device, std::span(&depthBinding, 1),
+    drawSet_ = vk::SingleSet(context, std::span(&depthBinding, 1),
                              {VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::BillboardPush)},
                              "particle scene depth", {}, framesInFlight);
     depthSampler_ = vk::createClampedSampler(device, VK_FILTER_NEAREST, "particle scene depth sampler");
-    const VkShaderModule vertex =
-        shaders.get({"sims/particle_billboard.vert", shader::Stage::Vertex, {}, tier}).module.get();
-    const VkShaderModule fragment =
-        shaders.get({"sims/particle_billboard.frag", shader::Stage::Fragment, {}, tier}).module.get();
+    const vk::ShaderCode vertex =
+        shaders.get({"sims/particle_billboard.vert", shader::Stage::Vertex, {}, tier}).code();
+    const vk::ShaderCode fragment =
+        shaders.get({"sims/particle_billboard.frag", shader::Stage::Fragment, {}, tier}).code();
     drawPipeline_ = buildBillboardPipeline(context, drawSet_.pipelineLayout.get(), vertex, fragment, colorFormat, depthFormat);
 }
 

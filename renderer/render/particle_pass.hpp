@@ -69,10 +69,10 @@ private:
     std::unique_ptr<ParticleSort> sort_;
     vk::GpuBuffer instances_, corners_;
     std::unique_ptr<vk::StorageBufferSet> expandSet_;
-    vk::Pipeline expandPipeline_;
+    vk::StoredPipeline expandPipeline_;
     vk::SingleSet drawSet_; // the scene depth (ps3.0) and the push constants
     vk::Sampler depthSampler_;
-    vk::Pipeline drawPipeline_;
+    vk::StoredPipeline drawPipeline_;
 };
 
 } // namespace sw::render

@@ -47,12 +47,12 @@ ParticleSort::ParticleSort(vk::Context& context, const sims::GpuParticles& parti
 
     // Order matches the SW_PARTICLE_SORT_BINDING_* numbers.
     set_ = std::make_unique<vk::StorageBufferSet>(
-        device,
+        context,
         std::vector<VkBuffer>{particles.particleBuffer(), particles.aliveBuffer(), particles.countersBuffer(), pairs_.get(),
                               args_.get(), stages_.get()},
         static_cast<uint32_t>(sizeof(sims::gpu::ParticleSortPushConstants)), "particle sort");
     const auto build = [&](const char* file, const char* name) {
-        return vk::createComputePipeline(device, context.pipelineCache().get(), set_->layout(),
+        return vk::createComputePipeline(context, set_->layout(),
                                          sims::compileSimsShader(context.cacheDirectory(), file, {}), name);
     };
     argsPipeline_ = build("particle_sort_args.comp", "particle sort arguments");

@@ -42,7 +42,7 @@ private:
     std::vector<SortDispatch> schedule_;
     vk::GpuBuffer pairs_, args_, stages_;
     std::unique_ptr<vk::StorageBufferSet> set_;
-    vk::Pipeline argsPipeline_, blockPipeline_, stepPipeline_;
+    vk::StoredPipeline argsPipeline_, blockPipeline_, stepPipeline_;
 };
 
 } // namespace sw::render

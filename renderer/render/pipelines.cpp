@@ -11,8 +11,8 @@ namespace sw::render {
 namespace {
 
 struct PipelineDesc {
-    VkShaderModule vertex = VK_NULL_HANDLE;
-    VkShaderModule fragment = VK_NULL_HANDLE; // none: depth only
+    vk::ShaderCode vertex;
+    vk::ShaderCode fragment; // none: depth only
     uint32_t attributeMask = 0xF;             // bit i: vertex attribute location i is read
     VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
     bool depthBias = false;
@@ -22,7 +22,7 @@ struct PipelineDesc {
     const char* name = "";
 };
 
-vk::Pipeline build(vk::Context& context, const SceneLayouts& layouts, const PipelineDesc& desc) {
+vk::StoredPipeline build(vk::Context& context, const SceneLayouts& layouts, const PipelineDesc& desc) {
     const VkVertexInputBindingDescription binding{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
     const VkVertexInputAttributeDescription attributes[] = {
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
@@ -62,12 +62,12 @@ VkPipeline ScenePipelines::lit(LitVariant variant) {
     if (const auto it = lit_.find(variant); it != lit_.end()) return it->second.get();
     const VariantKey key{tier_, variant.features, variant.pointLights, variant.spotLights, extraPasses_};
     const bool ramp = (variant.features & kRampShading) != 0;
-    const VkShaderModule vertex = shaders_.get({ramp ? "ramp.vert" : "lit.vert", shader::Stage::Vertex,
+    const vk::ShaderCode vertex = shaders_.get({ramp ? "ramp.vert" : "lit.vert", shader::Stage::Vertex,
                                                 key.defines(shader::Stage::Vertex), tier_})
-                                      .module.get();
-    const VkShaderModule fragment = shaders_.get({ramp ? "ramp.frag" : "lit.frag", shader::Stage::Fragment,
+                                      .code();
+    const vk::ShaderCode fragment = shaders_.get({ramp ? "ramp.frag" : "lit.frag", shader::Stage::Fragment,
                                                   key.defines(shader::Stage::Fragment), tier_})
-                                        .module.get();
+                                        .code();
     const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
                              (variant.doubleSided ? " double-sided" : "") + ", " + std::to_string(variant.pointLights) +
                              " point lights" + (variant.spotLights ? " with spots" : "");
@@ -92,10 +92,10 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
                                  (variant.doubleSided ? " double-sided" : "");
         // ps1.1 adds point lights in passes of their own, except to ramp-shaded surfaces.
         if (extraPasses_ && !(variant.features & kRampShading)) {
-            const VkShaderModule lightVertex =
-                shaders.get({"light_pass.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier}).module.get();
-            const VkShaderModule lightFragment =
-                shaders.get({"light_pass.frag", shader::Stage::Fragment, key.defines(shader::Stage::Fragment), tier}).module.get();
+            const vk::ShaderCode lightVertex =
+                shaders.get({"light_pass.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier}).code();
+            const vk::ShaderCode lightFragment =
+                shaders.get({"light_pass.frag", shader::Stage::Fragment, key.defines(shader::Stage::Fragment), tier}).code();
             lightPass_.emplace(variant, build(context, layouts,
                                               {lightVertex, lightFragment, key.litVertexAttributes(),
                                                VkCullModeFlags(variant.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT),
@@ -107,10 +107,10 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
             !specular_.contains({variant.doubleSided, sways})) {
             const std::vector<shader::Define> swayDefine = sways ? std::vector<shader::Define>{{"VERTEX_SWAY", "1"}}
                                                                  : std::vector<shader::Define>{};
-            const VkShaderModule specularVertex =
-                shaders.get({"specular_pass.vert", shader::Stage::Vertex, swayDefine, tier}).module.get();
-            const VkShaderModule specularFragment =
-                shaders.get({"specular_pass.frag", shader::Stage::Fragment, {}, tier}).module.get();
+            const vk::ShaderCode specularVertex =
+                shaders.get({"specular_pass.vert", shader::Stage::Vertex, swayDefine, tier}).code();
+            const vk::ShaderCode specularFragment =
+                shaders.get({"specular_pass.frag", shader::Stage::Fragment, {}, tier}).code();
             specular_.emplace(std::pair{variant.doubleSided, sways},
                               build(context, layouts,
                                     {specularVertex, specularFragment, 0xFu,
@@ -118,16 +118,16 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
                                      false, true, formats.color, formats.depth, "ps1.1 specular pass"}));
         }
     }
-    const VkShaderModule shadowVertex = shaders.get({"shadow.vert", shader::Stage::Vertex, {}, tier}).module.get();
+    const vk::ShaderCode shadowVertex = shaders.get({"shadow.vert", shader::Stage::Vertex, {}, tier}).code();
     shadow_ = build(context, layouts,
-                    {shadowVertex, VK_NULL_HANDLE, 0x1u, VK_CULL_MODE_NONE, true, false, VK_FORMAT_UNDEFINED, formats.shadow,
+                    {shadowVertex, {}, 0x1u, VK_CULL_MODE_NONE, true, false, VK_FORMAT_UNDEFINED, formats.shadow,
                      "shadow"});
     // Swaying casters sway in the shadow pass too (position and the weight's v).
     if (std::any_of(used.begin(), used.end(), [](const LitVariant& v) { return (v.features & kVertexSway) != 0; })) {
-        const VkShaderModule swayVertex =
-            shaders.get({"shadow.vert", shader::Stage::Vertex, {{"VERTEX_SWAY", "1"}}, tier}).module.get();
+        const vk::ShaderCode swayVertex =
+            shaders.get({"shadow.vert", shader::Stage::Vertex, {{"VERTEX_SWAY", "1"}}, tier}).code();
         shadowSway_ = build(context, layouts,
-                            {swayVertex, VK_NULL_HANDLE, 0x9u, VK_CULL_MODE_NONE, true, false, VK_FORMAT_UNDEFINED,
+                            {swayVertex, {}, 0x9u, VK_CULL_MODE_NONE, true, false, VK_FORMAT_UNDEFINED,
                              formats.shadow, "shadow, swaying"});
     }
 }

@@ -66,11 +66,11 @@ private:
     TargetFormats formats_;
     tiers::Tier tier_;
     bool extraPasses_; // ps1.1's multipass lighting
-    std::map<LitVariant, vk::Pipeline> lit_;
-    vk::Pipeline shadow_; // depth only, slope-scaled bias
-    vk::Pipeline shadowSway_; // the same for swaying casters; only when the scene has them
-    std::map<std::pair<bool, bool>, vk::Pipeline> specular_; // by double-sidedness and sway
-    std::map<LitVariant, vk::Pipeline> lightPass_;
+    std::map<LitVariant, vk::StoredPipeline> lit_;
+    vk::StoredPipeline shadow_; // depth only, slope-scaled bias
+    vk::StoredPipeline shadowSway_; // the same for swaying casters; only when the scene has them
+    std::map<std::pair<bool, bool>, vk::StoredPipeline> specular_; // by double-sidedness and sway
+    std::map<LitVariant, vk::StoredPipeline> lightPass_;
 };
 
 } // namespace sw::render

@@ -40,7 +40,7 @@ std::set<LitVariant> usedLitVariants(const GpuScene& scene) {
 
 SceneRenderer::SceneRenderer(vk::Context& context, ShaderLibrary& shaders, const RenderWorld& world,
                              const RenderSettings& options)
-    : context_(context), options_(options), layouts_(context.device()),
+    : context_(context), options_(options), layouts_(context),
       gpuScene_(context, layouts_, world.scene(), options.framesInFlight),
       pipelines_(context, shaders, layouts_, pickFormats(context.device()), options.tier, options.ps11Lighting,
                  usedLitVariants(gpuScene_)),

@@ -53,7 +53,8 @@ const LoadedShader& ShaderLibrary::get(const ShaderVariant& variant) {
     VkShaderModule module = VK_NULL_HANDLE;
     vk::check(vkCreateShaderModule(device_.get(), &info, nullptr, &module), "vkCreateShaderModule");
     device_.setName(module, key);
-    auto [it, inserted] = shaders_.emplace(key, LoadedShader{vk::ShaderModule(device_.get(), module)});
+    auto [it, inserted] =
+        shaders_.emplace(key, LoadedShader{vk::ShaderModule(device_.get(), module), vk::spirvHash(compiled.spirv)});
     return it->second;
 }
 

@@ -28,6 +28,8 @@ public:
 
 struct LoadedShader {
     vk::ShaderModule module; // made only after the SPIR-V was proven to fit its tier
+    uint64_t codeHash = 0;   // vk::spirvHash of its words: what a stored pipeline is keyed by
+    vk::ShaderCode code() const { return {module.get(), codeHash}; }
 };
 
 // Throws TierViolation when the SPIR-V exceeds the variant's tier.

@@ -105,7 +105,7 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
 
     // Order matches the SW_BLOOD_BINDING_* numbers.
     set_ = std::make_unique<vk::StorageBufferSet>(
-        device,
+        context_,
         std::vector<VkBuffer>{amounts_.get(), normals_.get(), fluxes_.get(), moving_.get(), active_.get(),
                               tileList_.get(), dispatch_.get(), stains_.get(), wet_.get(), frameList_.get(),
                               frameDispatch_.get(), display_.get(), deposits_.get(), dirty_.get(), seamSlots_.get(),
@@ -113,21 +113,20 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
         static_cast<uint32_t>(sizeof(gpu::BloodPushConstants)), "blood");
     auto defines = storageDefines(storage);
     if (!seams.empty()) defines.push_back({"HAS_SEAMS", ""});
-    const VkPipelineCache cache = context.pipelineCache().get();
     const std::string suffix = std::string(" (") + storageName(storage) + ")";
-    tilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_tiles.comp", defines), "blood tiles" + suffix);
-    fluxPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_flux.comp", defines), "blood flux" + suffix);
-    gatherPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_gather.comp", defines), "blood gather" + suffix);
-    markPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_mark.comp", defines), "blood mark" + suffix);
-    wetTilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_frame_tiles.comp", defines), "blood wet tiles" + suffix);
+    tilesPipeline_ = vk::createComputePipeline(context_, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_tiles.comp", defines), "blood tiles" + suffix);
+    fluxPipeline_ = vk::createComputePipeline(context_, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_flux.comp", defines), "blood flux" + suffix);
+    gatherPipeline_ = vk::createComputePipeline(context_, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_gather.comp", defines), "blood gather" + suffix);
+    markPipeline_ = vk::createComputePipeline(context_, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_mark.comp", defines), "blood mark" + suffix);
+    wetTilesPipeline_ = vk::createComputePipeline(context_, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_frame_tiles.comp", defines), "blood wet tiles" + suffix);
     auto dirtyDefines = defines;
     dirtyDefines.push_back({"LIST_DIRTY", ""});
-    dirtyTilesPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_frame_tiles.comp", dirtyDefines), "blood dirty tiles" + suffix);
-    dryPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_dry.comp", defines), "blood dry" + suffix);
-    displayPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_display.comp", defines), "blood display" + suffix);
+    dirtyTilesPipeline_ = vk::createComputePipeline(context_, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_frame_tiles.comp", dirtyDefines), "blood dirty tiles" + suffix);
+    dryPipeline_ = vk::createComputePipeline(context_, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_dry.comp", defines), "blood dry" + suffix);
+    displayPipeline_ = vk::createComputePipeline(context_, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_display.comp", defines), "blood display" + suffix);
     if (storage == BloodStorage::Fixed32) {
-        depositPipeline_ = vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_deposit.comp", {}), "blood deposit");
-        depositFlagsPipeline_ = vk::createComputePipeline(device, cache, set_->layout(),
+        depositPipeline_ = vk::createComputePipeline(context_, set_->layout(), compileSimsShader(context_.cacheDirectory(), "blood_deposit.comp", {}), "blood deposit");
+        depositFlagsPipeline_ = vk::createComputePipeline(context_, set_->layout(),
                                                             compileSimsShader(context_.cacheDirectory(), "blood_deposit.comp", {{"DEPOSIT_FLAGS", ""}}),
                                                             "blood deposit flags");
     }

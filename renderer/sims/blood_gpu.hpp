@@ -136,9 +136,9 @@ private:
     vk::GpuBuffer activity_;     // host-visible, an Activity per slot
     vk::GpuImage displayImage_;
     std::unique_ptr<vk::StorageBufferSet> set_;
-    vk::Pipeline tilesPipeline_, fluxPipeline_, gatherPipeline_, markPipeline_;
-    vk::Pipeline wetTilesPipeline_, dirtyTilesPipeline_, dryPipeline_, displayPipeline_;
-    vk::Pipeline depositPipeline_, depositFlagsPipeline_; // fixed storage only
+    vk::StoredPipeline tilesPipeline_, fluxPipeline_, gatherPipeline_, markPipeline_;
+    vk::StoredPipeline wetTilesPipeline_, dirtyTilesPipeline_, dryPipeline_, displayPipeline_;
+    vk::StoredPipeline depositPipeline_, depositFlagsPipeline_; // fixed storage only
     bool flagsStale_ = true;   // amounts written by the host: every tile's moving flag must be recomputed
     double markedThreshold_ = -1.0;
     uint32_t substepsRecorded_ = 0;

@@ -52,13 +52,12 @@ GpuParticles::GpuParticles(vk::Context& context, uint32_t capacity, uint32_t dep
 
     // Order matches the SW_PARTICLE_BINDING_* numbers.
     set_ = std::make_unique<vk::StorageBufferSet>(
-        device,
+        context_,
         std::vector<VkBuffer>{particles_.get(), dead_.get(), alive_.get(), counters_.get(), emitters_.get(), boxes_.get(),
                               deposits_.get()},
         static_cast<uint32_t>(sizeof(gpu::ParticlePushConstants)), "particles");
-    const VkPipelineCache cache = context.pipelineCache().get();
     auto make = [&](const char* file, const char* name) {
-        return vk::createComputePipeline(device, cache, set_->layout(), compileSimsShader(context_.cacheDirectory(), file, {}), name);
+        return vk::createComputePipeline(context_, set_->layout(), compileSimsShader(context_.cacheDirectory(), file, {}), name);
     };
     initPipeline_ = make("particle_init.comp", "particle init");
     beginPipeline_ = make("particle_begin.comp", "particle begin");

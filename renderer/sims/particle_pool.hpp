@@ -93,7 +93,7 @@ private:
     uint32_t current_ = 0; // the alive list the next step reads
     vk::GpuBuffer particles_, dead_, alive_, counters_, emitters_, boxes_, deposits_;
     std::unique_ptr<vk::StorageBufferSet> set_;
-    vk::Pipeline initPipeline_, beginPipeline_, emitPipeline_, simulatePipeline_, finishPipeline_;
+    vk::StoredPipeline initPipeline_, beginPipeline_, emitPipeline_, simulatePipeline_, finishPipeline_;
 };
 
 // The emitter table entries' `firstRequest` from their `requested`; returns the total.

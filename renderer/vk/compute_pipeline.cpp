@@ -5,30 +5,18 @@
 
 namespace sw::vk {
 
-StorageBufferSet::StorageBufferSet(const Device& device, const std::vector<VkBuffer>& buffers,
-                                   uint32_t pushConstantBytes, const std::string& name) {
+StorageBufferSet::StorageBufferSet(Context& context, const std::vector<VkBuffer>& buffers, uint32_t pushConstantBytes,
+                                   const std::string& name) {
+    const Device& device = context.device();
     const auto count = static_cast<uint32_t>(buffers.size());
     std::vector<VkDescriptorSetLayoutBinding> bindings(count);
     for (uint32_t i = 0; i < count; ++i)
         bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = count;
-    setInfo.pBindings = bindings.data();
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    check(vkCreateDescriptorSetLayout(device.get(), &setInfo, nullptr, &setLayout), "vkCreateDescriptorSetLayout");
-    setLayout_ = DescriptorSetLayout(device.get(), setLayout);
-    device.setName(setLayout, name + " set layout");
-
+    setLayout_ = context.pipelines().setLayout(bindings, name + " set layout");
+    const VkDescriptorSetLayout setLayout = setLayout_.get();
     const VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout;
-    layoutInfo.pushConstantRangeCount = pushConstantBytes > 0 ? 1 : 0;
-    layoutInfo.pPushConstantRanges = &range;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    check(vkCreatePipelineLayout(device.get(), &layoutInfo, nullptr, &layout), "vkCreatePipelineLayout");
-    layout_ = PipelineLayout(device.get(), layout);
-    device.setName(layout, name + " pipeline layout");
+    const std::span<const VkPushConstantRange> push(&range, pushConstantBytes > 0 ? 1 : 0);
+    layout_ = context.pipelines().pipelineLayout({&setLayout, 1}, push, name + " pipeline layout");
 
     const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -61,8 +49,10 @@ StorageBufferSet::StorageBufferSet(const Device& device, const std::vector<VkBuf
     vkUpdateDescriptorSets(device.get(), count, writes.data(), 0, nullptr);
 }
 
-Pipeline createComputePipeline(const Device& device, VkPipelineCache cache, VkPipelineLayout layout,
-                               const std::vector<uint32_t>& spirv, const std::string& name) {
+namespace {
+
+VkPipeline buildComputePipeline(Context& context, VkPipelineLayout layout, const std::vector<uint32_t>& spirv) {
+    const Device& device = context.device();
     VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     moduleInfo.codeSize = spirv.size() * sizeof(uint32_t);
     moduleInfo.pCode = spirv.data();
@@ -77,9 +67,18 @@ Pipeline createComputePipeline(const Device& device, VkPipelineCache cache, VkPi
     info.stage.pName = "main";
     info.layout = layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    check(vkCreateComputePipelines(device.get(), cache, 1, &info, nullptr, &pipeline), "vkCreateComputePipelines");
-    device.setName(pipeline, name);
-    return Pipeline(device.get(), pipeline);
+    check(vkCreateComputePipelines(device.get(), context.pipelineCache().get(), 1, &info, nullptr, &pipeline),
+          "vkCreateComputePipelines");
+    return pipeline;
+}
+
+} // namespace
+
+StoredPipeline createComputePipeline(Context& context, VkPipelineLayout layout, const std::vector<uint32_t>& spirv,
+                                     const std::string& name) {
+    StoreKey key("compute");
+    key.add(layout).add(spirvHash(spirv));
+    return context.pipelines().pipeline(key, name, [&] { return buildComputePipeline(context, layout, spirv); });
 }
 
 void computeChainBarrier(const Device& device, VkCommandBuffer cmd) {

@@ -1,7 +1,7 @@
 #pragma once
 // Compute pipelines whose only resources are storage buffers and one push-constant
 // block: one set layout, one pool and one set that binds the buffers in order.
-#include "device.hpp"
+#include "context.hpp"
 
 #include <string>
 #include <vector>
@@ -12,21 +12,23 @@ namespace sw::vk {
 // push constants; the descriptor set is written once, at construction.
 class StorageBufferSet {
 public:
-    StorageBufferSet(const Device& device, const std::vector<VkBuffer>& buffers, uint32_t pushConstantBytes,
+    // The layouts come from the context's store; the pool and the set are this object's.
+    StorageBufferSet(Context& context, const std::vector<VkBuffer>& buffers, uint32_t pushConstantBytes,
                      const std::string& name);
 
     VkPipelineLayout layout() const { return layout_.get(); }
     VkDescriptorSet set() const { return set_; }
 
 private:
-    DescriptorSetLayout setLayout_;
-    PipelineLayout layout_;
+    StoredSetLayout setLayout_;
+    StoredPipelineLayout layout_;
     DescriptorPool pool_;
     VkDescriptorSet set_ = VK_NULL_HANDLE; // freed with the pool
 };
 
-Pipeline createComputePipeline(const Device& device, VkPipelineCache cache, VkPipelineLayout layout,
-                               const std::vector<uint32_t>& spirv, const std::string& name);
+// The context's store keeps it: the same layout and code again get the same pipeline.
+StoredPipeline createComputePipeline(Context& context, VkPipelineLayout layout, const std::vector<uint32_t>& spirv,
+                                     const std::string& name);
 
 // Every compute or transfer write before it is visible to every compute, transfer and
 // indirect-command read or write after it. For chains of passes that each depend on

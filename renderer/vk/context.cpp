@@ -8,6 +8,7 @@ Context::Context(const ContextOptions& options) : cacheDirectory_(options.cacheD
     allocator_ = std::make_unique<Allocator>(*device_, VkDeviceSize{64} << 20, options.deviceMemoryLimit);
     pipelineCache_ = std::make_unique<PipelineCache>(
         *device_, options.cacheDirectory.empty() ? std::filesystem::path{} : options.cacheDirectory / "pipelines.bin");
+    pipelines_ = std::make_unique<PipelineStore>(*device_);
     uploader_ = std::make_unique<Uploader>(*device_, *allocator_);
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // Everything a renderer needs from Vulkan, created in dependency order and
-// destroyed in reverse: instance, device, allocator, pipeline cache, uploader.
+// destroyed in reverse: instance, device, allocator, pipeline cache, pipeline store, uploader.
 #include "device.hpp"
 #include "instance.hpp"
 #include "memory.hpp"
 #include "pipeline_cache.hpp"
+#include "pipeline_store.hpp"
 #include "upload.hpp"
 
 #include <filesystem>
@@ -30,6 +31,8 @@ public:
     const Device& device() const { return *device_; }
     Allocator& allocator() { return *allocator_; }
     PipelineCache& pipelineCache() { return *pipelineCache_; }
+    // Pipelines and layouts by what defines them, kept until the context goes.
+    PipelineStore& pipelines() { return *pipelines_; }
     Uploader& uploader() { return *uploader_; }
     int validationMessages() const { return instance_->messages().total(); }
     // Where compiled SPIR-V and the pipeline cache live (ContextOptions::cacheDirectory).
@@ -40,6 +43,7 @@ private:
     std::unique_ptr<Device> device_;
     std::unique_ptr<Allocator> allocator_;
     std::unique_ptr<PipelineCache> pipelineCache_;
+    std::unique_ptr<PipelineStore> pipelines_;
     std::unique_ptr<Uploader> uploader_;
     std::filesystem::path cacheDirectory_;
 };

@@ -22,16 +22,28 @@ VkPipelineColorBlendAttachmentState blendState(Blend blend) {
     return state;
 }
 
-} // namespace
+// Everything in `desc` that reaches the driver.
+StoreKey keyOf(const GraphicsPipelineDesc& desc) {
+    StoreKey key("graphics");
+    key.add(desc.layout).add(desc.vertex).add(desc.fragment);
+    key.add(desc.bindings.size());
+    for (const auto& b : desc.bindings) key.add(b.binding).add(b.stride).add(b.inputRate);
+    key.add(desc.attributes.size());
+    for (const auto& a : desc.attributes) key.add(a.location).add(a.binding).add(a.format).add(a.offset);
+    key.add(desc.topology).add(desc.cull).add(desc.depthTest).add(desc.depthWrite).add(desc.depthBias != nullptr);
+    if (desc.depthBias) key.add(desc.depthBias->constant).add(desc.depthBias->slope);
+    key.add(desc.blend).add(desc.color).add(desc.depth);
+    return key;
+}
 
-Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& desc) {
+VkPipeline build(Context& context, const GraphicsPipelineDesc& desc) {
     VkPipelineShaderStageCreateInfo stages[2]{};
     uint32_t stageCount = 0;
     stages[stageCount++] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT,
-                            desc.vertex, "main", nullptr};
+                            desc.vertex.module, "main", nullptr};
     if (desc.fragment)
         stages[stageCount++] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
-                                VK_SHADER_STAGE_FRAGMENT_BIT, desc.fragment, "main", nullptr};
+                                VK_SHADER_STAGE_FRAGMENT_BIT, desc.fragment.module, "main", nullptr};
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = static_cast<uint32_t>(desc.bindings.size());
     vertexInput.pVertexBindingDescriptions = desc.bindings.data();
@@ -89,8 +101,13 @@ Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& de
     VkPipeline pipeline = VK_NULL_HANDLE;
     check(vkCreateGraphicsPipelines(context.device().get(), context.pipelineCache().get(), 1, &info, nullptr, &pipeline),
           "vkCreateGraphicsPipelines");
-    context.device().setName(pipeline, desc.name);
-    return Pipeline(context.device().get(), pipeline);
+    return pipeline;
+}
+
+} // namespace
+
+StoredPipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& desc) {
+    return context.pipelines().pipeline(keyOf(desc), desc.name, [&] { return build(context, desc); });
 }
 
 } // namespace sw::vk

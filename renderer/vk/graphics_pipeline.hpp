@@ -1,7 +1,8 @@
 #pragma once
 // One builder for every graphics pipeline: dynamic rendering, dynamic viewport and
 // scissor, one colour attachment at most. Callers state what differs (shaders, vertex
-// input, culling, depth, blending) and nothing else.
+// input, culling, depth, blending) and nothing else. The context's store keeps each one:
+// a description asked for again gets the pipeline made the first time.
 #include "context.hpp"
 
 #include <span>
@@ -22,8 +23,8 @@ struct DepthBias {
 
 struct GraphicsPipelineDesc {
     VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkShaderModule vertex = VK_NULL_HANDLE;
-    VkShaderModule fragment = VK_NULL_HANDLE; // none: depth only
+    ShaderCode vertex;
+    ShaderCode fragment; // none: depth only
     std::span<const VkVertexInputBindingDescription> bindings;
     std::span<const VkVertexInputAttributeDescription> attributes;
     VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
@@ -37,6 +38,6 @@ struct GraphicsPipelineDesc {
     const char* name = "";
 };
 
-Pipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& desc);
+StoredPipeline createGraphicsPipeline(Context& context, const GraphicsPipelineDesc& desc);
 
 } // namespace sw::vk

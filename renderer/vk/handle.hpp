@@ -88,5 +88,17 @@ using DescriptorSetLayout = Owned<VkDescriptorSetLayout, vkDestroyDescriptorSetL
 using DescriptorPool = Owned<VkDescriptorPool, vkDestroyDescriptorPool>;
 using DeviceMemory = Owned<VkDeviceMemory, vkFreeMemory>;
 
+// A handle another owner keeps for longer than its user needs it (the context's pipeline
+// store): get() as an owner has, and nothing destroyed when it goes.
+template <typename T> class Borrowed {
+public:
+    Borrowed() = default;
+    explicit Borrowed(T handle) : handle_(handle) {}
+    T get() const { return handle_; }
+    explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
+
+private:
+    T handle_ = VK_NULL_HANDLE;
+};
 
 } // namespace sw::vk

@@ -8,16 +8,13 @@
 
 namespace sw::vk {
 
-SingleSet::SingleSet(const Device& device, std::span<const VkDescriptorSetLayoutBinding> bindings,
+SingleSet::SingleSet(Context& context, std::span<const VkDescriptorSetLayoutBinding> bindings,
                      const VkPushConstantRange& push, const char* name, std::span<const VkDescriptorSetLayout> before,
                      uint32_t copies) {
+    const Device& device = context.device();
     copies = std::max(copies, 1u);
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = static_cast<uint32_t>(bindings.size());
-    setInfo.pBindings = bindings.data();
-    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-    check(vkCreateDescriptorSetLayout(device.get(), &setInfo, nullptr, &layout), "vkCreateDescriptorSetLayout");
-    setLayout = DescriptorSetLayout(device.get(), layout);
+    setLayout = context.pipelines().setLayout(bindings, std::string(name) + " layout");
+    const VkDescriptorSetLayout layout = setLayout.get();
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                         static_cast<uint32_t>(std::max<size_t>(bindings.size(), 1)) * copies};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -39,14 +36,7 @@ SingleSet::SingleSet(const Device& device, std::span<const VkDescriptorSetLayout
     set = copies_[0];
     std::vector<VkDescriptorSetLayout> sets(before.begin(), before.end());
     sets.push_back(layout);
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = static_cast<uint32_t>(sets.size());
-    layoutInfo.pSetLayouts = sets.data();
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &push;
-    VkPipelineLayout pipeline = VK_NULL_HANDLE;
-    check(vkCreatePipelineLayout(device.get(), &layoutInfo, nullptr, &pipeline), "vkCreatePipelineLayout");
-    pipelineLayout = PipelineLayout(device.get(), pipeline);
+    pipelineLayout = context.pipelines().pipelineLayout(sets, {&push, 1}, std::string(name) + " pipeline layout");
 }
 
 VkDescriptorSet SingleSet::images(const Device& device, uint32_t copy, std::span<const VkDescriptorImageInfo> images) {

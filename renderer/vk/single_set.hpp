@@ -2,8 +2,8 @@
 // A pass that binds one descriptor set it owns (the overlay, a post effect): the set's
 // layout, a pool just big enough for it, the set itself (one copy per frame in flight
 // where what it names changes from frame to frame), and a pipeline layout of that set
-// and one push-constant range.
-#include "device.hpp"
+// and one push-constant range. The two layouts are the context's store's.
+#include "context.hpp"
 
 #include <span>
 #include <vector>
@@ -11,16 +11,16 @@
 namespace sw::vk {
 
 struct SingleSet {
-    DescriptorSetLayout setLayout;
+    StoredSetLayout setLayout;
     DescriptorPool pool;
     VkDescriptorSet set = VK_NULL_HANDLE; // the first copy
-    PipelineLayout pipelineLayout;
+    StoredPipelineLayout pipelineLayout;
 
     SingleSet() = default;
     // Combined image samplers only (all these passes read); `name` names the set. The
     // pipeline layout puts `before` (sets the pass shares with others, bound by them)
     // ahead of it, so the set's number is before.size().
-    SingleSet(const Device& device, std::span<const VkDescriptorSetLayoutBinding> bindings,
+    SingleSet(Context& context, std::span<const VkDescriptorSetLayoutBinding> bindings,
               const VkPushConstantRange& push, const char* name, std::span<const VkDescriptorSetLayout> before = {},
               uint32_t copies = 1);
 

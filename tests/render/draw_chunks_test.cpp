@@ -76,7 +76,7 @@ TEST(DrawChunks, APrimitiveWithinOneCellStaysOneDraw) {
 TEST(DrawChunks, TheLevelsRoomsAreDrawnPerCellInsideTheirSurfaces) {
     sw::render::test::TestGpu gpu;
     const sw::scene::Scene scene = sw::scene::loadGltf(std::string(SW_SOURCE_DIR) + "/assets/levels/prison_ship.gltf");
-    const SceneLayouts layouts(gpu.context.device());
+    const SceneLayouts layouts(gpu.context);
     const GpuScene gpuScene(gpu.context, layouts, scene, 2);
     size_t instances = 0, indices = 0;
     for (const auto& node : scene.nodes) {
@@ -104,7 +104,7 @@ TEST(DrawChunks, TheLevelsRoomsAreDrawnPerCellInsideTheirSurfaces) {
 TEST(DrawChunks, MovingANodeKeepsItsSwayingDrawsBounds) {
     sw::render::test::TestGpu gpu;
     const sw::scene::Scene scene = sw::scene::loadGltf(std::string(SW_SOURCE_DIR) + "/assets/scenes/sway_banners.gltf");
-    const SceneLayouts layouts(gpu.context.device());
+    const SceneLayouts layouts(gpu.context);
     GpuScene gpuScene(gpu.context, layouts, scene, 2);
     const std::vector<Draw> before = gpuScene.draws();
     ASSERT_TRUE(std::any_of(before.begin(), before.end(), [](const Draw& d) { return d.swayAmplitude > 0.0f; }));

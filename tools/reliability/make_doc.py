@@ -101,11 +101,18 @@ def with_freed(warm: dict, end: dict) -> str:
     return f"{mib(a)} → {mib(b)} ({(b - a) / a:+.2%})"
 
 
+def pipelines(warm: dict, end: dict) -> str:
+    """The pipelines the driver had built by each sample (absent in older summaries)."""
+    if "pipelines_built" not in warm:
+        return "—"
+    return f"{warm['pipelines_built']} → {end['pipelines_built']}"
+
+
 def soak_table(summaries: list[tuple[str, dict]]) -> str:
     head = ("| run | frames | validation | tour / restarts / switches | device memory (MiB) | live allocations | "
-            "heap in use (MiB) | heap segment (MiB) | resident (MiB) | resident with what malloc keeps freed (MiB) | "
-            "validation messages |\n"
-            "|:---|---:|:---|---:|---:|---:|---:|---:|---:|---:|---:|\n")
+            "pipelines built | heap in use (MiB) | heap segment (MiB) | resident (MiB) | "
+            "resident with what malloc keeps freed (MiB) | validation messages |\n"
+            "|:---|---:|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n")
     rows = []
     for name, s in summaries:
         w, e, g = s["warm"], s["end"], s["growth"]
@@ -115,7 +122,7 @@ def soak_table(summaries: list[tuple[str, dict]]) -> str:
             f"| {name} | {s['frames']:,} (warm-up {w['frame']:,}) | {'on' if s['validation'] else 'off'} | "
             f"{s.get('tour_configurations', 0)} / {s['restarts']} / {switches}{extra} | "
             f"{mib(w['device_used_mib'])} → {mib(e['device_used_mib'])} ({g['device_used']:+.2%}) | "
-            f"{w['live_allocations']} → {e['live_allocations']} | "
+            f"{w['live_allocations']} → {e['live_allocations']} | {pipelines(w, e)} | "
             f"{mib(w['heap_mib'])} → {mib(e['heap_mib'])} ({g['heap']:+.2%}) | "
             f"{mib(w['resident_parts_mib']['heap_segment'])} → {mib(e['resident_parts_mib']['heap_segment'])} | "
             f"{mib(w['rss_mib'])} → {mib(e['rss_mib'])} ({g['rss']:+.2%}) | {with_freed(w, e)} | "

@@ -34,6 +34,9 @@ def main() -> int:
           f"reserved {warm['device_reserved_mib']:.1f} -> {end['device_reserved_mib']:.1f} MiB")
     print(f"  live allocations {warm['live_allocations']} -> {end['live_allocations']}; particles in use at most "
           f"{summary['pools']['particles_in_use_high_water']} of {summary['pools']['particle_capacity']}")
+    if "pipelines_built" in warm:
+        print(f"  pipelines built by the driver {warm['pipelines_built']} -> {end['pipelines_built']}, "
+              f"held {end['pipelines_held']}; shader variants {warm['shader_variants']} -> {end['shader_variants']}")
     print(f"  validation {'on' if summary['validation'] else 'off'}, messages {summary['validation_messages']}")
     bad = []
     if summary["validation_messages"]:

@@ -37,10 +37,10 @@ CompositePass::CompositePass(vk::Context& context, ShaderLibrary& shaders, tiers
         bindings[b] = {b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::CompositePush)};
     // A set copy per pass of a frame in flight (ps1.1 runs a pass per term).
-    set_ = vk::SingleSet(device, bindings, range, "post composite set", {}, kMostPasses * framesInFlight);
+    set_ = vk::SingleSet(context_, bindings, range, "post composite set", {}, kMostPasses * framesInFlight);
 }
 
-const vk::Pipeline& CompositePass::pipeline(Variant variant) {
+const vk::StoredPipeline& CompositePass::pipeline(Variant variant) {
     auto found = pipelines_.find(variant);
     if (found != pipelines_.end()) return found->second;
     const std::vector<shader::Define> defines = definesOf(variant);
@@ -48,8 +48,8 @@ const vk::Pipeline& CompositePass::pipeline(Variant variant) {
     return pipelines_
         .emplace(variant, FullScreenTriangle::pipeline(
                               context_, set_.pipelineLayout.get(),
-                              shaders_.get({"post_composite.vert", shader::Stage::Vertex, defines, tier_}).module.get(),
-                              shaders_.get({"post_composite.frag", shader::Stage::Fragment, defines, tier_}).module.get(),
+                              shaders_.get({"post_composite.vert", shader::Stage::Vertex, defines, tier_}).code(),
+                              shaders_.get({"post_composite.frag", shader::Stage::Fragment, defines, tier_}).code(),
                               colorFormat_, name.c_str()))
         .first->second;
 }

@@ -25,7 +25,7 @@ public:
 private:
     // A variant: which terms it folds in (bit 0 edges, 1 glow, 2 grade).
     using Variant = uint32_t;
-    const vk::Pipeline& pipeline(Variant variant);
+    const vk::StoredPipeline& pipeline(Variant variant);
     void declarePass(FrameState& frame, const CompositeTerms& terms, Variant variant, uint32_t index);
 
     vk::Context& context_;
@@ -35,7 +35,7 @@ private:
     FullScreenTriangle triangle_;
     vk::Sampler nearest_, linear_;
     vk::SingleSet set_;
-    std::map<Variant, vk::Pipeline> pipelines_; // made the first time a frame asks for one
+    std::map<Variant, vk::StoredPipeline> pipelines_; // made the first time a frame asks for one
 };
 
 } // namespace sw::render

@@ -21,12 +21,12 @@ GlowPass::GlowPass(const PostEffectSetup& setup)
     const VkDescriptorSetLayoutBinding source{SW_GLOW_BINDING_SOURCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                               VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     // A copy per step of a frame in flight.
-    set_ = vk::SingleSet(device, std::span(&source, 1), range, "glow set", {}, kSteps * setup.framesInFlight);
-    const VkShaderModule vertex = setup.shaders.get({"post_fullscreen.vert", shader::Stage::Vertex, {}, setup.tier}).module.get();
+    set_ = vk::SingleSet(context_, std::span(&source, 1), range, "glow set", {}, kSteps * setup.framesInFlight);
+    const vk::ShaderCode vertex = setup.shaders.get({"post_fullscreen.vert", shader::Stage::Vertex, {}, setup.tier}).code();
     for (int s = 0; s < kSteps; ++s)
         pipelines_[s] = FullScreenTriangle::pipeline(
             context_, set_.pipelineLayout.get(), vertex,
-            setup.shaders.get({kFragments[s], shader::Stage::Fragment, {}, setup.tier}).module.get(), colorFormat_, kNames[s]);
+            setup.shaders.get({kFragments[s], shader::Stage::Fragment, {}, setup.tier}).code(), colorFormat_, kNames[s]);
 }
 
 graph::ImageRef GlowPass::step(FrameState& frame, Step which, graph::ImageRef source, graph::ImageRef target,

@@ -43,7 +43,7 @@ private:
     FullScreenTriangle triangle_;
     vk::Sampler sampler_;
     vk::SingleSet set_;
-    std::array<vk::Pipeline, kSteps> pipelines_;
+    std::array<vk::StoredPipeline, kSteps> pipelines_;
 };
 
 } // namespace sw::render
