@@ -41,7 +41,7 @@ FrameUniformRing::FrameUniformRing(vk::Context& context, const SceneLayouts& lay
     vk::check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
     pool_ = vk::DescriptorPool(device.get(), pool);
     std::vector<VkDescriptorSetLayout> setLayouts(count, layouts.frame.get());
-    sets_.resize(count);
+    sets_ = vk::PoolSets(device.get(), count);
     VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     alloc.descriptorPool = pool;
     alloc.descriptorSetCount = count;

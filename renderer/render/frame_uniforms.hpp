@@ -33,7 +33,7 @@ private:
     VkDeviceSize lightsOffset_ = 0;
     VkDeviceSize lightStride_ = 0;
     vk::DescriptorPool pool_;
-    std::vector<VkDescriptorSet> sets_;
+    vk::PoolSets sets_; // after the pool: their names go first
 };
 
 } // namespace sw::render

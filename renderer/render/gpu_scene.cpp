@@ -306,7 +306,7 @@ void GpuScene::createMaterials(const scene::Scene& scene, const SceneLayouts& la
     device.setName(pool, "material descriptor pool");
 
     std::vector<VkDescriptorSetLayout> setLayouts(count, layouts.material.get());
-    materialSets_.resize(count);
+    materialSets_ = vk::PoolSets(device.get(), count);
     VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     allocInfo.descriptorPool = pool;
     allocInfo.descriptorSetCount = count;

@@ -97,7 +97,7 @@ private:
     std::vector<vk::Sampler> samplers_;                  // per scene sampler, then the default
     vk::GpuImage white_, flatNormal_;
     vk::DescriptorPool pool_;
-    std::vector<VkDescriptorSet> materialSets_;
+    vk::PoolSets materialSets_; // after the pool: their names go first
 };
 
 vk::Sampler createSampler(const vk::Device& device, const scene::Sampler& desc, float maxLod, const std::string& name);

@@ -77,7 +77,7 @@ ParticlePass::ParticlePass(vk::Context& context, ShaderLibrary& shaders, tiers::
     corners_ = vk::GpuBuffer(device, context.allocator(), sizeof kCorners,
                              VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                              vk::MemoryUse::DeviceLocal, "particle quad corners");
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context.commands();
     commands.run([&](VkCommandBuffer cmd) {
         vkCmdUpdateBuffer(cmd, corners_.get(), 0, sizeof kCorners, kCorners);
         vk::memoryBarrier(device, cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,

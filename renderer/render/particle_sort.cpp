@@ -38,7 +38,7 @@ ParticleSort::ParticleSort(vk::Context& context, const sims::GpuParticles& parti
     stages_ = vk::GpuBuffer(device, context.allocator(), stageBytes,
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             vk::MemoryUse::DeviceLocal, "particle sort stages");
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context.commands();
     commands.run([&](VkCommandBuffer cmd) {
         vkCmdUpdateBuffer(cmd, stages_.get(), 0, stageBytes, stages.data());
         vk::memoryBarrier(device, cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,

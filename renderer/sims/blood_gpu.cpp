@@ -131,7 +131,7 @@ GpuBlood::GpuBlood(vk::Context& context, const BloodSurface& surface, BloodStora
                                                             "blood deposit flags");
     }
 
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context_.commands();
     commands.run([&](VkCommandBuffer cmd) {
         for (const GpuBuffer* buffer : {&amounts_, &fluxes_, &moving_, &active_, &tileList_, &stains_, &wet_, &frameList_,
                                         &display_, &deposits_, &dirty_, &wetTileCount_})
@@ -168,7 +168,7 @@ void GpuBlood::upload(const void* data, VkDeviceSize bytes, const vk::GpuBuffer&
                           "blood upload staging");
     std::memcpy(staging.mapped(), data, bytes);
     staging.flush(device);
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context_.commands();
     commands.run([&](VkCommandBuffer cmd) {
         vk::computeChainBarrier(device, cmd); // after the last step's reads and writes
         const VkBufferCopy region{0, 0, bytes};
@@ -181,7 +181,7 @@ void GpuBlood::download(void* data, VkDeviceSize bytes, const vk::GpuBuffer& sou
     const auto& device = context_.device();
     vk::GpuBuffer staging(device, context_.allocator(), bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::HostReadback,
                           "blood readback staging");
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context_.commands();
     commands.run([&](VkCommandBuffer cmd) {
         vk::computeChainBarrier(device, cmd);
         const VkBufferCopy region{0, 0, bytes};
@@ -275,7 +275,7 @@ BloodTotals GpuBlood::totals() {
 }
 
 std::vector<uint32_t> GpuBlood::displayTexels() {
-    vk::OneShotCommands commands(context_.device());
+    vk::OneShotCommands& commands = context_.commands();
     commands.run([&](VkCommandBuffer cmd) { recordDisplayUpdate(cmd); });
     std::vector<uint32_t> texels(surface_.texels());
     download(texels.data(), texels.size() * 4, display_);
@@ -467,7 +467,7 @@ BloodRun GpuBlood::advance(double dt, const BloodParams& params, uint32_t frames
 
     // Whole frames per submission, about kSubstepsPerSubmission substeps each.
     const uint32_t framesPerSubmission = std::max(1u, kSubstepsPerSubmission / std::max(plan.count, 1u));
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context_.commands();
     vk::GpuTimer timer(device, "blood timer");
     uint32_t done = 0;
     bool first = true;

@@ -65,7 +65,7 @@ GpuParticles::GpuParticles(vk::Context& context, uint32_t capacity, uint32_t dep
     simulatePipeline_ = make("particle_simulate.comp", "particle simulate");
     finishPipeline_ = make("particle_finish.comp", "particle finish");
 
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context_.commands();
     commands.run([&](VkCommandBuffer cmd) {
         // Unused table entries and boxes are read by nobody, but start defined.
         for (const GpuBuffer* buffer : {&particles_, &alive_, &emitters_, &boxes_, &deposits_})
@@ -93,7 +93,7 @@ void GpuParticles::reset() {
     const auto& device = context_.device();
     const VkDescriptorSet descriptorSet = set_->set();
     const gpu::ParticlePushConstants constants = push(0.0f, 0, 0);
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context_.commands();
     commands.run([&](VkCommandBuffer cmd) {
         vk::computeChainBarrier(device, cmd);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set_->layout(), 0, 1, &descriptorSet, 0, nullptr);
@@ -117,7 +117,7 @@ void GpuParticles::setBoxes(const std::vector<gpu::ParticleBox>& boxes) {
                           "particle boxes staging");
     std::memcpy(staging.mapped(), boxes.data(), bytes);
     staging.flush(device);
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context_.commands();
     commands.run([&](VkCommandBuffer cmd) {
         vk::computeChainBarrier(device, cmd);
         const VkBufferCopy region{0, 0, bytes};
@@ -161,7 +161,7 @@ void GpuParticles::recordStep(VkCommandBuffer cmd, std::vector<gpu::ParticleEmit
 ParticleRun GpuParticles::advance(uint32_t steps, float dt, const EmitterSchedule& schedule) {
     ParticleRun run;
     const auto& device = context_.device();
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context_.commands();
     vk::GpuTimer timer(device, "particle timer");
     uint32_t done = 0;
     while (done < steps) {
@@ -188,7 +188,7 @@ void GpuParticles::download(void* data, VkDeviceSize offset, VkDeviceSize bytes,
     const auto& device = context_.device();
     vk::GpuBuffer staging(device, context_.allocator(), bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                           vk::MemoryUse::HostReadback, "particle readback staging");
-    vk::OneShotCommands commands(device);
+    vk::OneShotCommands& commands = context_.commands();
     commands.run([&](VkCommandBuffer cmd) {
         vk::computeChainBarrier(device, cmd);
         const VkBufferCopy region{offset, 0, bytes};
@@ -227,7 +227,7 @@ std::vector<gpu::BloodDeposit> GpuParticles::deposits() {
 }
 
 void GpuParticles::clearDeposits() {
-    vk::OneShotCommands commands(context_.device());
+    vk::OneShotCommands& commands = context_.commands();
     commands.run([&](VkCommandBuffer cmd) { recordClearDeposits(cmd); });
 }
 

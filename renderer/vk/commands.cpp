@@ -47,11 +47,12 @@ OneShotCommands::OneShotCommands(const Device& device)
     : device_(device),
       pool_(createCommandPool(device, device.graphicsQueue().family, VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
                               "one-shot pool")),
+      cmd_(allocateCommandBuffer(device, pool_.get(), "one-shot commands")),
       fence_(createFence(device, false, "one-shot fence")) {}
 
 void OneShotCommands::run(const std::function<void(VkCommandBuffer)>& record) {
     check(vkResetCommandPool(device_.get(), pool_.get(), 0), "vkResetCommandPool");
-    VkCommandBuffer cmd = allocateCommandBuffer(device_, pool_.get(), "one-shot commands");
+    const VkCommandBuffer cmd = cmd_;
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     check(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
@@ -67,7 +68,6 @@ void OneShotCommands::run(const std::function<void(VkCommandBuffer)>& record) {
     check(device_.fn().queueSubmit2(device_.graphicsQueue().queue, 1, &submit, fence), "vkQueueSubmit2");
     check(vkWaitForFences(device_.get(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
     check(vkResetFences(device_.get(), 1, &fence), "vkResetFences");
-    vkFreeCommandBuffers(device_.get(), pool_.get(), 1, &cmd);
 }
 
 } // namespace sw::vk

@@ -9,12 +9,15 @@ namespace sw::vk {
 class OneShotCommands {
 public:
     explicit OneShotCommands(const Device& device);
-    // Records `record` into a fresh command buffer, submits it to the graphics queue and waits.
+    // Records `record` into the one command buffer, submits it to the graphics queue and
+    // waits. The buffer is reset, never freed: the validation layer keeps about 3 KiB for
+    // each command buffer ever allocated, freed or not (PoolChildrenNames.*).
     void run(const std::function<void(VkCommandBuffer)>& record);
 
 private:
     const Device& device_;
     CommandPool pool_;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE; // freed with the pool
     Fence fence_;
 };
 

@@ -32,15 +32,16 @@ StorageBufferSet::StorageBufferSet(Context& context, const std::vector<VkBuffer>
     allocInfo.descriptorPool = pool;
     allocInfo.descriptorSetCount = 1;
     allocInfo.pSetLayouts = &setLayout;
-    check(vkAllocateDescriptorSets(device.get(), &allocInfo, &set_), "vkAllocateDescriptorSets");
-    device.setName(set_, name + " descriptor set");
+    set_ = PoolSets(device.get(), 1);
+    check(vkAllocateDescriptorSets(device.get(), &allocInfo, set_.data()), "vkAllocateDescriptorSets");
+    device.setName(set_[0], name + " descriptor set");
 
     std::vector<VkDescriptorBufferInfo> infos(count);
     std::vector<VkWriteDescriptorSet> writes(count);
     for (uint32_t i = 0; i < count; ++i) {
         infos[i] = {buffers[i], 0, VK_WHOLE_SIZE};
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        writes[i].dstSet = set_;
+        writes[i].dstSet = set_[0];
         writes[i].dstBinding = i;
         writes[i].descriptorCount = 1;
         writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;

@@ -17,13 +17,13 @@ public:
                      const std::string& name);
 
     VkPipelineLayout layout() const { return layout_.get(); }
-    VkDescriptorSet set() const { return set_; }
+    VkDescriptorSet set() const { return set_[0]; }
 
 private:
     StoredSetLayout setLayout_;
     StoredPipelineLayout layout_;
     DescriptorPool pool_;
-    VkDescriptorSet set_ = VK_NULL_HANDLE; // freed with the pool
+    PoolSets set_; // one, freed with the pool
 };
 
 // The context's store keeps it: the same layout and code again get the same pipeline.

@@ -10,6 +10,7 @@ Context::Context(const ContextOptions& options) : cacheDirectory_(options.cacheD
         *device_, options.cacheDirectory.empty() ? std::filesystem::path{} : options.cacheDirectory / "pipelines.bin");
     pipelines_ = std::make_unique<PipelineStore>(*device_);
     uploader_ = std::make_unique<Uploader>(*device_, *allocator_);
+    commands_ = std::make_unique<OneShotCommands>(*device_);
 }
 
 Context::~Context() {

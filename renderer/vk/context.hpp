@@ -6,6 +6,7 @@
 #include "memory.hpp"
 #include "pipeline_cache.hpp"
 #include "pipeline_store.hpp"
+#include "commands.hpp"
 #include "upload.hpp"
 
 #include <filesystem>
@@ -34,6 +35,8 @@ public:
     // Pipelines and layouts by what defines them, kept until the context goes.
     PipelineStore& pipelines() { return *pipelines_; }
     Uploader& uploader() { return *uploader_; }
+    // Work recorded, submitted and waited for at once (a pass's set-up, a readback).
+    OneShotCommands& commands() { return *commands_; }
     int validationMessages() const { return instance_->messages().total(); }
     // Where compiled SPIR-V and the pipeline cache live (ContextOptions::cacheDirectory).
     const std::filesystem::path& cacheDirectory() const { return cacheDirectory_; }
@@ -45,6 +48,7 @@ private:
     std::unique_ptr<PipelineCache> pipelineCache_;
     std::unique_ptr<PipelineStore> pipelines_;
     std::unique_ptr<Uploader> uploader_;
+    std::unique_ptr<OneShotCommands> commands_;
     std::filesystem::path cacheDirectory_;
 };
 

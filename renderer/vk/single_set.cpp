@@ -29,7 +29,7 @@ SingleSet::SingleSet(Context& context, std::span<const VkDescriptorSetLayoutBind
     allocate.descriptorPool = descriptorPool;
     allocate.descriptorSetCount = copies;
     allocate.pSetLayouts = layouts.data();
-    copies_.resize(copies);
+    copies_ = PoolSets(device.get(), copies);
     check(vkAllocateDescriptorSets(device.get(), &allocate, copies_.data()), "vkAllocateDescriptorSets");
     for (uint32_t c = 0; c < copies; ++c)
         device.setName(copies_[c], copies == 1 ? std::string(name) : std::string(name) + " " + std::to_string(c));

@@ -32,7 +32,7 @@ struct SingleSet {
     VkDescriptorSet images(const Device& device, uint32_t copy, std::span<const VkDescriptorImageInfo> images);
 
 private:
-    std::vector<VkDescriptorSet> copies_;
+    PoolSets copies_; // after the pool: their names go first
 };
 
 } // namespace sw::vk

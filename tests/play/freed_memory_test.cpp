@@ -15,14 +15,7 @@
 #include <unistd.h>
 #endif
 
-// A sanitizer brings its own malloc: mallopt and malloc_trim do not reach it.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define SW_MALLOC_REPLACED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define SW_MALLOC_REPLACED 1
-#endif
-#endif
+#include "../malloc_replaced.hpp"
 
 namespace {
 
