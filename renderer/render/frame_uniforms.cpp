@@ -33,20 +33,8 @@ FrameUniformRing::FrameUniformRing(vk::Context& context, const SceneLayouts& lay
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
                                           {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, count},
                                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 4}};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = count;
-    poolInfo.poolSizeCount = 3;
-    poolInfo.pPoolSizes = sizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    vk::check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
-    pool_ = vk::DescriptorPool(device.get(), pool);
-    std::vector<VkDescriptorSetLayout> setLayouts(count, layouts.frame.get());
-    sets_ = vk::PoolSets(device.get(), count);
-    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    alloc.descriptorPool = pool;
-    alloc.descriptorSetCount = count;
-    alloc.pSetLayouts = setLayouts.data();
-    vk::check(vkAllocateDescriptorSets(device.get(), &alloc, sets_.data()), "vkAllocateDescriptorSets");
+    const std::vector<VkDescriptorSetLayout> setLayouts(count, layouts.frame.get());
+    sets_ = vk::PooledSets(device, sizes, setLayouts, "frame set pool");
     // Frame and light uniforms share one buffer per slot: the frame's block, then one
     // light block per subset of the frame's lights, each at an aligned offset.
     const VkDeviceSize alignment = device.properties().limits.minUniformBufferOffsetAlignment;

@@ -4,6 +4,7 @@
 // the lookup textures the tiers light with (the normalization cube, the light volume,
 // the ramp's falloff).
 #include "layouts.hpp"
+#include "pooled_sets.hpp"
 #include "resources.hpp"
 #include "shared_types.h"
 
@@ -32,8 +33,7 @@ private:
     std::vector<vk::GpuBuffer> buffers_; // one per frame in flight
     VkDeviceSize lightsOffset_ = 0;
     VkDeviceSize lightStride_ = 0;
-    vk::DescriptorPool pool_;
-    vk::PoolSets sets_; // after the pool: their names go first
+    vk::PooledSets sets_;
 };
 
 } // namespace sw::render

@@ -296,22 +296,8 @@ void GpuScene::createMaterials(const scene::Scene& scene, const SceneLayouts& la
 
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, count},
                                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count * 3}};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = count;
-    poolInfo.poolSizeCount = 2;
-    poolInfo.pPoolSizes = sizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    vk::check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
-    pool_ = vk::DescriptorPool(device.get(), pool);
-    device.setName(pool, "material descriptor pool");
-
-    std::vector<VkDescriptorSetLayout> setLayouts(count, layouts.material.get());
-    materialSets_ = vk::PoolSets(device.get(), count);
-    VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocInfo.descriptorPool = pool;
-    allocInfo.descriptorSetCount = count;
-    allocInfo.pSetLayouts = setLayouts.data();
-    vk::check(vkAllocateDescriptorSets(device.get(), &allocInfo, materialSets_.data()), "vkAllocateDescriptorSets");
+    const std::vector<VkDescriptorSetLayout> setLayouts(count, layouts.material.get());
+    materialSets_ = vk::PooledSets(device, sizes, setLayouts, "material descriptor pool");
 
     for (uint32_t i = 0; i < count; ++i) {
         const scene::Material m = i < scene.materials.size() ? scene.materials[i] : scene::Material{};

@@ -4,6 +4,7 @@
 // flat list of draws (one per primitive instance, or per grid cell of a large static
 // primitive: draw_chunks.hpp) with world bounds for culling.
 #include "layouts.hpp"
+#include "pooled_sets.hpp"
 #include "resources.hpp"
 #include "scene.hpp"
 #include "variant_key.hpp"
@@ -96,8 +97,7 @@ private:
     std::map<std::pair<int, bool>, vk::GpuImage> images_; // (scene image, sRGB) -> GPU image
     std::vector<vk::Sampler> samplers_;                  // per scene sampler, then the default
     vk::GpuImage white_, flatNormal_;
-    vk::DescriptorPool pool_;
-    vk::PoolSets materialSets_; // after the pool: their names go first
+    vk::PooledSets materialSets_;
 };
 
 vk::Sampler createSampler(const vk::Device& device, const scene::Sampler& desc, float maxLod, const std::string& name);

@@ -2,6 +2,8 @@
 
 #include "check.hpp"
 
+#include <stdexcept>
+
 namespace sw::vk {
 
 CommandPool createCommandPool(const Device& device, uint32_t family, VkCommandPoolCreateFlags flags,
@@ -51,6 +53,12 @@ OneShotCommands::OneShotCommands(const Device& device)
       fence_(createFence(device, false, "one-shot fence")) {}
 
 void OneShotCommands::run(const std::function<void(VkCommandBuffer)>& record) {
+    if (running_) throw std::logic_error("OneShotCommands::run inside another run");
+    running_ = true;
+    struct Done {
+        bool& running;
+        ~Done() { running = false; }
+    } done{running_};
     check(vkResetCommandPool(device_.get(), pool_.get(), 0), "vkResetCommandPool");
     const VkCommandBuffer cmd = cmd_;
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};

@@ -12,6 +12,7 @@ public:
     // Records `record` into the one command buffer, submits it to the graphics queue and
     // waits. The buffer is reset, never freed: the validation layer keeps about 3 KiB for
     // each command buffer ever allocated, freed or not (PoolChildrenNames.*).
+    // Not from inside another run: that would reset the buffer being recorded.
     void run(const std::function<void(VkCommandBuffer)>& record);
 
 private:
@@ -19,6 +20,7 @@ private:
     CommandPool pool_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE; // freed with the pool
     Fence fence_;
+    bool running_ = false;
 };
 
 VkCommandBuffer allocateCommandBuffer(const Device& device, VkCommandPool pool, const std::string& name);

@@ -19,21 +19,7 @@ StorageBufferSet::StorageBufferSet(Context& context, const std::vector<VkBuffer>
     layout_ = context.pipelines().pipelineLayout({&setLayout, 1}, push, name + " pipeline layout");
 
     const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &pool), "vkCreateDescriptorPool");
-    pool_ = DescriptorPool(device.get(), pool);
-    device.setName(pool, name + " descriptor pool");
-
-    VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocInfo.descriptorPool = pool;
-    allocInfo.descriptorSetCount = 1;
-    allocInfo.pSetLayouts = &setLayout;
-    set_ = PoolSets(device.get(), 1);
-    check(vkAllocateDescriptorSets(device.get(), &allocInfo, set_.data()), "vkAllocateDescriptorSets");
+    set_ = PooledSets(device, {&size, 1}, {&setLayout, 1}, name + " descriptor pool");
     device.setName(set_[0], name + " descriptor set");
 
     std::vector<VkDescriptorBufferInfo> infos(count);

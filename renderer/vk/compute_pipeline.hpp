@@ -2,6 +2,7 @@
 // Compute pipelines whose only resources are storage buffers and one push-constant
 // block: one set layout, one pool and one set that binds the buffers in order.
 #include "context.hpp"
+#include "pooled_sets.hpp"
 
 #include <string>
 #include <vector>
@@ -22,8 +23,7 @@ public:
 private:
     StoredSetLayout setLayout_;
     StoredPipelineLayout layout_;
-    DescriptorPool pool_;
-    PoolSets set_; // one, freed with the pool
+    PooledSets set_; // one
 };
 
 // The context's store keeps it: the same layout and code again get the same pipeline.

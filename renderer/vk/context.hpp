@@ -1,6 +1,7 @@
 #pragma once
 // Everything a renderer needs from Vulkan, created in dependency order and
-// destroyed in reverse: instance, device, allocator, pipeline cache, pipeline store, uploader.
+// destroyed in reverse: instance, device, allocator, pipeline cache, pipeline store, uploader,
+// one-shot commands.
 #include "device.hpp"
 #include "instance.hpp"
 #include "memory.hpp"

@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <utility>
-#include <vector>
 
 namespace sw::vk {
 
@@ -88,49 +87,6 @@ using PipelineCacheHandle = Owned<VkPipelineCache, vkDestroyPipelineCache>;
 using DescriptorSetLayout = Owned<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
 using DescriptorPool = Owned<VkDescriptorPool, vkDestroyDescriptorPool>;
 using DeviceMemory = Owned<VkDeviceMemory, vkFreeMemory>;
-
-// Handles their pool frees when it goes (descriptor sets), with the debug names they were
-// given. The names are forgotten when this goes, so declare it after the
-// pool: lavapipe and the validation layer keep an object's name until told, and a set
-// freed with its pool never tells them (every presentation left about 1.3 KiB of names
-// behind that way: docs/reliability.md, "The soak").
-template <typename T> class PoolChildren {
-public:
-    PoolChildren() = default;
-    // `count` null handles, for vkAllocate* to write through data().
-    PoolChildren(VkDevice device, size_t count) : device_(device), handles_(count, VK_NULL_HANDLE) {}
-    PoolChildren(const PoolChildren&) = delete;
-    PoolChildren& operator=(const PoolChildren&) = delete;
-    PoolChildren(PoolChildren&& other) noexcept
-        : device_(std::exchange(other.device_, VK_NULL_HANDLE)), handles_(std::exchange(other.handles_, {})) {}
-    PoolChildren& operator=(PoolChildren&& other) noexcept {
-        if (this != &other) {
-            forgetNames();
-            device_ = std::exchange(other.device_, VK_NULL_HANDLE);
-            handles_ = std::exchange(other.handles_, {});
-        }
-        return *this;
-    }
-    ~PoolChildren() { forgetNames(); }
-
-    T* data() { return handles_.data(); }
-    const T* data() const { return handles_.data(); }
-    T operator[](size_t i) const { return handles_[i]; }
-    const T& at(size_t i) const { return handles_.at(i); }
-    size_t size() const { return handles_.size(); }
-
-private:
-    void forgetNames() {
-        for (const T handle : handles_)
-            if (handle != VK_NULL_HANDLE)
-                detail::forgetObjectName(device_, ObjectTypeOf<T>::value, reinterpret_cast<uint64_t>(handle));
-        handles_.clear();
-    }
-
-    VkDevice device_ = VK_NULL_HANDLE;
-    std::vector<T> handles_;
-};
-using PoolSets = PoolChildren<VkDescriptorSet>;
 
 // A handle another owner keeps for longer than its user needs it (the context's pipeline
 // store): get() as an owner has, and nothing destroyed when it goes.

@@ -1,7 +1,5 @@
 #include "single_set.hpp"
 
-#include "check.hpp"
-
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -17,20 +15,8 @@ SingleSet::SingleSet(Context& context, std::span<const VkDescriptorSetLayoutBind
     const VkDescriptorSetLayout layout = setLayout.get();
     const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                         static_cast<uint32_t>(std::max<size_t>(bindings.size(), 1)) * copies};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = copies;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
-    VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
-    check(vkCreateDescriptorPool(device.get(), &poolInfo, nullptr, &descriptorPool), "vkCreateDescriptorPool");
-    pool = DescriptorPool(device.get(), descriptorPool);
     const std::vector<VkDescriptorSetLayout> layouts(copies, layout);
-    VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocate.descriptorPool = descriptorPool;
-    allocate.descriptorSetCount = copies;
-    allocate.pSetLayouts = layouts.data();
-    copies_ = PoolSets(device.get(), copies);
-    check(vkAllocateDescriptorSets(device.get(), &allocate, copies_.data()), "vkAllocateDescriptorSets");
+    copies_ = PooledSets(device, {&poolSize, 1}, layouts, std::string(name) + " pool");
     for (uint32_t c = 0; c < copies; ++c)
         device.setName(copies_[c], copies == 1 ? std::string(name) : std::string(name) + " " + std::to_string(c));
     set = copies_[0];

@@ -4,6 +4,7 @@
 // where what it names changes from frame to frame), and a pipeline layout of that set
 // and one push-constant range. The two layouts are the context's store's.
 #include "context.hpp"
+#include "pooled_sets.hpp"
 
 #include <span>
 #include <vector>
@@ -12,7 +13,6 @@ namespace sw::vk {
 
 struct SingleSet {
     StoredSetLayout setLayout;
-    DescriptorPool pool;
     VkDescriptorSet set = VK_NULL_HANDLE; // the first copy
     StoredPipelineLayout pipelineLayout;
 
@@ -32,7 +32,7 @@ struct SingleSet {
     VkDescriptorSet images(const Device& device, uint32_t copy, std::span<const VkDescriptorImageInfo> images);
 
 private:
-    PoolSets copies_; // after the pool: their names go first
+    PooledSets copies_;
 };
 
 } // namespace sw::vk

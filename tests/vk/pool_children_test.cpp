@@ -46,9 +46,23 @@ TEST_P(PoolChildrenNames, NamedSetsFreedWithTheirPoolLeaveNoNameBehind) {
     const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, 4};
     const std::string name(240, 'n');
     constexpr uint32_t kCopies = 16;
-    const double kept = keptPerCallKib(200, [&] { const SingleSet set(context, {&binding, 1}, push, name.c_str(), {}, kCopies); });
+    const double kept = keptPerCallKib(1000, [&] { const SingleSet set(context, {&binding, 1}, push, name.c_str(), {}, kCopies); });
     // Each copy's name kept would be kCopies * 240 bytes and more a call: under a tenth is none.
     EXPECT_LT(kept, kCopies * 0.24 / 10.0) << "KiB kept per set of " << kCopies << " named copies";
+    EXPECT_EQ(context.validationMessages(), 0);
+}
+
+// A set made over another forgets the old sets' names while their pool still exists: a
+// name given to a freed handle is a validation error (and, without the layer, the driver
+// reading freed memory).
+TEST(PooledSets, ASetMadeOverAnotherForgetsItsNamesFirst) {
+    Context context(ContextOptions{.validation = true});
+    const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                               nullptr};
+    const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, 4};
+    SingleSet set(context, {&binding, 1}, push, "first", {}, 3);
+    set = SingleSet(context, {&binding, 1}, push, "second", {}, 3);
+    SingleSet moved(std::move(set));
     EXPECT_EQ(context.validationMessages(), 0);
 }
 
@@ -61,8 +75,8 @@ INSTANTIATE_TEST_SUITE_P(Layer, PoolChildrenNames, ::testing::Bool(),
 TEST(OneShotCommands, ManyRunsKeepNothingInTheLayer) {
     Context context(ContextOptions{.validation = true});
     int runs = 0;
-    const double kept = keptPerCallKib(200, [&] { context.commands().run([&](VkCommandBuffer) { ++runs; }); });
-    EXPECT_EQ(runs, 220);
+    const double kept = keptPerCallKib(1000, [&] { context.commands().run([&](VkCommandBuffer) { ++runs; }); });
+    EXPECT_EQ(runs, 1020);
     EXPECT_LT(kept, 0.3) << "KiB kept per run";
     EXPECT_EQ(context.validationMessages(), 0);
 }
