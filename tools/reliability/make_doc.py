@@ -221,7 +221,8 @@ def main() -> int:
             shown = f"{cite(r['test'])}: {'passes' if r['ok'] else '**FAILS**'}"
         inputs.append(f"| {r['input']} | {r['bad']} | {outcome} | {shown} |")
 
-    longest = max((s for _, s in headless), key=lambda s: (s["frames"], not s["validation"]))
+    # The longest run without the layer; of runs as long, the last given (the newest build).
+    longest = max(reversed([s for _, s in headless]), key=lambda s: (s["frames"], not s["validation"]))
     plotted = plot_series(longest, DOC.parent / "reliability_soak.png")
     machine = f"{platform.node() or 'this machine'}, {os.cpu_count()} cores, lavapipe"
     text = DOC.read_text()
