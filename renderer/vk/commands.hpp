@@ -11,7 +11,7 @@ public:
     explicit OneShotCommands(const Device& device);
     // Records `record` into the one command buffer, submits it to the graphics queue and
     // waits. The buffer is reset, never freed: the validation layer keeps about 3 KiB for
-    // each command buffer ever allocated, freed or not (PoolChildrenNames.*).
+    // each command buffer ever allocated, freed or not (OneShotCommands.ManyRunsKeepNothingInTheLayer).
     // Not from inside another run: that would reset the buffer being recorded.
     void run(const std::function<void(VkCommandBuffer)>& record);
 
