@@ -88,8 +88,7 @@ StoredPipeline PipelineStore::pipeline(const StoreKey& key, const std::string& n
 }
 
 PipelineStoreCounts PipelineStore::counts() const {
-    return {pipelinesBuilt_, static_cast<uint32_t>(pipelines_.size()),
-            static_cast<uint32_t>(setLayouts_.size() + pipelineLayouts_.size())};
+    return {pipelinesBuilt_, static_cast<uint32_t>(pipelines_.size())};
 }
 
 } // namespace sw::vk

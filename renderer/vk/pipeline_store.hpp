@@ -54,7 +54,6 @@ private:
 struct PipelineStoreCounts {
     uint32_t pipelinesBuilt = 0; // by the driver, since the store was made
     uint32_t pipelinesHeld = 0;
-    uint32_t layoutsHeld = 0; // set layouts and pipeline layouts
 };
 
 class PipelineStore {
