@@ -125,6 +125,7 @@ int runView(const ViewOptions& options) {
     checkOutputFile("--summary", options.summary);
     checkOutputFile("--screenshot", options.screenshot);
     const scene::Scene scene = scene::loadGltf(options.file);
+    scene::printWarnings(scene);
     if (!drawsSomething(scene)) throw std::runtime_error(options.file + ": its scene has no mesh to draw");
     const render::RenderWorld world(scene);
     const bool headless = options.headless || !options.screenshot.empty() || !render::displayAvailable();

@@ -35,6 +35,7 @@ LoadedLevel loadLevel(const std::string& gltfPath) {
     scene::Scene scene;
     try {
         scene = scene::loadGltf(gltfPath);
+        scene::printWarnings(scene);
     } catch (const scene::LoadError& error) {
         throw LevelFileError(error.what()); // already "FILE: element: problem"
     }

@@ -50,6 +50,24 @@ const char* typeName(int type) {
     }
 }
 
+bool componentAllowed(ComponentRule rule, int componentType, bool normalized, bool quantization) {
+    if (componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) return true;
+    const bool unsignedSmall = componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                               componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    const bool signedSmall =
+        componentType == TINYGLTF_COMPONENT_TYPE_BYTE || componentType == TINYGLTF_COMPONENT_TYPE_SHORT;
+    switch (rule) {
+    case ComponentRule::FloatOnly: return false;
+    case ComponentRule::Position: return quantization && (unsignedSmall || signedSmall);
+    case ComponentRule::Direction: return quantization && signedSmall && normalized;
+    case ComponentRule::TexCoord:
+        return (unsignedSmall && normalized) || (quantization && (unsignedSmall || signedSmall));
+    case ComponentRule::Weights: return unsignedSmall && normalized;
+    case ComponentRule::Rotation: return (unsignedSmall || signedSmall) && normalized;
+    }
+    return false;
+}
+
 // Where one run of elements (the accessor's, or a sparse index/value array) lives.
 struct ElementRange {
     const uint8_t* data = nullptr; // nullptr: no storage, elements read as zero
@@ -235,15 +253,11 @@ std::vector<float> readFloatAccessor(const LoadContext& context, int accessorInd
         context.fail(element, std::string("type ") + typeName(accessor.type) + " is not " + typeName(requiredType) +
                                   " as " + user + " requires");
     }
-    const int ct = accessor.componentType;
-    bool allowed = ct == TINYGLTF_COMPONENT_TYPE_FLOAT;
-    const bool unsignedSmall = ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-    const bool signedSmall = ct == TINYGLTF_COMPONENT_TYPE_BYTE || ct == TINYGLTF_COMPONENT_TYPE_SHORT;
-    if (rule == ComponentRule::FloatOrNormalizedUnsigned && accessor.normalized && unsignedSmall) allowed = true;
-    if (rule == ComponentRule::FloatOrNormalized && accessor.normalized && (unsignedSmall || signedSmall)) allowed = true;
-    if (!allowed) {
-        context.fail(element, "componentType " + std::to_string(ct) + (accessor.normalized ? " (normalized)" : "") +
-                                  " is not allowed for " + user);
+    if (!componentAllowed(rule, accessor.componentType, accessor.normalized, context.meshQuantization)) {
+        const bool quantizedWouldAllow = componentAllowed(rule, accessor.componentType, accessor.normalized, true);
+        context.fail(element, "componentType " + std::to_string(accessor.componentType) +
+                                  (accessor.normalized ? " (normalized)" : "") + " is not allowed for " + user +
+                                  (quantizedWouldAllow ? " unless the file declares KHR_mesh_quantization" : ""));
     }
     return readAccessor<float>(context, accessorIndex, user, true);
 }

@@ -14,10 +14,16 @@ namespace sw::scene::detail {
 // allocating without limit.
 constexpr uint64_t kMaxElementsWithoutStorage = uint64_t{1} << 24;
 
+// Which component types an accessor may have where it is read: glTF 2.0's table of
+// attributes and animation outputs, widened by KHR_mesh_quantization's where the
+// file declares it (LoadContext::meshQuantization).
 enum class ComponentRule {
-    FloatOnly,                  // POSITION, NORMAL, TANGENT
-    FloatOrNormalizedUnsigned,  // TEXCOORD_n, WEIGHTS_n: float, or normalized unsigned byte/short
-    FloatOrNormalized,          // animation rotations: float, or any normalized byte/short
+    FloatOnly, // animation times, inverse bind matrices, translations and scales
+    Position,  // float; quantized: any byte or short, normalized or not
+    Direction, // NORMAL, TANGENT: float; quantized: normalized byte or short
+    TexCoord,  // float, normalized unsigned byte/short; quantized: any byte or short
+    Weights,   // WEIGHTS_n: float, normalized unsigned byte/short
+    Rotation,  // animation rotations: float, or any normalized byte/short
 };
 
 // Returns count * components floats, normalised integers mapped to [0,1] / [-1,1].

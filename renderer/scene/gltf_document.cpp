@@ -2,6 +2,9 @@
 
 #include "image_loading.hpp"
 #include "load_context.hpp"
+#include "meshopt_views.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cctype>
@@ -9,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 namespace sw::scene::detail {
 namespace {
@@ -186,6 +190,69 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
     return false;
 }
 
+// glTF lets a buffer have no uri (beyond a GLB's first, which is its BIN chunk) when
+// no view reads its bytes as they stand: EXT_meshopt_compression's fallback buffers are
+// such, their views decoded from another buffer. tinygltf 2.7 refuses one in a .gltf and
+// reads a GLB's as the BIN chunk again (failing when it is longer), so each gets a
+// one-byte data URI for tinygltf here, and its declared length in zeros after.
+struct UnbackedBuffer {
+    std::size_t index = 0;
+    uint64_t byteLength = 0;
+};
+
+struct PatchedJson {
+    std::string text;
+    std::vector<UnbackedBuffer> buffers;
+};
+
+constexpr const char* kPlaceholderUri = "data:application/octet-stream;base64,AA==";
+
+std::optional<PatchedJson> patchUnbackedBuffers(const std::string& path, JsonSpan json, bool glbWithBin) {
+    nlohmann::json document = nlohmann::json::parse(json.data, json.data + json.size, nullptr, false);
+    if (!document.is_object() || !document.contains("buffers") || !document["buffers"].is_array()) return std::nullopt;
+    PatchedJson patched;
+    auto& buffers = document["buffers"];
+    for (std::size_t i = glbWithBin ? 1 : 0; i < buffers.size(); ++i) {
+        auto& buffer = buffers[i];
+        if (!buffer.is_object() || buffer.contains("uri")) continue;
+        const auto& length = buffer.contains("byteLength") ? buffer["byteLength"] : nlohmann::json();
+        if (!length.is_number_unsigned()) continue; // tinygltf names the problem
+        const uint64_t byteLength = length.get<uint64_t>();
+        if (byteLength > kMaxFileBytes) {
+            failFile(path, elementName("buffers", i) + ": byteLength " + std::to_string(byteLength) +
+                               " without a uri is over the " + std::to_string(kMaxFileBytes) + "-byte limit");
+        }
+        patched.buffers.push_back({i, byteLength});
+        buffer["uri"] = kPlaceholderUri;
+        buffer["byteLength"] = 1;
+    }
+    if (patched.buffers.empty()) return std::nullopt;
+    patched.text = document.dump();
+    return patched;
+}
+
+void appendLe32(std::vector<unsigned char>& bytes, uint32_t value) {
+    for (int shift = 0; shift < 32; shift += 8) bytes.push_back(static_cast<unsigned char>(value >> shift));
+}
+
+// The GLB again with another JSON chunk and the same chunks after it.
+std::vector<unsigned char> replaceGlbJson(const std::vector<unsigned char>& glb, JsonSpan oldJson,
+                                          std::string newJson) {
+    while (newJson.size() % 4 != 0) newJson.push_back(' ');
+    const std::size_t restStart = kGlbHeaderBytes + kGlbChunkHeaderBytes + oldJson.size;
+    std::vector<unsigned char> bytes;
+    bytes.reserve(kGlbHeaderBytes + kGlbChunkHeaderBytes + newJson.size() + (glb.size() - restStart));
+    appendLe32(bytes, kGlbMagic);
+    appendLe32(bytes, 2);
+    appendLe32(bytes, static_cast<uint32_t>(kGlbHeaderBytes + kGlbChunkHeaderBytes + newJson.size() +
+                                            (glb.size() - restStart)));
+    appendLe32(bytes, static_cast<uint32_t>(newJson.size()));
+    appendLe32(bytes, kGlbChunkJson);
+    bytes.insert(bytes.end(), newJson.begin(), newJson.end());
+    bytes.insert(bytes.end(), glb.begin() + static_cast<std::ptrdiff_t>(restStart), glb.end());
+    return bytes;
+}
+
 } // namespace
 
 ParsedDocument parseGltfDocument(const std::string& path) {
@@ -217,14 +284,19 @@ ParsedDocument parseGltfDocument(const std::string& path) {
     gltf.SetFsCallbacks({&fileExistsBesideGltf, &expandNothing, &readExternalFile, &refuseWrite, &access});
     gltf.SetImageLoader(&loadImageChecked, &imageState);
 
+    const bool glbWithBin = hasGlbMagic && kGlbHeaderBytes + kGlbChunkHeaderBytes + json.size < bytes.size();
+    const std::optional<PatchedJson> patched = patchUnbackedBuffers(path, json, glbWithBin);
+    if (patched && hasGlbMagic) bytes = replaceGlbJson(bytes, json, patched->text);
+    const JsonSpan parsedJson = patched ? JsonSpan{patched->text.data(), patched->text.size()} : json;
+
     std::string err;
     bool ok = false;
     if (hasGlbMagic) {
         ok = gltf.LoadBinaryFromMemory(&document.model, &err, &document.warnings, bytes.data(),
                                        static_cast<unsigned int>(bytes.size()), baseDir);
     } else {
-        ok = gltf.LoadASCIIFromString(&document.model, &err, &document.warnings, json.data,
-                                      static_cast<unsigned int>(json.size), baseDir);
+        ok = gltf.LoadASCIIFromString(&document.model, &err, &document.warnings, parsedJson.data,
+                                      static_cast<unsigned int>(parsedJson.size), baseDir);
     }
     if (!ok) {
         // Our image callback knows which element failed and why; prefer its words.
@@ -234,6 +306,19 @@ ParsedDocument parseGltfDocument(const std::string& path) {
         if (message.find("json.exception") != std::string::npos) message = "invalid JSON: " + message;
         failFile(path, message);
     }
+    if (patched) {
+        // Bytes only for a buffer some view lies in; one that nothing reads stays empty.
+        for (const UnbackedBuffer& buffer : patched->buffers) {
+            auto& data = document.model.buffers[buffer.index].data;
+            data.clear();
+            for (const auto& view : document.model.bufferViews) {
+                if (view.buffer != static_cast<int>(buffer.index)) continue;
+                data.assign(static_cast<std::size_t>(buffer.byteLength), 0);
+                break;
+            }
+        }
+    }
+    decodeMeshoptViews(path, document.model);
     return document;
 }
 

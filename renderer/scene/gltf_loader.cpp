@@ -3,6 +3,7 @@
 #include "scene.hpp"
 
 #include "gltf_document.hpp"
+#include "gltf_extensions.hpp"
 #include "load_context.hpp"
 #include "material_conversion.hpp"
 #include "mesh_conversion.hpp"
@@ -16,15 +17,17 @@ namespace sw::scene {
 Scene loadGltf(const std::string& path) {
     try {
         const detail::ParsedDocument document = detail::parseGltfDocument(path);
-        detail::LoadContext context{path, &document.model};
-
         Scene scene;
         scene.sourcePath = path;
+        detail::LoadContext context{path, &document.model, &scene.warnings};
+        detail::checkExtensions(context);
+        context.meshQuantization = detail::usesExtension(context, "KHR_mesh_quantization");
+
         scene.images = detail::convertImages(context, document.warnings);
         scene.samplers = detail::convertSamplers(context);
         scene.textures = detail::convertTextures(context);
         scene.materials = detail::convertMaterials(context);
-        scene.meshes = detail::convertMeshes(context);
+        scene.meshes = detail::convertMeshes(context, scene.materials);
         scene.cameras = detail::convertCameras(context);
         scene.lights = detail::convertLights(context);
         detail::convertNodeHierarchy(context, scene);

@@ -6,6 +6,10 @@ void LoadContext::fail(const std::string& element, const std::string& problem) c
     throw LoadError(file + ": " + element + ": " + problem);
 }
 
+void LoadContext::warn(const std::string& element, const std::string& problem) const {
+    if (warnings) warnings->push_back(file + ": " + element + ": " + problem);
+}
+
 std::string elementName(const char* array, std::size_t index) {
     return std::string(array) + "[" + std::to_string(index) + "]";
 }

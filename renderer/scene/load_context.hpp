@@ -1,9 +1,10 @@
 #pragma once
 // What every conversion step shares: the file name that prefixes each error and
-// the parsed tinygltf model.
+// warning, and the parsed tinygltf model.
 #include "scene.hpp"
 
 #include <string>
+#include <vector>
 
 namespace tinygltf {
 class Model;
@@ -14,9 +15,13 @@ namespace sw::scene::detail {
 struct LoadContext {
     std::string file; // the path as the caller gave it
     const tinygltf::Model* model = nullptr;
+    std::vector<std::string>* warnings = nullptr; // where warn() appends; nullptr drops them
+    bool meshQuantization = false; // the file declares KHR_mesh_quantization: integer attributes allowed
 
     // Throws LoadError("<file>: <element>: <problem>").
     [[noreturn]] void fail(const std::string& element, const std::string& problem) const;
+    // For what the loader skips or trims and still draws the rest: "<file>: <element>: <problem>".
+    void warn(const std::string& element, const std::string& problem) const;
 };
 
 // "accessors[3]" — the element names in messages follow the glTF JSON paths.

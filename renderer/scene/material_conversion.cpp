@@ -1,6 +1,7 @@
 #include "material_conversion.hpp"
 
 #include "image_loading.hpp"
+#include "texture_transform.hpp"
 
 #include <tiny_gltf.h>
 
@@ -197,6 +198,20 @@ std::vector<Material> convertMaterials(const LoadContext& context) {
             material.emissiveFactor =
                 glm::vec3(source.emissiveFactor[0], source.emissiveFactor[1], source.emissiveFactor[2]);
         }
+
+        const auto emissiveStrength = source.extensions.find("KHR_materials_emissive_strength");
+        if (emissiveStrength != source.extensions.end()) {
+            const tinygltf::Value& factor =
+                emissiveStrength->second.IsObject() && emissiveStrength->second.Has("emissiveStrength")
+                    ? emissiveStrength->second.Get("emissiveStrength")
+                    : tinygltf::Value(1.0);
+            const double value = factor.IsNumber() ? factor.GetNumberAsDouble() : -1.0;
+            if (!(value >= 0.0 && std::isfinite(value)))
+                context.fail(element + ".extensions.KHR_materials_emissive_strength",
+                             "emissiveStrength is not a finite number of at least 0");
+            material.emissiveFactor *= static_cast<float>(value);
+        }
+        material.uvTransform = materialUvTransform(context, element, source);
 
         deriveBlinnPhong(source, material);
         if (auto strength = extrasNumber(source.extras, "specularStrength")) material.specularStrength = *strength;

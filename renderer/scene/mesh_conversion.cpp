@@ -33,8 +33,10 @@ std::vector<uint32_t> toTriangleList(const LoadContext& context, const std::stri
                                      const std::vector<uint32_t>& order, Topology topology) {
     const std::size_t n = order.size();
     if (topology == Topology::List) {
-        if (n % 3 != 0) context.fail(element, "TRIANGLES with " + std::to_string(n) + " indices, not a multiple of 3");
-        return order;
+        if (n % 3 == 0) return order;
+        context.warn(element, "TRIANGLES with " + std::to_string(n) + " indices, not a multiple of 3: the last " +
+                                  std::to_string(n % 3) + " dropped");
+        return std::vector<uint32_t>(order.begin(), order.end() - static_cast<std::ptrdiff_t>(n % 3));
     }
     if (n < 3) context.fail(element, "triangle strip/fan with only " + std::to_string(n) + " vertices");
     std::vector<uint32_t> list;
@@ -72,8 +74,22 @@ std::vector<float> readMatchingAttribute(const LoadContext& context, const std::
     return values;
 }
 
-std::optional<Primitive> convertPrimitive(const LoadContext& context, const tinygltf::Primitive& source,
-                                          const std::string& element) {
+// KHR_mesh_quantization's integer directions are unit length only to their precision.
+void renormalize(const LoadContext& context, std::optional<int> accessor, std::vector<float>& values,
+                 std::size_t components) {
+    if (!accessor || context.model->accessors[static_cast<std::size_t>(*accessor)].componentType ==
+                         TINYGLTF_COMPONENT_TYPE_FLOAT)
+        return;
+    for (std::size_t i = 0; i + 2 < values.size(); i += components) {
+        const glm::vec3 direction(values[i], values[i + 1], values[i + 2]);
+        const float length = glm::length(direction);
+        if (length <= 0.0f) continue;
+        for (std::size_t c = 0; c < 3; ++c) values[i + c] /= length;
+    }
+}
+
+std::optional<Primitive> convertPrimitive(const LoadContext& context, const std::vector<Material>& materials,
+                                          const tinygltf::Primitive& source, const std::string& element) {
     const auto topology = triangleTopology(source.mode);
     if (!topology) {
         if (isPointOrLineMode(source.mode)) return std::nullopt;
@@ -81,9 +97,12 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const tiny
     }
 
     const auto positionAccessor = attributeAccessor(source, "POSITION");
-    if (!positionAccessor) context.fail(element, "has no POSITION attribute");
+    if (!positionAccessor) {
+        context.warn(element, "has no POSITION attribute; skipped");
+        return std::nullopt;
+    }
     const std::vector<float> positions = readFloatAccessor(context, *positionAccessor, element + ".attributes.POSITION",
-                                                           TINYGLTF_TYPE_VEC3, ComponentRule::FloatOnly);
+                                                           TINYGLTF_TYPE_VEC3, ComponentRule::Position);
     const std::size_t vertexCount = positions.size() / 3;
     if (vertexCount > std::numeric_limits<uint32_t>::max()) {
         context.fail(element, std::to_string(vertexCount) + " vertices do not fit 32-bit indices");
@@ -95,18 +114,20 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const tiny
         }
     }
 
-    const std::vector<float> normals =
+    std::vector<float> normals =
         readMatchingAttribute(context, element, attributeAccessor(source, "NORMAL"), "NORMAL", TINYGLTF_TYPE_VEC3,
-                              ComponentRule::FloatOnly, vertexCount, 3);
-    const std::vector<float> tangents =
+                              ComponentRule::Direction, vertexCount, 3);
+    std::vector<float> tangents =
         readMatchingAttribute(context, element, attributeAccessor(source, "TANGENT"), "TANGENT", TINYGLTF_TYPE_VEC4,
-                              ComponentRule::FloatOnly, vertexCount, 4);
+                              ComponentRule::Direction, vertexCount, 4);
+    renormalize(context, attributeAccessor(source, "NORMAL"), normals, 3);
+    renormalize(context, attributeAccessor(source, "TANGENT"), tangents, 4);
     const std::vector<float> uvs =
         readMatchingAttribute(context, element, attributeAccessor(source, "TEXCOORD_0"), "TEXCOORD_0",
-                              TINYGLTF_TYPE_VEC2, ComponentRule::FloatOrNormalizedUnsigned, vertexCount, 2);
+                              TINYGLTF_TYPE_VEC2, ComponentRule::TexCoord, vertexCount, 2);
     const std::vector<float> atlasUvs =
         readMatchingAttribute(context, element, attributeAccessor(source, "TEXCOORD_1"), "TEXCOORD_1",
-                              TINYGLTF_TYPE_VEC2, ComponentRule::FloatOrNormalizedUnsigned, vertexCount, 2);
+                              TINYGLTF_TYPE_VEC2, ComponentRule::TexCoord, vertexCount, 2);
 
     const auto jointsAccessor = attributeAccessor(source, "JOINTS_0");
     const auto weightsAccessor = attributeAccessor(source, "WEIGHTS_0");
@@ -122,7 +143,7 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const tiny
     }
     const std::vector<float> weights =
         readMatchingAttribute(context, element, weightsAccessor, "WEIGHTS_0", TINYGLTF_TYPE_VEC4,
-                              ComponentRule::FloatOrNormalizedUnsigned, vertexCount, 4);
+                              ComponentRule::Weights, vertexCount, 4);
 
     Primitive primitive;
     if (source.material >= 0 || source.material < -1) {
@@ -162,6 +183,13 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const tiny
         if (!uvs.empty()) vertex.uv = {uvs[v * 2], uvs[v * 2 + 1]};
         vertex.atlasUv = atlasUvs.empty() ? vertex.uv : glm::vec2(atlasUvs[v * 2], atlasUvs[v * 2 + 1]);
     }
+    // The atlas UV stays as the file gives it: a texture transform moves where a texture is
+    // read, not where blood lies. Tangents follow the mapped UVs, so they come after.
+    if (primitive.material >= 0 && !uvs.empty()) {
+        const glm::mat3& map = materials[static_cast<std::size_t>(primitive.material)].uvTransform;
+        if (map != glm::mat3(1.0f))
+            for (Vertex& vertex : primitive.vertices) vertex.uv = glm::vec2(map * glm::vec3(vertex.uv, 1.0f));
+    }
 
     if (!joints.empty()) {
         primitive.joints.resize(vertexCount);
@@ -200,7 +228,7 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const tiny
 
 } // namespace
 
-std::vector<Mesh> convertMeshes(const LoadContext& context) {
+std::vector<Mesh> convertMeshes(const LoadContext& context, const std::vector<Material>& materials) {
     std::vector<Mesh> meshes;
     meshes.reserve(context.model->meshes.size());
     for (std::size_t m = 0; m < context.model->meshes.size(); ++m) {
@@ -209,7 +237,7 @@ std::vector<Mesh> convertMeshes(const LoadContext& context) {
         mesh.name = source.name;
         for (std::size_t p = 0; p < source.primitives.size(); ++p) {
             const std::string element = elementName("meshes", m) + "." + elementName("primitives", p);
-            if (auto primitive = convertPrimitive(context, source.primitives[p], element)) {
+            if (auto primitive = convertPrimitive(context, materials, source.primitives[p], element)) {
                 mesh.primitives.push_back(std::move(*primitive));
             }
         }

@@ -4,6 +4,7 @@
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
 
+#include <cstdio>
 #include <limits>
 
 namespace sw::scene {
@@ -92,6 +93,10 @@ std::optional<int> Scene::firstCameraNode() const {
         return true;
     });
     return found;
+}
+
+void printWarnings(const Scene& scene) {
+    for (const std::string& warning : scene.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
 }
 
 } // namespace sw::scene

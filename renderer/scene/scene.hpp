@@ -102,6 +102,9 @@ struct Material {
     Shading shading = Shading::Standard;
     bool bloodReceiver = false; // extras.blood: blood lands, runs and dries on it (blood_film.frag)
     float swayAmplitude = 0.0f; // extras.sway (m): its vertices swing in the wind (shaders/include/sway.glsl)
+    // KHR_texture_transform of its textures, as a 2D affine map of TEXCOORD_0; the loader
+    // has applied it to the UVs of every primitive drawn with this material.
+    glm::mat3 uvTransform{1.0f};
 };
 
 struct Camera {
@@ -192,6 +195,8 @@ struct Scene {
     std::vector<int> roots; // nodes of the default scene
     std::vector<Skin> skins;
     std::vector<Animation> animations;
+    // What the loader skipped or trimmed and drew without: "<file>: <element>: <problem>".
+    std::vector<std::string> warnings;
 
     int findNode(std::string_view name) const;           // -1 when absent
     int findAnimation(std::string_view name) const;      // -1 when absent
@@ -203,6 +208,9 @@ struct Scene {
 };
 
 // Loads .gltf or .glb; throws LoadError naming the file and the first problem found.
+// What it skips or trims and draws without is in Scene::warnings.
 Scene loadGltf(const std::string& path);
+// Scene::warnings to stderr, one "warning: " line each.
+void printWarnings(const Scene& scene);
 
 } // namespace sw::scene

@@ -115,7 +115,14 @@ std::vector<Light> convertLights(const LoadContext& context) {
         if (source.type == "directional") light.type = LightType::Directional;
         else if (source.type == "point") light.type = LightType::Point;
         else if (source.type == "spot") light.type = LightType::Spot;
-        else context.fail(element, "unknown light type '" + source.type + "'");
+        else {
+            // Nodes refer to lights by index, so the light stays, dark.
+            context.warn(element, "unknown light type '" + source.type + "'; it gives no light");
+            light.type = LightType::Point;
+            light.intensity = 0.0f;
+            lights.push_back(light);
+            continue;
+        }
         if (!source.color.empty()) {
             if (source.color.size() != 3) context.fail(element, "color needs 3 numbers");
             light.color = glm::vec3(source.color[0], source.color[1], source.color[2]);

@@ -40,7 +40,7 @@ AnimationSampler convertSampler(const LoadContext& context, const tinygltf::Anim
     const int components = rotation ? 4 : 3;
     const std::vector<float> values =
         readFloatAccessor(context, source.output, element + ".output", rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3,
-                          rotation ? ComponentRule::FloatOrNormalized : ComponentRule::FloatOnly);
+                          rotation ? ComponentRule::Rotation : ComponentRule::FloatOnly);
     const std::size_t perKey = sampler.interpolation == Interpolation::CubicSpline ? 3 : 1;
     const std::size_t expected = sampler.times.size() * perKey;
     if (values.size() / std::size_t(components) != expected)

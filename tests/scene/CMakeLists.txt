@@ -7,10 +7,18 @@ add_executable(sw_scene_tests
   glb_loading_test.cpp
   vertex_generation_test.cpp
   scene_features_test.cpp
-  skin_animation_test.cpp)
-target_link_libraries(sw_scene_tests PRIVATE sw_scene sw_warnings GTest::gtest_main ${SW_STB_LIBRARY})
+  skin_animation_test.cpp
+  real_world_gltf_test.cpp
+  gltf_doc_test.cpp)
+find_program(SW_GLTFPACK gltfpack REQUIRED) # Debian's gltfpack (ci/packages.txt)
+find_package(meshoptimizer CONFIG REQUIRED) # the tests compress with its encoder
+target_link_libraries(sw_scene_tests PRIVATE sw_scene sw_warnings GTest::gtest_main ${SW_STB_LIBRARY}
+  meshoptimizer::meshoptimizer)
 target_compile_definitions(sw_scene_tests PRIVATE
-  SW_GLTF_SAMPLES_DIR="${SW_SHARED_ROOT}/assets/gltf-samples")
+  SW_GLTF_SAMPLES_DIR="${SW_SHARED_ROOT}/assets/gltf-samples"
+  SW_LEVEL_GLTF="${PROJECT_SOURCE_DIR}/assets/levels/prison_ship.gltf"
+  SW_GLTFPACK="${SW_GLTFPACK}"
+  SW_GLTF_DOC="${PROJECT_SOURCE_DIR}/docs/gltf.md")
 
 # Sanitized: the corpus and random mutations run again under ASan + UBSan (ci/test).
 sw_discover_tests(sw_scene_tests scene

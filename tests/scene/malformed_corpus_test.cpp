@@ -153,17 +153,10 @@ std::vector<CorruptCase> corpus() {
     cases.push_back({"IndicesAsFloat",
                      mutate("Triangle.gltf", [](Json& d) { d["accessors"][0]["componentType"] = 5126; }),
                      {"accessors[0]", "indices"}});
-    cases.push_back({"IndexCountNotMultipleOfThree",
-                     mutate("Triangle.gltf", [](Json& d) { d["accessors"][0]["count"] = 2; }),
-                     {"meshes[0].primitives[0]", "multiple of 3"}});
     cases.push_back({"NormalCountDiffers", mutate("SimpleMeshes.gltf", [](Json& d) {
                          d["accessors"][d["meshes"][0]["primitives"][0]["attributes"]["NORMAL"].get<int>()]["count"] = 2;
                      }),
                      {"NORMAL", "differs from the POSITION count 3"}});
-    cases.push_back({"NoPosition", mutate("Triangle.gltf", [](Json& d) {
-                         d["meshes"][0]["primitives"][0]["attributes"] = Json{{"TEXCOORD_0", 1}};
-                     }),
-                     {"meshes[0].primitives[0]", "POSITION"}});
     cases.push_back({"IndicesAccessorOutOfRange",
                      mutate("Triangle.gltf", [](Json& d) { d["meshes"][0]["primitives"][0]["indices"] = 5; }), {}});
     cases.push_back({"AttributeAccessorOutOfRange", mutate("Triangle.gltf", [](Json& d) {

@@ -1,0 +1,335 @@
+// glTF as exporters and optimisers write it: KHR_mesh_quantization, EXT_meshopt_compression,
+// KHR_texture_transform, KHR_materials_emissive_strength, extensionsRequired, and the
+// output of the real gltfpack run on the samples and the level.
+#include "gltf_test_support.hpp"
+
+#include "scene.hpp"
+
+#include <gtest/gtest.h>
+#include <meshoptimizer.h>
+
+#include <cstdlib>
+#include <numeric>
+
+namespace sw::scene::test {
+namespace {
+
+Scene loadDocument(const Json& document, const std::string& name = "scene.gltf") {
+    TempDir dir;
+    if (name.ends_with(".glb")) writeBytes(dir.file(name), makeGlb(document));
+    else writeJson(dir.file(name), document);
+    return loadGltf(dir.file(name).string());
+}
+
+std::string loadErrorOf(const Json& document, const std::string& name = "scene.gltf") {
+    try {
+        (void)loadDocument(document, name);
+    } catch (const LoadError& error) {
+        return error.what();
+    }
+    return "(loaded)";
+}
+
+void declare(Json& document, const std::string& extension, bool required) {
+    document["extensionsUsed"].push_back(extension);
+    if (required) document["extensionsRequired"].push_back(extension);
+}
+
+// One triangle as gltfpack quantizes it: unnormalized unsigned short positions scaled back
+// by the node, normalized byte normals, normalized unsigned short UVs.
+Json quantizedTriangle(bool declared) {
+    GltfBuilder builder;
+    const uint16_t positions[] = {0, 0, 0, 1000, 0, 0, 0, 1000, 0, 0}; // 3 x VEC3, padded to 4 bytes
+    const int8_t normals[] = {0, 0, 127, 0, 0, 0, 127, 0, 3, 4, 120, 0}; // VEC3 at a 4-byte stride
+    const uint16_t uvs[] = {0, 0, 65535, 0, 0, 65535};
+    const int position = builder.addAccessor(builder.addView(positions, 18), 5123, 3, "VEC3");
+    builder.document()["accessors"][position]["min"] = {0, 0, 0};
+    builder.document()["accessors"][position]["max"] = {1000, 1000, 0};
+    const int normal = builder.addAccessor(builder.addView(normals, sizeof(normals), 4), 5120, 3, "VEC3", true);
+    const int uv = builder.addAccessor(builder.addView(uvs, sizeof(uvs)), 5123, 3, "VEC2", true);
+    const int mesh = builder.addMesh(Json{{"POSITION", position}, {"NORMAL", normal}, {"TEXCOORD_0", uv}});
+    builder.addNode(Json{{"mesh", mesh}, {"scale", {0.002, 0.002, 0.002}}});
+    Json document = builder.finish();
+    if (declared) declare(document, "KHR_mesh_quantization", true);
+    return document;
+}
+
+TEST(MeshQuantization, IntegerAttributesAreDequantizedWhereTheFileDeclaresIt) {
+    const Scene scene = loadDocument(quantizedTriangle(true));
+    const auto& vertices = scene.meshes.at(0).primitives.at(0).vertices;
+    EXPECT_EQ(vertices[1].position, glm::vec3(1000, 0, 0)) << "unnormalized: the node's scale dequantizes";
+    EXPECT_NEAR(scene.worldBounds().max.x, 2.0f, 1e-5f);
+    EXPECT_EQ(vertices[0].normal, glm::vec3(0, 0, 1));
+    EXPECT_NEAR(glm::length(vertices[2].normal), 1.0f, 1e-6f) << "integer directions are made unit length";
+    EXPECT_NEAR(vertices[2].normal.x, 3.0f / std::sqrt(9.0f + 16.0f + 14400.0f), 1e-6f);
+    EXPECT_EQ(vertices[1].uv, glm::vec2(1, 0));
+    EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(MeshQuantization, WithoutTheExtensionIntegerPositionsAreRefusedNamingIt) {
+    const std::string error = loadErrorOf(quantizedTriangle(false));
+    EXPECT_NE(error.find("accessors[0]: componentType 5123 is not allowed for meshes[0].primitives[0].attributes.POSITION "
+                         "unless the file declares KHR_mesh_quantization"),
+              std::string::npos)
+        << error;
+}
+
+TEST(Extensions, ARequiredExtensionThatIsNotDecodedIsRefusedByName) {
+    Json unknown = quantizedTriangle(true);
+    declare(unknown, "EXT_made_up", true);
+    EXPECT_NE(loadErrorOf(unknown).find("extensionsRequired[1]: EXT_made_up is required and not known here"),
+              std::string::npos)
+        << loadErrorOf(unknown);
+    Json draco = quantizedTriangle(true);
+    declare(draco, "KHR_draco_mesh_compression", true);
+    EXPECT_NE(loadErrorOf(draco).find("KHR_draco_mesh_compression is required and not supported"), std::string::npos)
+        << loadErrorOf(draco);
+    Json basis = quantizedTriangle(true);
+    declare(basis, "KHR_texture_basisu", true);
+    EXPECT_NE(loadErrorOf(basis).find("KHR_texture_basisu is required and only ignored here"), std::string::npos)
+        << loadErrorOf(basis);
+}
+
+TEST(Extensions, AnUnknownUsedExtensionIsAWarningAndAKnownIgnoredOneIsNot) {
+    Json document = quantizedTriangle(true);
+    declare(document, "EXT_made_up", false);
+    declare(document, "KHR_materials_specular", false);
+    const Scene scene = loadDocument(document);
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("scene.gltf: extensionsUsed[1]: EXT_made_up is not known here; ignored"),
+              std::string::npos)
+        << scene.warnings[0];
+}
+
+struct TexturedTriangle {
+    GltfBuilder builder;
+    int positions = builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    int uvs = builder.addFloats({0, 0, 1, 0, 0, 1}, "VEC2");
+    TexturedTriangle() {
+        Json& document = builder.document();
+        document["images"] = Json::array({Json{{"uri", dataUri("image/png", encodePng(1, 1, 4, {255, 255, 255, 255}))}}});
+        document["textures"] = Json::array({Json{{"source", 0}}});
+        builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", positions}, {"TEXCOORD_0", uvs}}, -1, -1, 0)}});
+    }
+};
+
+TEST(TextureTransform, TheSpecsExampleMapsTheUvsOntoTheLowerLeftQuadrantTurned) {
+    TexturedTriangle t;
+    const Json transform{{"offset", {0, 1}}, {"rotation", 1.57079632679}, {"scale", {0.5, 0.5}}};
+    t.builder.document()["materials"] = Json::array(
+        {Json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", transform}}}}}}}}});
+    Json document = t.builder.finish();
+    declare(document, "KHR_texture_transform", false);
+    const Scene scene = loadDocument(document);
+    const auto& vertices = scene.meshes[0].primitives[0].vertices;
+    // The extension's README: "only the lower left quadrant of the source image, rotated clockwise 90°".
+    EXPECT_NEAR(glm::distance(vertices[0].uv, glm::vec2(0.0f, 1.0f)), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::distance(vertices[1].uv, glm::vec2(0.0f, 0.5f)), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::distance(vertices[2].uv, glm::vec2(0.5f, 1.0f)), 0.0f, 1e-6f);
+    EXPECT_EQ(vertices[1].atlasUv, glm::vec2(1, 0)) << "the blood atlas keeps the file's UVs";
+    EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(TextureTransform, ATextureWhoseTransformDiffersIsDrawnWithTheBaseColoursAndSaysSo) {
+    TexturedTriangle t;
+    const Json half{{"KHR_texture_transform", {{"scale", {0.5, 0.5}}}}};
+    t.builder.document()["materials"] = Json::array(
+        {Json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"extensions", half}}}}},
+              {"normalTexture", {{"index", 0}}}}});
+    const Scene scene = loadDocument(t.builder.finish());
+    EXPECT_EQ(scene.meshes[0].primitives[0].vertices[1].uv, glm::vec2(0.5f, 0.0f));
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("materials[0].normalTexture: KHR_texture_transform differs from "
+                                     "pbrMetallicRoughness.baseColorTexture's"),
+              std::string::npos)
+        << scene.warnings[0];
+}
+
+TEST(EmissiveStrength, MultipliesTheEmissiveFactorAndRefusesANegativeOne) {
+    TexturedTriangle t;
+    t.builder.document()["materials"] = Json::array(
+        {Json{{"emissiveFactor", {1, 0.5, 0}}, {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4}}}}}}});
+    EXPECT_EQ(loadDocument(t.builder.finish()).materials[0].emissiveFactor, glm::vec3(4, 2, 0));
+    t.builder.document()["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = -1;
+    EXPECT_NE(loadErrorOf(t.builder.finish()).find("materials[0].extensions.KHR_materials_emissive_strength"),
+              std::string::npos);
+}
+
+// A triangle whose positions and indices are meshopt-compressed in buffer 0 and decoded
+// into buffer 1, a fallback without a uri, as gltfpack -cc writes it.
+Json meshoptTriangle() {
+    const float positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const unsigned int indices[] = {0, 1, 2};
+    Bytes compressed(meshopt_encodeVertexBufferBound(3, 12) + meshopt_encodeIndexBufferBound(3, 3));
+    const std::size_t vertexBytes = meshopt_encodeVertexBuffer(compressed.data(), compressed.size(), positions, 3, 12);
+    const std::size_t indexBytes = meshopt_encodeIndexBuffer(compressed.data() + vertexBytes,
+                                                             compressed.size() - vertexBytes, indices, 3);
+    compressed.resize(vertexBytes + indexBytes);
+    auto meshopt = [](std::size_t offset, std::size_t length, int stride, const char* mode) {
+        return Json{{"EXT_meshopt_compression",
+                     {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}, {"byteStride", stride},
+                      {"count", 3}, {"mode", mode}}}};
+    };
+    Json document{{"asset", {{"version", "2.0"}}}};
+    document["buffers"] = Json::array(
+        {Json{{"byteLength", compressed.size()}, {"uri", dataUri("application/octet-stream", compressed)}},
+         Json{{"byteLength", 44}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}});
+    document["bufferViews"] = Json::array(
+        {Json{{"buffer", 1}, {"byteOffset", 0}, {"byteLength", 36}, {"byteStride", 12},
+              {"extensions", meshopt(0, vertexBytes, 12, "ATTRIBUTES")}},
+         Json{{"buffer", 1}, {"byteOffset", 36}, {"byteLength", 6}, {"extensions", meshopt(vertexBytes, indexBytes, 2, "TRIANGLES")}}});
+    document["accessors"] = Json::array(
+        {Json{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+         Json{{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}});
+    document["meshes"] = Json::array({Json{{"primitives", Json::array({Json{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}})}}});
+    document["nodes"] = Json::array({Json{{"mesh", 0}}});
+    declare(document, "EXT_meshopt_compression", true);
+    return document;
+}
+
+class MeshoptFile : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MeshoptFile, CompressedViewsAreDecodedIntoTheirFallbackBuffer) {
+    const Scene scene = loadDocument(meshoptTriangle(), GetParam());
+    const auto& primitive = scene.meshes.at(0).primitives.at(0);
+    ASSERT_EQ(primitive.indices, (std::vector<uint32_t>{0, 1, 2}));
+    EXPECT_EQ(primitive.vertices[1].position, glm::vec3(1, 0, 0));
+    EXPECT_EQ(primitive.vertices[2].position, glm::vec3(0, 1, 0));
+}
+
+TEST_P(MeshoptFile, DamagedOrMisdeclaredDataIsRefusedNamingTheView) {
+    const std::string view = "bufferViews[0].extensions.EXT_meshopt_compression: ";
+    Json damaged = meshoptTriangle();
+    damaged["buffers"][0]["uri"] = dataUri("application/octet-stream", Bytes(dataUriBytes(damaged["buffers"][0]["uri"]).size(), 0xFF));
+    EXPECT_NE(loadErrorOf(damaged, GetParam()).find(view + "ATTRIBUTES data is damaged"), std::string::npos)
+        << loadErrorOf(damaged, GetParam());
+    Json stride = meshoptTriangle();
+    stride["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteStride"] = 6;
+    EXPECT_NE(loadErrorOf(stride, GetParam()).find(view + "ATTRIBUTES needs a byteStride of 4 to 256"), std::string::npos)
+        << loadErrorOf(stride, GetParam());
+    Json overflow = meshoptTriangle();
+    overflow["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["count"] = 4;
+    EXPECT_NE(loadErrorOf(overflow, GetParam()).find(view + "count 4 x byteStride 12 does not fit"), std::string::npos)
+        << loadErrorOf(overflow, GetParam());
+    Json source = meshoptTriangle();
+    source["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteLength"] = 100000;
+    EXPECT_NE(loadErrorOf(source, GetParam()).find(view + "byteOffset 0 + byteLength 100000 exceeds buffer 0"),
+              std::string::npos)
+        << loadErrorOf(source, GetParam());
+    Json mode = meshoptTriangle();
+    mode["bufferViews"][1]["extensions"]["EXT_meshopt_compression"]["mode"] = "STRIPS";
+    EXPECT_NE(loadErrorOf(mode, GetParam()).find("bufferViews[1].extensions.EXT_meshopt_compression: unknown mode 'STRIPS'"),
+              std::string::npos)
+        << loadErrorOf(mode, GetParam());
+}
+
+TEST_P(MeshoptFile, AFallbackBufferClaimingMoreThanTheLimitIsRefusedBeforeAllocating) {
+    Json document = meshoptTriangle();
+    document["buffers"][1]["byteLength"] = uint64_t{1} << 40;
+    EXPECT_NE(loadErrorOf(document, GetParam()).find("buffers[1]: byteLength 1099511627776 without a uri is over the"),
+              std::string::npos)
+        << loadErrorOf(document, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(GltfAndGlb, MeshoptFile, ::testing::Values("scene.gltf", "scene.glb"),
+                         [](const auto& testCase) { return std::string(testCase.param).ends_with(".glb") ? "Glb" : "Gltf"; });
+
+TEST(SpecNotHabit, WhatCannotBeUsedIsSkippedOrTrimmedWithAWarningAndTheRestLoads) {
+    GltfBuilder builder;
+    const int positions = builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    const int fourIndices = builder.addIndices({0, 1, 2, 0});
+    builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", positions}}, fourIndices)}});
+    Json& document = builder.document();
+    document["meshes"][0]["primitives"].push_back(Json{{"attributes", {{"TEXCOORD_0", positions}}}});
+    document["extensionsUsed"] = {"KHR_lights_punctual"};
+    document["extensions"]["KHR_lights_punctual"]["lights"] = Json::array({Json{{"type", "area"}}, Json{{"type", "point"}}});
+    document["nodes"].push_back(Json{{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+    const Scene scene = loadDocument(builder.finish());
+    ASSERT_EQ(scene.meshes.at(0).primitives.size(), 1u) << "the primitive without POSITION is skipped";
+    EXPECT_EQ(scene.meshes[0].primitives[0].indices, (std::vector<uint32_t>{0, 1, 2}));
+    ASSERT_EQ(scene.lights.size(), 2u) << "nodes refer to lights by index";
+    EXPECT_EQ(scene.lights[0].intensity, 0.0f);
+    EXPECT_EQ(scene.lights[1].intensity, 1.0f);
+    const std::vector<std::string> expected{
+        "meshes[0].primitives[0]: TRIANGLES with 4 indices, not a multiple of 3: the last 1 dropped",
+        "meshes[0].primitives[1]: has no POSITION attribute; skipped",
+        "extensions.KHR_lights_punctual.lights[0]: unknown light type 'area'; it gives no light"};
+    ASSERT_EQ(scene.warnings.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i)
+        EXPECT_NE(scene.warnings[i].find(expected[i]), std::string::npos) << scene.warnings[i];
+}
+
+TEST(SpecNotHabit, ABufferWithoutAUriThatNoViewReadsLoadsAndIsNeverAllocated) {
+    GltfBuilder builder;
+    builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3")}})}});
+    Json document = builder.finish();
+    document["buffers"].push_back(Json{{"byteLength", uint64_t{1} << 29}}); // half a GiB, claimed and never read
+    for (const char* name : {"scene.gltf", "scene.glb"}) {
+        const Scene scene = loadDocument(document, name);
+        EXPECT_EQ(scene.meshes.at(0).primitives.size(), 1u) << name;
+    }
+}
+
+// --- the real gltfpack -------------------------------------------------------------------
+
+std::size_t triangles(const Scene& scene) {
+    std::size_t count = 0;
+    for (const Mesh& mesh : scene.meshes)
+        for (const Primitive& primitive : mesh.primitives) count += primitive.indices.size() / 3;
+    return count;
+}
+
+struct PackCase {
+    std::string name;
+    std::filesystem::path source;
+    std::string options; // gltfpack's, beyond -i and -o
+    std::string output;  // file name: .glb or .gltf
+};
+
+std::vector<PackCase> packCases() {
+    std::vector<PackCase> cases;
+    std::vector<std::filesystem::path> sources{std::filesystem::path(SW_LEVEL_GLTF)};
+    for (const char* sample : {"Box.gltf", "BoxTextured.gltf", "BoxAnimated.gltf", "RiggedSimple.gltf",
+                               "SimpleMeshes.gltf", "SimpleSkin.gltf", "Triangle.gltf"})
+        sources.push_back(samplePath(sample));
+    for (const auto& source : sources) {
+        const std::string stem = source.stem().string();
+        cases.push_back({stem + "_default", source, "", "packed.glb"});
+        cases.push_back({stem + "_cc", source, "-cc", "packed.glb"});
+        cases.push_back({stem + "_kn_km_gltf", source, "-kn -km", "packed.gltf"});
+    }
+    return cases;
+}
+
+class GltfpackOutput : public ::testing::TestWithParam<PackCase> {};
+
+// What gltfpack writes loads, with the same triangles in the same place: quantization
+// moves a vertex by at most a step of its grid (14 bits over the mesh by default).
+TEST_P(GltfpackOutput, LoadsWithTheSameTrianglesInTheSamePlace) {
+    const PackCase& pack = GetParam();
+    TempDir dir;
+    const std::filesystem::path output = dir.file(pack.output);
+    const std::string command = std::string(SW_GLTFPACK) + " -i '" + pack.source.string() + "' -o '" +
+                                output.string() + "' " + pack.options + " > '" + dir.file("log").string() + "' 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    // The case tests what it names: gltfpack quantizes unless told not to, and -cc compresses.
+    const Bytes written = readBytes(output);
+    const std::string text(written.begin(), written.end());
+    EXPECT_NE(text.find("KHR_mesh_quantization"), std::string::npos);
+    EXPECT_EQ(text.find("EXT_meshopt_compression") != std::string::npos, pack.options == "-cc");
+    const Scene original = loadGltf(pack.source.string());
+    Scene packed;
+    ASSERT_NO_THROW(packed = loadGltf(output.string())) << pack.name;
+    EXPECT_EQ(triangles(packed), triangles(original));
+    const Bounds a = original.worldBounds(), b = packed.worldBounds();
+    const float extent = glm::length(a.max - a.min);
+    EXPECT_LT(glm::length(a.min - b.min), 1e-3f * extent) << pack.name;
+    EXPECT_LT(glm::length(a.max - b.max), 1e-3f * extent) << pack.name;
+    for (const std::string& warning : packed.warnings) ADD_FAILURE() << "unexpected warning: " << warning;
+}
+
+INSTANTIATE_TEST_SUITE_P(SamplesAndLevel, GltfpackOutput, ::testing::ValuesIn(packCases()),
+                         [](const auto& testCase) { return testCase.param.name; });
+
+} // namespace
+} // namespace sw::scene::test
