@@ -145,9 +145,12 @@ void main() {
 #ifdef PASSES_LOCATION_0
     outWorldPosition = world.xyz;
 #endif
-    outNormal = normalMatrix() * inNormal;
+    // Unit length here, because ps2.0's pixel shader builds the tangent frame from them
+    // unnormalized, and a node may scale its mesh far from 1: gltfpack's quantized
+    // positions come with a node scale of about 1/200.
+    outNormal = normalize(normalMatrix() * inNormal);
 #ifdef USES_TANGENT
-    outTangent = vec4(mat3(draw.model) * inTangent.xyz, inTangent.w);
+    outTangent = vec4(normalize(mat3(draw.model) * inTangent.xyz), inTangent.w);
 #endif
 #if TIER == 20
     outVertexLights = vertexPointLights(normalize(outNormal), world.xyz, 1.0);

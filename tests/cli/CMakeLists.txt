@@ -15,3 +15,10 @@ add_test(NAME cli.bad-inputs
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py $<TARGET_FILE:sweetwater> ${SW_SOURCE_ROOT} ${SW_SHARED_ROOT}
                  ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.bad-inputs PROPERTIES TIMEOUT 900 ENVIRONMENT "${SW_TEST_ENV}")
+# glTF as gltfpack writes it (quantized, meshopt-compressed) renders like the original at
+# every tier, and the Khronos validator accepts what it wrote.
+find_program(SW_GLTFPACK gltfpack REQUIRED)
+add_test(NAME cli.packed-gltf
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/packed_gltf.py $<TARGET_FILE:sweetwater> $<TARGET_FILE:image-compare>
+                 ${SW_GLTFPACK} ${SW_SOURCE_ROOT} ${SW_SHARED_ROOT})
+set_tests_properties(cli.packed-gltf PROPERTIES TIMEOUT 600 ENVIRONMENT "${SW_TEST_ENV}")

@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""CTest cli.packed-gltf: glTF as gltfpack writes it draws like the file it packed.
+
+Each model is packed by Debian's gltfpack twice (quantized, and quantized with
+EXT_meshopt_compression: `-cc`), both as .glb, each with `-ke` because our materials keep
+their Blinn-Phong values and blood flags in extras, which gltfpack drops by default. The
+Khronos validator must report no error on any packed file; then at every tier `sweetwater
+view` renders the original and each packed file headless (no warning, no validation
+message), and the perceptual error of a packed image against the original's
+(`image-compare --error`, the renderer's LDR-FLIP) must stay within BOUND: quantization
+moves a vertex by up to half a step of a 14-bit grid over the mesh and a UV by a 12-bit
+step, which moves edges by a fraction of a pixel.
+
+    packed_gltf.py SWEETWATER IMAGE_COMPARE GLTFPACK SOURCE_ROOT SHARED_ROOT [--report FILE] [--table]
+
+--report writes every measured error as JSON; --table prints docs/gltf.md's table.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+BOUND = 0.025  # mean LDR-FLIP of a packed render against its original's, at any tier
+TIERS = ["ps1.1", "ps2.0", "ps3.0"]
+PACKINGS = {"quantized": ["-ke"], "meshopt": ["-ke", "-cc"]}
+SIZE = ["--width", "240", "--height", "180"]
+
+
+def models(source, shared):
+    return {
+        "prison_ship": os.path.join(source, "assets", "levels", "prison_ship.gltf"),
+        "courtyard": os.path.join(source, "assets", "scenes", "courtyard.gltf"),
+        "blood_wall": os.path.join(source, "assets", "scenes", "blood_wall.gltf"),
+        "BoxTextured": os.path.join(shared, "assets", "gltf-samples", "BoxTextured.gltf"),
+        "RiggedSimple": os.path.join(shared, "assets", "gltf-samples", "RiggedSimple.gltf"),
+    }
+
+
+def run(command, what):
+    result = subprocess.run(command, capture_output=True, text=True, timeout=300)
+    if result.returncode != 0:
+        sys.exit(f"FAIL: {what} exited {result.returncode}: {result.stderr.strip()[-2000:]}")
+    return result
+
+
+def render(sweetwater, gltf, tier, png, work):
+    summary = png + ".json"
+    result = run([sweetwater, "view", gltf, "--headless", "--tier", tier, *SIZE, "--frames", "1",
+                  "--screenshot", png, "--summary", summary], f"view {gltf} --tier {tier}")
+    warnings = [line for line in result.stderr.splitlines() if line.startswith("warning:")]
+    if warnings:
+        sys.exit(f"FAIL: {gltf} at {tier} warned: {warnings}")
+    with open(summary) as f:
+        messages = json.load(f).get("validation_messages", 0)
+    if messages:
+        sys.exit(f"FAIL: {gltf} at {tier}: {messages} validation messages")
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    for name in ("sweetwater", "image_compare", "gltfpack", "source", "shared"):
+        parser.add_argument(name)
+    parser.add_argument("--report")
+    parser.add_argument("--table", action="store_true")
+    options = parser.parse_args()
+    validator = os.path.join(options.source, "tools", "level", "validate_gltf.mjs")
+    rows = []
+    worst = 0.0
+    with tempfile.TemporaryDirectory(prefix="sw-packed-") as work:
+        for model, gltf in models(options.source, options.shared).items():
+            packed = {}
+            for packing, flags in PACKINGS.items():
+                out = os.path.join(work, f"{model}-{packing}.glb")
+                run([options.gltfpack, "-i", gltf, "-o", out, *flags], f"gltfpack {' '.join(flags)} {gltf}")
+                packed[packing] = out
+            run(["node", validator, *packed.values()], f"the glTF validator on {model}'s packed files")
+            for tier in TIERS:
+                reference = os.path.join(work, f"{model}-{tier}.png")
+                render(options.sweetwater, gltf, tier, reference, work)
+                for packing, file in packed.items():
+                    image = os.path.join(work, f"{model}-{packing}-{tier}.png")
+                    render(options.sweetwater, file, tier, image, work)
+                    mean, p95 = map(float, run([options.image_compare, "--error", reference, image],
+                                               "image-compare --error").stdout.split()[:2])
+                    worst = max(worst, mean)
+                    rows.append({"model": model, "packing": packing, "tier": tier, "mean": mean, "p95": p95,
+                                 "original_bytes": os.path.getsize(gltf), "packed_bytes": os.path.getsize(file)})
+                    print(f"{model:13} {packing:9} {tier}: mean {mean:.4f} p95 {p95:.4f}")
+                    if mean > BOUND:
+                        sys.exit(f"FAIL: {model} {packing} at {tier}: mean error {mean:.4f} over {BOUND}")
+    if options.report:
+        with open(options.report, "w") as f:
+            json.dump({"bound": BOUND, "rows": rows}, f, indent=1)
+    if options.table:
+        print_table(rows)
+    print(f"ok: {len(rows)} packed renders, worst mean error {worst:.4f} (bound {BOUND})")
+
+
+def print_table(rows):
+    print("| model | gltfpack | file size against the original | " + " | ".join(f"error at {t}" for t in TIERS) + " |")
+    print("|---|---|---:|" + "---:|" * len(TIERS))
+    groups = {}
+    for row in rows:
+        groups.setdefault((row["model"], row["packing"]), []).append(row)
+    for (model, packing), group in groups.items():
+        errors = {row["tier"]: row["mean"] for row in group}
+        flags = " ".join(PACKINGS[packing])
+        size = f"{group[0]['packed_bytes']:,} / {group[0]['original_bytes']:,} bytes ({group[0]['packed_bytes'] / group[0]['original_bytes']:.2f})"
+        print(f"| {model} | `{flags}` | {size} | " + " | ".join(f"{errors[t]:.4f}" for t in TIERS) + " |")
+
+
+if __name__ == "__main__":
+    main()
