@@ -17,6 +17,17 @@ add_custom_command(
           ${SW_SPIRV_HEADERS_DIR}/spirv/unified1/GLSL.std.450.h
   COMMENT "Generating SPIR-V opcode names for sw_tiers")
 
+# Each core instruction's operand layout (which operands are ids, which literals or enums),
+# from the grammar of the same SPIRV-Headers.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(SW_SPIRV_GRAMMAR ${SW_SPIRV_HEADERS_DIR}/spirv/unified1/spirv.core.grammar.json)
+add_custom_command(
+  OUTPUT ${SW_TIERS_GENERATED_DIR}/spirv_operands.inc
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/generate_spirv_operands.py
+          ${SW_SPIRV_GRAMMAR} ${SW_TIERS_GENERATED_DIR}/spirv_operands.inc
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/generate_spirv_operands.py ${SW_SPIRV_GRAMMAR}
+  COMMENT "Generating SPIR-V operand layouts for sw_tiers")
+
 add_library(sw_tiers STATIC
   src/tier.cpp
   src/limits.cpp
@@ -24,13 +35,15 @@ add_library(sw_tiers STATIC
   src/spirv_names.cpp
   src/spirv_module.cpp
   src/spirv_operands.cpp
+  src/spirv_grammar.cpp
   src/value_flow.cpp
   src/control_flow.cpp
   src/resource_usage.cpp
   src/temporaries.cpp
   src/analyzer.cpp
   src/report_format.cpp
-  ${SW_TIERS_GENERATED_DIR}/spirv_names.inc)
+  ${SW_TIERS_GENERATED_DIR}/spirv_names.inc
+  ${SW_TIERS_GENERATED_DIR}/spirv_operands.inc)
 target_include_directories(sw_tiers
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${SW_SPIRV_HEADERS_DIR} ${SW_TIERS_GENERATED_DIR})

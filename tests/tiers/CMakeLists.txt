@@ -8,9 +8,12 @@ add_executable(sw_tiers_tests
   malformed_spirv_test.cpp
   tier_names_test.cpp
   report_format_test.cpp
-  variants_file_test.cpp)
+  variants_file_test.cpp
+  real_world_spirv_test.cpp)
+find_program(SW_SPIRV_VAL spirv-val REQUIRED) # Debian: spirv-tools
 target_link_libraries(sw_tiers_tests PRIVATE sw_tiers sw_tierc_core sw_shader_compiler GTest::gtest_main sw_warnings)
-target_compile_definitions(sw_tiers_tests PRIVATE SW_TIERS_TEST_SHADERS="${SW_SOURCE_ROOT}/shaders/tests/tiers")
+target_compile_definitions(sw_tiers_tests PRIVATE SW_TIERS_TEST_SHADERS="${SW_SOURCE_ROOT}/shaders/tests/tiers"
+  SW_SPIRV_VAL="${SW_SPIRV_VAL}")
 # Sanitized: the malformed and fuzzed SPIR-V cases (and the rest) run again under
 # ASan + UBSan (ci/test).
 sw_discover_tests(sw_tiers_tests tiers PROPERTIES LABELS sanitized)

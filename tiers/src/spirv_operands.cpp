@@ -1,5 +1,6 @@
 #include "spirv_operands.hpp"
 
+#include "spirv_grammar.hpp"
 #include "spirv_names.hpp"
 
 #include <spirv/unified1/spirv.hpp>
@@ -66,8 +67,10 @@ std::vector<uint32_t> valueOperands(const SpirvModule& module, const Instruction
             const uint32_t maskIndex = imageOperandsIndex(in.opcode);
             range(0, maskIndex);
             range(maskIndex + 1, count);
+        } else if (const auto grammarIds = grammarIdOperands(module, in)) {
+            for (const uint32_t id : *grammarIds) addChecked(module, ids, id);
         } else {
-            range(0, count);
+            range(0, count); // an opcode newer than the grammar: every operand taken for an id
         }
         break;
     }
