@@ -2,10 +2,12 @@
 
 #include "image_loading.hpp"
 #include "load_context.hpp"
+#include "checked_math.hpp"
 #include "meshopt_views.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdio>
@@ -207,7 +209,7 @@ struct PatchedJson {
 
 constexpr const char* kPlaceholderUri = "data:application/octet-stream;base64,AA==";
 
-std::optional<PatchedJson> patchUnbackedBuffers(const std::string& path, JsonSpan json, bool glbWithBin) {
+std::optional<PatchedJson> patchUnbackedBuffers(JsonSpan json, bool glbWithBin) {
     nlohmann::json document = nlohmann::json::parse(json.data, json.data + json.size, nullptr, false);
     if (!document.is_object() || !document.contains("buffers") || !document["buffers"].is_array()) return std::nullopt;
     PatchedJson patched;
@@ -217,18 +219,46 @@ std::optional<PatchedJson> patchUnbackedBuffers(const std::string& path, JsonSpa
         if (!buffer.is_object() || buffer.contains("uri")) continue;
         const auto& length = buffer.contains("byteLength") ? buffer["byteLength"] : nlohmann::json();
         if (!length.is_number_unsigned()) continue; // tinygltf names the problem
-        const uint64_t byteLength = length.get<uint64_t>();
-        if (byteLength > kMaxFileBytes) {
-            failFile(path, elementName("buffers", i) + ": byteLength " + std::to_string(byteLength) +
-                               " without a uri is over the " + std::to_string(kMaxFileBytes) + "-byte limit");
-        }
-        patched.buffers.push_back({i, byteLength});
+        patched.buffers.push_back({i, length.get<uint64_t>()});
         buffer["uri"] = kPlaceholderUri;
         buffer["byteLength"] = 1;
     }
     if (patched.buffers.empty()) return std::nullopt;
     patched.text = document.dump();
     return patched;
+}
+
+// A buffer with no uri has no data of its own: only EXT_meshopt_compression views may lie
+// in it (the decoder fills them). It gets zeros as far as those views reach, never past
+// what it declares, and all such buffers together no more than the file limit, so a
+// small file cannot claim gigabytes.
+void giveUnbackedBuffersBytes(const std::string& path, tinygltf::Model& model,
+                              const std::vector<UnbackedBuffer>& buffers) {
+    uint64_t total = 0;
+    std::vector<uint64_t> reaches;
+    for (const UnbackedBuffer& buffer : buffers) {
+        if (buffer.index >= model.buffers.size()) failFile(path, "tinygltf read fewer buffers than the JSON holds");
+        uint64_t reach = 0;
+        for (std::size_t v = 0; v < model.bufferViews.size(); ++v) {
+            const auto& view = model.bufferViews[v];
+            if (view.buffer != static_cast<int>(buffer.index)) continue;
+            if (!view.extensions.count("EXT_meshopt_compression")) {
+                failFile(path, elementName("bufferViews", v) + ": buffer " + std::to_string(buffer.index) +
+                                   " has no uri, so no data to read, and the view is not EXT_meshopt_compression");
+            }
+            const auto end = checkedAdd(view.byteOffset, view.byteLength);
+            reach = std::max(reach, std::min(end.value_or(buffer.byteLength), buffer.byteLength));
+        }
+        total += reach;
+        if (total > kMaxFileBytes) {
+            failFile(path, elementName("buffers", buffer.index) + ": the buffers without a uri need " +
+                               std::to_string(total) + " bytes for their compressed views, over the " +
+                               std::to_string(kMaxFileBytes) + "-byte limit");
+        }
+        reaches.push_back(reach);
+    }
+    for (std::size_t i = 0; i < buffers.size(); ++i)
+        model.buffers[buffers[i].index].data.assign(static_cast<std::size_t>(reaches[i]), 0);
 }
 
 void appendLe32(std::vector<unsigned char>& bytes, uint32_t value) {
@@ -285,7 +315,7 @@ ParsedDocument parseGltfDocument(const std::string& path) {
     gltf.SetImageLoader(&loadImageChecked, &imageState);
 
     const bool glbWithBin = hasGlbMagic && kGlbHeaderBytes + kGlbChunkHeaderBytes + json.size < bytes.size();
-    const std::optional<PatchedJson> patched = patchUnbackedBuffers(path, json, glbWithBin);
+    const std::optional<PatchedJson> patched = patchUnbackedBuffers(json, glbWithBin);
     if (patched && hasGlbMagic) bytes = replaceGlbJson(bytes, json, patched->text);
     const JsonSpan parsedJson = patched ? JsonSpan{patched->text.data(), patched->text.size()} : json;
 
@@ -306,18 +336,7 @@ ParsedDocument parseGltfDocument(const std::string& path) {
         if (message.find("json.exception") != std::string::npos) message = "invalid JSON: " + message;
         failFile(path, message);
     }
-    if (patched) {
-        // Bytes only for a buffer some view lies in; one that nothing reads stays empty.
-        for (const UnbackedBuffer& buffer : patched->buffers) {
-            auto& data = document.model.buffers[buffer.index].data;
-            data.clear();
-            for (const auto& view : document.model.bufferViews) {
-                if (view.buffer != static_cast<int>(buffer.index)) continue;
-                data.assign(static_cast<std::size_t>(buffer.byteLength), 0);
-                break;
-            }
-        }
-    }
+    if (patched) giveUnbackedBuffersBytes(path, document.model, patched->buffers);
     decodeMeshoptViews(path, document.model);
     return document;
 }

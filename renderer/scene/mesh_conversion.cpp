@@ -88,6 +88,23 @@ void renormalize(const LoadContext& context, std::optional<int> accessor, std::v
     }
 }
 
+// A zero or non-finite normal would make every tier's normalize a NaN across the
+// triangle; it points along +Z instead, and the file hears of it once.
+void replaceDegenerateNormals(const LoadContext& context, const std::string& element, std::vector<float>& normals) {
+    std::size_t replaced = 0;
+    for (std::size_t i = 0; i + 2 < normals.size(); i += 3) {
+        const glm::vec3 normal(normals[i], normals[i + 1], normals[i + 2]);
+        const float length = glm::length(normal);
+        if (std::isfinite(length) && length > 1e-12f) continue;
+        normals[i] = normals[i + 1] = 0.0f;
+        normals[i + 2] = 1.0f;
+        ++replaced;
+    }
+    if (replaced)
+        context.warn(element + ".attributes.NORMAL", std::to_string(replaced) +
+                                                          " normals of zero length or not finite; they point along +Z");
+}
+
 std::optional<Primitive> convertPrimitive(const LoadContext& context, const std::vector<Material>& materials,
                                           const tinygltf::Primitive& source, const std::string& element) {
     const auto topology = triangleTopology(source.mode);
@@ -121,6 +138,7 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const std:
         readMatchingAttribute(context, element, attributeAccessor(source, "TANGENT"), "TANGENT", TINYGLTF_TYPE_VEC4,
                               ComponentRule::Direction, vertexCount, 4);
     renormalize(context, attributeAccessor(source, "NORMAL"), normals, 3);
+    replaceDegenerateNormals(context, element, normals);
     renormalize(context, attributeAccessor(source, "TANGENT"), tangents, 4);
     const std::vector<float> uvs =
         readMatchingAttribute(context, element, attributeAccessor(source, "TEXCOORD_0"), "TEXCOORD_0",
@@ -187,8 +205,16 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const std:
     // read, not where blood lies. Tangents follow the mapped UVs, so they come after.
     if (primitive.material >= 0 && !uvs.empty()) {
         const glm::mat3& map = materials[static_cast<std::size_t>(primitive.material)].uvTransform;
-        if (map != glm::mat3(1.0f))
+        if (map != glm::mat3(1.0f)) {
             for (Vertex& vertex : primitive.vertices) vertex.uv = glm::vec2(map * glm::vec3(vertex.uv, 1.0f));
+            // The atlas is then read from TEXCOORD_0 as stored, which is not where this surface's
+            // chart lies: gltfpack drops a TEXCOORD_1 no texture reads, and stores TEXCOORD_0
+            // quantized behind such a map.
+            if (atlasUvs.empty() && materials[static_cast<std::size_t>(primitive.material)].bloodReceiver)
+                context.warn(element, "takes blood but has no TEXCOORD_1, and its TEXCOORD_0 is mapped by "
+                                      "KHR_texture_transform: the blood atlas reads TEXCOORD_0 as stored, so its blood "
+                                      "may land in another surface's place (gltfpack drops an unused TEXCOORD_1)");
+        }
     }
 
     if (!joints.empty()) {

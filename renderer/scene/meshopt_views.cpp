@@ -51,6 +51,7 @@ void decodeView(const Fail& fail, tinygltf::Model& model, tinygltf::BufferView& 
     const uint64_t sourceLength = unsignedField(extension, "byteLength", std::nullopt, fail);
     const uint64_t stride = unsignedField(extension, "byteStride", std::nullopt, fail);
     const uint64_t count = unsignedField(extension, "count", std::nullopt, fail);
+    if (!extension.Has("mode")) fail("has no 'mode'");
     const std::string mode = stringField(extension, "mode", "", fail);
     const std::string filter = stringField(extension, "filter", "NONE", fail);
 
@@ -72,6 +73,12 @@ void decodeView(const Fail& fail, tinygltf::Model& model, tinygltf::BufferView& 
         fail("count " + std::to_string(count) + " x byteStride " + std::to_string(stride) +
              " does not fit the view's " + std::to_string(view.byteLength) + " bytes in buffer " +
              std::to_string(view.buffer) + " (" + std::to_string(target.size()) + " bytes)");
+
+    if (sourceIndex == static_cast<uint64_t>(view.buffer) && sourceOffset < *targetEnd && view.byteOffset < *sourceEnd)
+        fail("the compressed bytes overlap the view they decode into");
+    // The filters read 16-bit words in place.
+    if (filter != "NONE" && view.byteOffset % 4 != 0)
+        fail("a filtered view must start on a 4-byte boundary, not at byteOffset " + std::to_string(view.byteOffset));
 
     unsigned char* destination = target.data() + view.byteOffset;
     const unsigned char* compressed = source.data() + sourceOffset;

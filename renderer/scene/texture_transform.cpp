@@ -40,10 +40,12 @@ std::optional<glm::mat3> transformOf(const LoadContext& context, const std::stri
             context.fail(element, "'rotation' is not a finite number");
         rotation = value.GetNumberAsDouble();
     }
-    if (transform.Has("texCoord") && transform.Get("texCoord").IsNumber() &&
-        transform.Get("texCoord").GetNumberAsInt() != texCoord)
-        context.warn(element, "texCoord " + std::to_string(transform.Get("texCoord").GetNumberAsInt()) +
-                                  " is not used: every texture is drawn with TEXCOORD_0");
+    // The override, where it is given, names the set the texture reads.
+    const int set = transform.Has("texCoord") && transform.Get("texCoord").IsNumber()
+                        ? transform.Get("texCoord").GetNumberAsInt()
+                        : texCoord;
+    if (set != 0)
+        context.warn(element, "texCoord " + std::to_string(set) + " is not used: every texture is drawn with TEXCOORD_0");
     const float c = static_cast<float>(std::cos(rotation));
     const float s = static_cast<float>(std::sin(rotation));
     // translation x rotation x scale, column by column; the extension's own example (offset

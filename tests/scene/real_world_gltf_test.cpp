@@ -223,12 +223,62 @@ TEST_P(MeshoptFile, DamagedOrMisdeclaredDataIsRefusedNamingTheView) {
         << loadErrorOf(mode, GetParam());
 }
 
-TEST_P(MeshoptFile, AFallbackBufferClaimingMoreThanTheLimitIsRefusedBeforeAllocating) {
+TEST_P(MeshoptFile, AFallbackBufferGetsBytesOnlyAsFarAsItsCompressedViewsReach) {
     Json document = meshoptTriangle();
-    document["buffers"][1]["byteLength"] = uint64_t{1} << 40;
-    EXPECT_NE(loadErrorOf(document, GetParam()).find("buffers[1]: byteLength 1099511627776 without a uri is over the"),
+    document["buffers"][1]["byteLength"] = uint64_t{1} << 40; // a TiB declared; 44 bytes used
+    EXPECT_EQ(loadDocument(document, GetParam()).meshes.at(0).primitives.at(0).indices.size(), 3u);
+}
+
+TEST_P(MeshoptFile, FallbackBuffersReachingPastTheLimitTogetherAreRefusedBeforeAllocating) {
+    Json document = meshoptTriangle();
+    const uint64_t big = uint64_t{600} << 20; // two of these and the first 42 bytes pass the 1 GiB limit
+    for (int i = 0; i < 2; ++i) {
+        document["buffers"].push_back(Json{{"byteLength", big}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+        Json view = document["bufferViews"][0];
+        view["buffer"] = document["buffers"].size() - 1;
+        view["byteLength"] = big;
+        document["bufferViews"].push_back(view);
+    }
+    EXPECT_NE(loadErrorOf(document, GetParam()).find("buffers[3]: the buffers without a uri need 1258291242 bytes"),
               std::string::npos)
         << loadErrorOf(document, GetParam());
+}
+
+TEST_P(MeshoptFile, AnUncompressedViewIntoABufferWithoutAUriIsRefusedNamingIt) {
+    Json document = meshoptTriangle();
+    document["bufferViews"][1].erase("extensions");
+    EXPECT_NE(loadErrorOf(document, GetParam()).find("bufferViews[1]: buffer 1 has no uri, so no data to read, and the "
+                                                     "view is not EXT_meshopt_compression"),
+              std::string::npos)
+        << loadErrorOf(document, GetParam());
+}
+
+TEST_P(MeshoptFile, OctahedralNormalsDecodeToTheDirectionsEncoded) {
+    Json document = meshoptTriangle();
+    const float directions[] = {0, 0, 1, 0, 0.6f, 0.8f, 0, 0, -0.48f, 0.6f, 0.64f, 0};
+    uint8_t filtered[12];
+    meshopt_encodeFilterOct(filtered, 3, 4, 8, directions);
+    Bytes compressed(meshopt_encodeVertexBufferBound(3, 4));
+    compressed.resize(meshopt_encodeVertexBuffer(compressed.data(), compressed.size(), filtered, 3, 4));
+    Bytes buffer0 = dataUriBytes(document["buffers"][0]["uri"]);
+    const std::size_t offset = buffer0.size();
+    buffer0.insert(buffer0.end(), compressed.begin(), compressed.end());
+    document["buffers"][0] = Json{{"byteLength", buffer0.size()}, {"uri", dataUri("application/octet-stream", buffer0)}};
+    document["buffers"][1]["byteLength"] = 56;
+    document["bufferViews"].push_back(
+        Json{{"buffer", 1}, {"byteOffset", 44}, {"byteLength", 12}, {"byteStride", 4},
+             {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", compressed.size()},
+                                                          {"byteStride", 4}, {"count", 3}, {"mode", "ATTRIBUTES"},
+                                                          {"filter", "OCTAHEDRAL"}}}}}});
+    document["accessors"].push_back(Json{{"bufferView", 2}, {"componentType", 5120}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}});
+    document["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 2;
+    declare(document, "KHR_mesh_quantization", true);
+    const Scene scene = loadDocument(document, GetParam());
+    const auto& vertices = scene.meshes.at(0).primitives.at(0).vertices;
+    for (std::size_t v = 0; v < 3; ++v) {
+        const glm::vec3 expected(directions[v * 4], directions[v * 4 + 1], directions[v * 4 + 2]);
+        EXPECT_GT(glm::dot(vertices[v].normal, expected), 0.999f) << "vertex " << v; // 8-bit octahedral: about 1 degree
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(GltfAndGlb, MeshoptFile, ::testing::Values("scene.gltf", "scene.glb"),
@@ -259,15 +309,40 @@ TEST(SpecNotHabit, WhatCannotBeUsedIsSkippedOrTrimmedWithAWarningAndTheRestLoads
         EXPECT_NE(scene.warnings[i].find(expected[i]), std::string::npos) << scene.warnings[i];
 }
 
-TEST(SpecNotHabit, ABufferWithoutAUriThatNoViewReadsLoadsAndIsNeverAllocated) {
+TEST(SpecNotHabit, ABufferWithoutAUriThatNoViewReadsLoadsWhateverItsLength) {
     GltfBuilder builder;
     builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3")}})}});
     Json document = builder.finish();
-    document["buffers"].push_back(Json{{"byteLength", uint64_t{1} << 29}}); // half a GiB, claimed and never read
+    document["buffers"].push_back(Json{{"byteLength", uint64_t{1} << 40}}); // a TiB claimed, never read, never allocated
     for (const char* name : {"scene.gltf", "scene.glb"}) {
         const Scene scene = loadDocument(document, name);
         EXPECT_EQ(scene.meshes.at(0).primitives.size(), 1u) << name;
     }
+}
+
+TEST(SpecNotHabit, ANormalOfZeroLengthPointsAlongZWithAWarning) {
+    GltfBuilder builder;
+    const int positions = builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    const int normals = builder.addFloats({0, 0, 0, 0, 1, 0, 0, 1, 0}, "VEC3");
+    builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", positions}, {"NORMAL", normals}})}});
+    const Scene scene = loadDocument(builder.finish());
+    EXPECT_EQ(scene.meshes[0].primitives[0].vertices[0].normal, glm::vec3(0, 0, 1));
+    EXPECT_EQ(scene.meshes[0].primitives[0].vertices[1].normal, glm::vec3(0, 1, 0));
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("meshes[0].primitives[0].attributes.NORMAL: 1 normals of zero length"),
+              std::string::npos)
+        << scene.warnings[0];
+}
+
+TEST(TextureTransform, ABloodReceiverWithoutTexcoord1WhoseUvsAreMappedIsWarnedOf) {
+    TexturedTriangle t;
+    t.builder.document()["materials"] = Json::array(
+        {Json{{"extras", {{"blood", true}}},
+              {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {4, 4}}}}}}}}}}}});
+    const Scene scene = loadDocument(t.builder.finish());
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("meshes[0].primitives[0]: takes blood but has no TEXCOORD_1"), std::string::npos)
+        << scene.warnings[0];
 }
 
 // --- the real gltfpack -------------------------------------------------------------------
