@@ -103,7 +103,7 @@ Settings parseSettings(std::string_view jsonText, const std::string& source) {
     json root;
     try {
         root = json::parse(jsonText);
-    } catch (const json::parse_error& error) {
+    } catch (const json::exception& error) { // parse_error, and out_of_range for a number past double
         throw SettingsError(source + ": not valid JSON: " + error.what());
     }
     if (!root.is_object()) throw SettingsError(source + ": the settings must be a JSON object");

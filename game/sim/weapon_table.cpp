@@ -104,7 +104,7 @@ WeaponTable parseWeaponTable(std::string_view jsonText, const std::string& sourc
     json document;
     try {
         document = json::parse(jsonText);
-    } catch (const json::parse_error& error) {
+    } catch (const json::exception& error) { // parse_error, and out_of_range for a number past double
         throw WeaponTableError(sourceName + ": not valid JSON: " + error.what());
     }
     if (!document.is_object()) throw WeaponTableError(sourceName + ": the top level must be an object");

@@ -81,7 +81,7 @@ ParticleEffect parseParticleEffect(const std::string& text, const std::string& s
     json root;
     try {
         root = json::parse(text);
-    } catch (const json::parse_error& error) {
+    } catch (const json::exception& error) { // parse_error, and out_of_range for a number past double
         throw EffectError(source + ": not JSON: " + error.what());
     }
     if (!root.is_object()) throw EffectError(source + ": the effect must be a JSON object");
@@ -97,7 +97,7 @@ ParticleEffect parseParticleEffect(const std::string& text, const std::string& s
     if (blend == "additive") effect.blend = ParticleBlend::Additive;
     else if (blend == "alpha") effect.blend = ParticleBlend::Alpha;
     else read.fail("blend", "must be \"additive\" or \"alpha\", got \"" + blend + "\"");
-    if (read.has("rate")) effect.rate = read.number("rate", 0.0, kHuge);
+    if (read.has("rate")) effect.rate = static_cast<double>(read.number("rate", 0.0, kHuge));
     if (read.has("burst")) effect.burst = static_cast<uint32_t>(read.number("burst", 0.0, kHuge));
     if (effect.rate == 0.0 && effect.burst == 0) read.fail("rate", "rate and burst are both 0: the effect emits nothing");
     effect.lifetime = read.range("lifetime", 1e-3, kHuge);
@@ -137,7 +137,7 @@ gpu::ParticleEmitter emitterFor(const ParticleEffect& effect, std::array<float, 
     e.originX = origin[0];
     e.originY = origin[1];
     e.originZ = origin[2];
-    e.coneCos = static_cast<float>(std::cos(double{effect.coneDegrees} * 3.14159265358979 / 180.0));
+    e.coneCos = static_cast<float>(std::cos(static_cast<double>(effect.coneDegrees) * 3.14159265358979 / 180.0));
     e.dirX = effect.direction[0];
     e.dirY = effect.direction[1];
     e.dirZ = effect.direction[2];

@@ -110,6 +110,8 @@ TEST(Settings, PartialFilesKeepTheDefaultsForWhatTheyOmit) {
 
 TEST(Settings, BrokenFilesNameTheFileAndTheField) {
     EXPECT_NE(errorOf("{\"video\": ").find("test.json: not valid JSON"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"video": {"width": 1e999}})").find("test.json: not valid JSON"), std::string::npos)
+        << "a number past double is nlohmann's out_of_range, not a parse_error";
     EXPECT_NE(errorOf("[]").find("must be a JSON object"), std::string::npos);
     EXPECT_NE(errorOf(R"({"video": {"width": 3}})").find("test.json: video.width: 3 is outside"), std::string::npos);
     EXPECT_NE(errorOf(R"({"video": {"width": 1280.5}})").find("video.width: must be a whole number"), std::string::npos);

@@ -82,6 +82,12 @@ TEST(WeaponTable, SyntaxErrorsAndMissingFilesNameTheFile) {
         EXPECT_NE(std::string(error.what()).find("broken.json: not valid JSON"), std::string::npos) << error.what();
     }
     try {
+        parseWeaponTable("{ \"version\": 1e999 }", "huge.json");
+        FAIL() << "parsed a number past double";
+    } catch (const WeaponTableError& error) { // nlohmann's out_of_range, which ci/fuzz found escaping
+        EXPECT_NE(std::string(error.what()).find("huge.json: not valid JSON"), std::string::npos) << error.what();
+    }
+    try {
         loadWeaponTable("/nonexistent/weapons.json");
         FAIL() << "loaded a missing file";
     } catch (const WeaponTableError& error) {

@@ -80,6 +80,7 @@ TEST(ParticleEffects, ErrorsNameTheFileAndTheField) {
     struct Case { std::string text, mention; };
     const Case cases[] = {
         {"{not json", "edited.json: not JSON"},
+        {with("drag", "1e999"), "edited.json: not JSON"}, // past double: nlohmann's out_of_range (ci/fuzz found it)
         {with("drag", "-1"), "edited.json: field 'drag': must be in [0"},
         {with("blend", "\"glow\""), "field 'blend': must be \"additive\" or \"alpha\""},
         {with("lifetime", "[2, 1]"), "field 'lifetime': min is above max"},
