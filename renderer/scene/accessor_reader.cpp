@@ -245,6 +245,19 @@ std::vector<T> readAccessor(const LoadContext& context, int accessorIndex, const
 
 } // namespace
 
+uint64_t accessorCount(const LoadContext& context, int accessorIndex, const std::string& user) {
+    return accessorAt(context, accessorIndex, user).count;
+}
+
+void requireCountWithin(const LoadContext& context, int accessorIndex, const std::string& user, uint64_t limit,
+                        const char* what) {
+    const uint64_t count = accessorCount(context, accessorIndex, user);
+    if (count > limit)
+        context.fail(elementName("accessors", static_cast<std::size_t>(accessorIndex)),
+                     "count " + std::to_string(count) + " for " + user + " is over the limit of " +
+                         std::to_string(limit) + " " + what);
+}
+
 std::vector<float> readFloatAccessor(const LoadContext& context, int accessorIndex, const std::string& user,
                                      int requiredType, ComponentRule rule) {
     const auto& accessor = accessorAt(context, accessorIndex, user);

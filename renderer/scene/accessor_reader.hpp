@@ -2,6 +2,7 @@
 // Reads accessors into plain arrays after checking every byte they touch lies in
 // its buffer view and buffer, with 64-bit overflow-checked size arithmetic.
 #include "load_context.hpp"
+#include "load_limits.hpp"
 
 #include <cstdint>
 #include <string>
@@ -9,10 +10,6 @@
 
 namespace sw::scene::detail {
 
-// An accessor without a buffer view reads as zeros (glTF 2.0 §3.6.2.1); its count is
-// then not backed by file bytes, so it is capped to keep a hostile count from
-// allocating without limit.
-constexpr uint64_t kMaxElementsWithoutStorage = uint64_t{1} << 24;
 
 // Which component types an accessor may have where it is read: glTF 2.0's table of
 // attributes and animation outputs, widened by KHR_mesh_quantization's where the
@@ -25,6 +22,13 @@ enum class ComponentRule {
     Weights,   // WEIGHTS_n: float, normalized unsigned byte/short
     Rotation,  // animation rotations: float, or any normalized byte/short
 };
+
+// The accessor's element count, its index checked, before anything is read or allocated.
+uint64_t accessorCount(const LoadContext& context, int accessorIndex, const std::string& user);
+// Fails "accessors[i]: count N for <user> is over the limit of M <what>" (load_limits.hpp)
+// before the accessor is read.
+void requireCountWithin(const LoadContext& context, int accessorIndex, const std::string& user, uint64_t limit,
+                        const char* what);
 
 // Returns count * components floats, normalised integers mapped to [0,1] / [-1,1].
 // `user` names the referencing element for messages about the index itself,

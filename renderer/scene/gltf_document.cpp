@@ -2,6 +2,7 @@
 
 #include "image_loading.hpp"
 #include "load_context.hpp"
+#include "load_limits.hpp"
 #include "checked_math.hpp"
 #include "meshopt_views.hpp"
 
@@ -19,11 +20,6 @@
 namespace sw::scene::detail {
 namespace {
 
-// tinygltf takes lengths as unsigned int; 1 GiB is far beyond any scene we render
-// and keeps a hostile .bin reference from pulling in arbitrary amounts of memory.
-constexpr uint64_t kMaxFileBytes = uint64_t{1} << 30;
-// tinygltf converts extras recursively; a deeply nested document would exhaust the stack.
-constexpr int kMaxJsonDepth = 256;
 
 constexpr uint32_t kGlbMagic = 0x46546C67;     // "glTF"
 constexpr uint32_t kGlbChunkJson = 0x4E4F534A; // "JSON"
@@ -124,7 +120,7 @@ JsonSpan checkGlbLayout(const std::string& path, const std::vector<unsigned char
 }
 
 void checkJsonNesting(const std::string& path, JsonSpan json) {
-    int depth = 0;
+    uint64_t depth = 0;
     bool inString = false;
     bool escaped = false;
     for (std::size_t i = 0; i < json.size; ++i) {

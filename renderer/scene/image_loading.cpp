@@ -49,7 +49,7 @@ bool loadImageChecked(tinygltf::Image* image, int imageIndex, std::string* err, 
         const char* reason = stbi_failure_reason();
         return reject(std::string("cannot decode image data (") + (reason ? reason : "unknown format") + ")");
     }
-    if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide ||
+    if (width <= 0 || height <= 0 || uint64_t(width) > kMaxImageSide || uint64_t(height) > kMaxImageSide ||
         uint64_t(width) * uint64_t(height) > kMaxImagePixels) {
         return reject("image size " + std::to_string(width) + "x" + std::to_string(height) +
                       " exceeds the limit (" + std::to_string(kMaxImageSide) + " per side, " +

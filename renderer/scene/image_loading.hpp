@@ -1,6 +1,7 @@
 #pragma once
 // Image decoding: a tinygltf image callback that bounds-checks before decoding,
 // and the conversion of whatever stb_image produced into RGBA8.
+#include "load_limits.hpp"
 #include "scene.hpp"
 
 #include <tiny_gltf.h>
@@ -9,10 +10,8 @@
 
 namespace sw::scene::detail {
 
-// Largest image we decode. stb_image itself accepts 2^24 per side, which would let
-// a 100-byte file ask for terabytes.
-constexpr int kMaxImageSide = 16384;
-constexpr uint64_t kMaxImagePixels = uint64_t{1} << 26; // 64 Mpixel, 256 MiB as RGBA8
+// Images are decoded within kMaxImageSide and kMaxImagePixels (load_limits.hpp):
+// stb_image itself accepts 2^24 a side, which would let a 100-byte file ask for terabytes.
 
 struct ImageLoadState {
     const tinygltf::Model* model = nullptr; // the model being parsed: its buffers are filled before images

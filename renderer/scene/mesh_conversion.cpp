@@ -1,6 +1,7 @@
 #include "mesh_conversion.hpp"
 
 #include "accessor_reader.hpp"
+#include "load_limits.hpp"
 #include "vertex_generation.hpp"
 
 #include <tiny_gltf.h>
@@ -62,16 +63,15 @@ std::optional<int> attributeAccessor(const tinygltf::Primitive& primitive, const
 // Reads an optional attribute and checks it has one element per position.
 std::vector<float> readMatchingAttribute(const LoadContext& context, const std::string& element,
                                          std::optional<int> accessor, const char* name, int type,
-                                         ComponentRule rule, std::size_t vertexCount, std::size_t components) {
+                                         ComponentRule rule, std::size_t vertexCount) {
     if (!accessor) return {};
     const std::string user = element + ".attributes." + name;
-    std::vector<float> values = readFloatAccessor(context, *accessor, user, type, rule);
-    if (values.size() / components != vertexCount) {
+    if (accessorCount(context, *accessor, user) != vertexCount) {
         context.fail(elementName("accessors", static_cast<std::size_t>(*accessor)),
-                     "count " + std::to_string(values.size() / components) + " for " + user +
+                     "count " + std::to_string(accessorCount(context, *accessor, user)) + " for " + user +
                          " differs from the POSITION count " + std::to_string(vertexCount));
     }
-    return values;
+    return readFloatAccessor(context, *accessor, user, type, rule);
 }
 
 // KHR_mesh_quantization's integer directions are unit length only to their precision.
@@ -118,6 +118,7 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const std:
         context.warn(element, "has no POSITION attribute; skipped");
         return std::nullopt;
     }
+    requireCountWithin(context, *positionAccessor, element + ".attributes.POSITION", kMaxVertices, "vertices");
     const std::vector<float> positions = readFloatAccessor(context, *positionAccessor, element + ".attributes.POSITION",
                                                            TINYGLTF_TYPE_VEC3, ComponentRule::Position);
     const std::size_t vertexCount = positions.size() / 3;
@@ -133,19 +134,19 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const std:
 
     std::vector<float> normals =
         readMatchingAttribute(context, element, attributeAccessor(source, "NORMAL"), "NORMAL", TINYGLTF_TYPE_VEC3,
-                              ComponentRule::Direction, vertexCount, 3);
+                              ComponentRule::Direction, vertexCount);
     std::vector<float> tangents =
         readMatchingAttribute(context, element, attributeAccessor(source, "TANGENT"), "TANGENT", TINYGLTF_TYPE_VEC4,
-                              ComponentRule::Direction, vertexCount, 4);
+                              ComponentRule::Direction, vertexCount);
     renormalize(context, attributeAccessor(source, "NORMAL"), normals, 3);
     replaceDegenerateNormals(context, element, normals);
     renormalize(context, attributeAccessor(source, "TANGENT"), tangents, 4);
     const std::vector<float> uvs =
         readMatchingAttribute(context, element, attributeAccessor(source, "TEXCOORD_0"), "TEXCOORD_0",
-                              TINYGLTF_TYPE_VEC2, ComponentRule::TexCoord, vertexCount, 2);
+                              TINYGLTF_TYPE_VEC2, ComponentRule::TexCoord, vertexCount);
     const std::vector<float> atlasUvs =
         readMatchingAttribute(context, element, attributeAccessor(source, "TEXCOORD_1"), "TEXCOORD_1",
-                              TINYGLTF_TYPE_VEC2, ComponentRule::TexCoord, vertexCount, 2);
+                              TINYGLTF_TYPE_VEC2, ComponentRule::TexCoord, vertexCount);
 
     const auto jointsAccessor = attributeAccessor(source, "JOINTS_0");
     const auto weightsAccessor = attributeAccessor(source, "WEIGHTS_0");
@@ -153,15 +154,16 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const std:
         context.fail(element, std::string("has ") + (jointsAccessor ? "JOINTS_0 without WEIGHTS_0" : "WEIGHTS_0 without JOINTS_0"));
     std::vector<uint32_t> joints;
     if (jointsAccessor) {
-        joints = readJointAccessor(context, *jointsAccessor, element + ".attributes.JOINTS_0");
-        if (joints.size() / 4 != vertexCount)
+        if (accessorCount(context, *jointsAccessor, element + ".attributes.JOINTS_0") != vertexCount)
             context.fail(elementName("accessors", static_cast<std::size_t>(*jointsAccessor)),
-                         "count " + std::to_string(joints.size() / 4) + " for " + element +
-                             ".attributes.JOINTS_0 differs from the POSITION count " + std::to_string(vertexCount));
+                         "count " + std::to_string(accessorCount(context, *jointsAccessor, element + ".attributes.JOINTS_0")) +
+                             " for " + element + ".attributes.JOINTS_0 differs from the POSITION count " +
+                             std::to_string(vertexCount));
+        joints = readJointAccessor(context, *jointsAccessor, element + ".attributes.JOINTS_0");
     }
     const std::vector<float> weights =
         readMatchingAttribute(context, element, weightsAccessor, "WEIGHTS_0", TINYGLTF_TYPE_VEC4,
-                              ComponentRule::Weights, vertexCount, 4);
+                              ComponentRule::Weights, vertexCount);
 
     Primitive primitive;
     if (source.material >= 0 || source.material < -1) {
@@ -174,6 +176,7 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const std:
 
     std::vector<uint32_t> order;
     if (source.indices >= 0) {
+        requireCountWithin(context, source.indices, element + ".indices", kMaxIndices, "indices");
         order = readIndexAccessor(context, source.indices, element + ".indices");
         for (std::size_t i = 0; i < order.size(); ++i) {
             if (order[i] >= vertexCount) {

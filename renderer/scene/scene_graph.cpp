@@ -1,6 +1,7 @@
 #include "scene_graph.hpp"
 
 #include "extras_json.hpp"
+#include "load_limits.hpp"
 
 #include <tiny_gltf.h>
 
@@ -141,6 +142,8 @@ std::vector<Light> convertLights(const LoadContext& context) {
 void convertNodeHierarchy(const LoadContext& context, Scene& scene) {
     const auto& sourceNodes = context.model->nodes;
     const std::size_t nodeCount = sourceNodes.size();
+    if (nodeCount > kMaxNodes)
+        context.fail("nodes", std::to_string(nodeCount) + " nodes, over the limit of " + std::to_string(kMaxNodes));
     scene.nodes.assign(nodeCount, Node{});
 
     for (std::size_t i = 0; i < nodeCount; ++i) {

@@ -1,6 +1,7 @@
 #include "skin_animation.hpp"
 
 #include "accessor_reader.hpp"
+#include "load_limits.hpp"
 
 #include <tiny_gltf.h>
 
@@ -12,8 +13,6 @@
 namespace sw::scene::detail {
 namespace {
 
-// More joints than any real character and than one vertex's 16-bit index reaches.
-constexpr std::size_t kMaxJoints = 1024;
 
 void checkNode(const LoadContext& context, const std::string& element, const char* what, int node, std::size_t count) {
     if (node < 0 || static_cast<std::size_t>(node) >= count)
@@ -29,6 +28,9 @@ AnimationSampler convertSampler(const LoadContext& context, const tinygltf::Anim
     else if (source.interpolation == "CUBICSPLINE") sampler.interpolation = Interpolation::CubicSpline;
     else context.fail(element, "unknown interpolation '" + source.interpolation + "'");
 
+    requireCountWithin(context, source.input, element + ".input", kMaxAnimationKeys, "keys");
+    requireCountWithin(context, source.output, element + ".output",
+                       3 * accessorCount(context, source.input, element + ".input"), "values (three a key at most)");
     sampler.times = readFloatAccessor(context, source.input, element + ".input", TINYGLTF_TYPE_SCALAR, ComponentRule::FloatOnly);
     for (std::size_t k = 0; k < sampler.times.size(); ++k) {
         const float t = sampler.times[k];

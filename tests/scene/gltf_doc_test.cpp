@@ -1,12 +1,15 @@
 // docs/gltf.md's extension table says what the loader does with each extension; the
 // loader's table (gltf_extensions.cpp) is the truth, and the two must agree.
 #include "gltf_extensions.hpp"
+#include "load_limits.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <map>
 #include <regex>
+#include <sstream>
+#include <string>
 
 namespace sw::scene::detail {
 namespace {
@@ -39,6 +42,23 @@ TEST(GltfDoc, ListsEveryKnownExtensionAsTheLoaderTreatsIt) {
         documented.erase(it);
     }
     for (const auto& [name, word] : documented) ADD_FAILURE() << name << " is in docs/gltf.md but not in the loader's table";
+}
+
+std::string withThousands(uint64_t value) {
+    std::string digits = std::to_string(value);
+    for (int at = static_cast<int>(digits.size()) - 3; at > 0; at -= 3) digits.insert(static_cast<std::size_t>(at), ",");
+    return digits;
+}
+
+TEST(GltfDoc, ListsEveryLoadLimit) {
+    std::ifstream doc(SW_GLTF_DOC);
+    ASSERT_TRUE(doc) << "cannot read " << SW_GLTF_DOC;
+    std::stringstream text;
+    text << doc.rdbuf();
+    for (const LoadLimit& limit : kLoadLimits) {
+        const std::string row = "| " + std::string(limit.name) + " | " + withThousands(limit.value) + " |";
+        EXPECT_NE(text.str().find(row), std::string::npos) << "docs/gltf.md lacks the row: " << row;
+    }
 }
 
 } // namespace

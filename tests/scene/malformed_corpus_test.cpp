@@ -120,11 +120,16 @@ std::vector<CorruptCase> corpus() {
                          d["accessors"][0]["count"] = std::numeric_limits<uint64_t>::max();
                      }),
                      {}});
-    cases.push_back({"AccessorHugeCountWithoutView", mutate("Triangle.gltf", [](Json& d) {
-                         d["accessors"][1].erase("bufferView");
-                         d["accessors"][1]["count"] = uint64_t{1} << 40;
+    cases.push_back({"AccessorHugeCountWithoutView", mutate("SimpleSkin.gltf", [](Json& d) {
+                         // Inverse bind matrices: no limit of their own before they are read.
+                         const int matrices = d["skins"][0]["inverseBindMatrices"].get<int>();
+                         d["accessors"][matrices].erase("bufferView");
+                         d["accessors"][matrices]["count"] = uint64_t{1} << 25;
                      }),
-                     {"accessors[1]", "without a bufferView"}});
+                     {"accessors[", "without a bufferView"}});
+    cases.push_back({"TooManyVertices", mutate("Triangle.gltf", [](Json& d) { d["accessors"][1]["count"] = uint64_t{1} << 40; }),
+                     {"accessors[1]", "count 1099511627776 for meshes[0].primitives[0].attributes.POSITION is over the "
+                                      "limit of 16777216 vertices"}});
     cases.push_back({"AccessorBufferViewOutOfRange",
                      mutate("Triangle.gltf", [](Json& d) { d["accessors"][1]["bufferView"] = 9; }),
                      {"accessors[1]", "bufferView 9"}});
