@@ -120,7 +120,7 @@ JsonSpan checkGlbLayout(const std::string& path, const std::vector<unsigned char
 }
 
 void checkJsonNesting(const std::string& path, JsonSpan json) {
-    uint64_t depth = 0;
+    int64_t depth = 0; // signed: a stray closing bracket must not wrap it
     bool inString = false;
     bool escaped = false;
     for (std::size_t i = 0; i < json.size; ++i) {
@@ -133,7 +133,7 @@ void checkJsonNesting(const std::string& path, JsonSpan json) {
         }
         if (c == '"') inString = true;
         else if (c == '{' || c == '[') {
-            if (++depth > kMaxJsonDepth) failFile(path, "JSON nests deeper than " + std::to_string(kMaxJsonDepth));
+            if (++depth > static_cast<int64_t>(kMaxJsonDepth)) failFile(path, "JSON nests deeper than " + std::to_string(kMaxJsonDepth));
         } else if (c == '}' || c == ']') --depth;
     }
 }

@@ -40,6 +40,9 @@ std::vector<uint32_t> toTriangleList(const LoadContext& context, const std::stri
         return std::vector<uint32_t>(order.begin(), order.end() - static_cast<std::ptrdiff_t>(n % 3));
     }
     if (n < 3) context.fail(element, "triangle strip/fan with only " + std::to_string(n) + " vertices");
+    if ((n - 2) * 3 > kMaxIndices)
+        context.fail(element, "a strip or fan of " + std::to_string(n) + " indices makes " + std::to_string((n - 2) * 3) +
+                                  " as a list, over the limit of " + std::to_string(kMaxIndices) + " indices");
     std::vector<uint32_t> list;
     list.reserve((n - 2) * 3);
     for (std::size_t i = 0; i + 2 < n; ++i) {
@@ -242,7 +245,13 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const std:
 
     // glTF 2.0 §3.7.2.1: without normals, tangents are ignored too.
     const bool haveNormals = !normals.empty();
-    if (!haveNormals) generateFlatNormals(primitive);
+    if (!haveNormals) {
+        // Flat normals give every index a vertex of its own.
+        if (primitive.indices.size() > kMaxVertices)
+            context.fail(element, "flat normals would need " + std::to_string(primitive.indices.size()) +
+                                      " vertices, over the limit of " + std::to_string(kMaxVertices));
+        generateFlatNormals(primitive);
+    }
     if (!haveNormals || tangents.empty()) generateTangents(primitive, !uvs.empty());
 
     if (!primitive.vertices.empty()) {

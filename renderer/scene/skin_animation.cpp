@@ -82,6 +82,8 @@ std::vector<Skin> convertSkins(const LoadContext& context, const Scene& scene) {
         skin.skeleton = source.skeleton;
         skin.inverseBindMatrices.assign(skin.joints.size(), glm::mat4(1.0f));
         if (source.inverseBindMatrices != -1) {
+            requireCountWithin(context, source.inverseBindMatrices, element + ".inverseBindMatrices", kMaxJoints,
+                               "matrices");
             const std::vector<float> matrices = readMatrixAccessor(context, source.inverseBindMatrices, element + ".inverseBindMatrices");
             if (matrices.size() / 16 < skin.joints.size())
                 context.fail(element, "inverseBindMatrices has " + std::to_string(matrices.size() / 16) + " matrices for " +

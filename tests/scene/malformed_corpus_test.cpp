@@ -120,13 +120,13 @@ std::vector<CorruptCase> corpus() {
                          d["accessors"][0]["count"] = std::numeric_limits<uint64_t>::max();
                      }),
                      {}});
-    cases.push_back({"AccessorHugeCountWithoutView", mutate("SimpleSkin.gltf", [](Json& d) {
-                         // Inverse bind matrices: no limit of their own before they are read.
+    cases.push_back({"InverseBindMatricesPastTheJointLimit", mutate("SimpleSkin.gltf", [](Json& d) {
+                         // Zeros without a bufferView: a GiB of floats claimed in a few bytes.
                          const int matrices = d["skins"][0]["inverseBindMatrices"].get<int>();
                          d["accessors"][matrices].erase("bufferView");
-                         d["accessors"][matrices]["count"] = uint64_t{1} << 25;
+                         d["accessors"][matrices]["count"] = uint64_t{1} << 24;
                      }),
-                     {"accessors[", "without a bufferView"}});
+                     {"accessors[", "skins[0].inverseBindMatrices is over the limit of 1024 matrices"}});
     cases.push_back({"TooManyVertices", mutate("Triangle.gltf", [](Json& d) { d["accessors"][1]["count"] = uint64_t{1} << 40; }),
                      {"accessors[1]", "count 1099511627776 for meshes[0].primitives[0].attributes.POSITION is over the "
                                       "limit of 16777216 vertices"}});

@@ -35,7 +35,8 @@ def main():
             return f"E{enum_index[kind]}"
         if category == "BitEnum":
             return f"B{enum_index[kind]}"
-        return SIMPLE[kind]
+        # A literal kind newer than this table is one word or more: "l" keeps ids out of it.
+        return SIMPLE.get(kind, "l")
 
     def tokens(operands):
         return " ".join(token(o["kind"]) + o.get("quantifier", "") for o in operands)
