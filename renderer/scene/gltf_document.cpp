@@ -332,6 +332,7 @@ ParsedDocument parseGltfDocument(const std::string& path) {
         if (message.find("json.exception") != std::string::npos) message = "invalid JSON: " + message;
         failFile(path, message);
     }
+    document.undecodableImages = std::move(imageState.undecodable);
     if (patched) giveUnbackedBuffersBytes(path, document.model, patched->buffers);
     decodeMeshoptViews(path, document.model);
     return document;

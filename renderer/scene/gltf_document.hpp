@@ -5,6 +5,7 @@
 // checked here before tinygltf sees it.
 #include <tiny_gltf.h>
 
+#include <map>
 #include <string>
 
 namespace sw::scene::detail {
@@ -12,6 +13,7 @@ namespace sw::scene::detail {
 struct ParsedDocument {
     tinygltf::Model model;
     std::string warnings; // tinygltf's warnings, one per line; used to explain a missing image
+    std::map<int, std::string> undecodableImages; // index -> why: drawn white (ImageLoadState)
 };
 
 ParsedDocument parseGltfDocument(const std::string& path);

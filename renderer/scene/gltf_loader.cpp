@@ -23,7 +23,7 @@ Scene loadGltf(const std::string& path) {
         detail::checkExtensions(context);
         context.meshQuantization = detail::usesExtension(context, "KHR_mesh_quantization");
 
-        scene.images = detail::convertImages(context, document.warnings);
+        scene.images = detail::convertImages(context, document.warnings, document.undecodableImages);
         scene.samplers = detail::convertSamplers(context);
         scene.textures = detail::convertTextures(context);
         scene.materials = detail::convertMaterials(context);

@@ -44,10 +44,15 @@ bool loadImageChecked(tinygltf::Image* image, int imageIndex, std::string* err, 
     }
     if (bytes == nullptr || size <= 0) return reject("image data is empty");
 
+    // What cannot be decoded is skipped, not refused: the rest of the file still draws.
+    auto skip = [&](const std::string& problem) {
+        state.undecodable[imageIndex] = problem;
+        return true;
+    };
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(bytes, size, &width, &height, &channels)) {
         const char* reason = stbi_failure_reason();
-        return reject(std::string("cannot decode image data (") + (reason ? reason : "unknown format") + ")");
+        return skip(std::string("cannot decode image data (") + (reason ? reason : "unknown format") + ")");
     }
     if (width <= 0 || height <= 0 || uint64_t(width) > kMaxImageSide || uint64_t(height) > kMaxImageSide ||
         uint64_t(width) * uint64_t(height) > kMaxImagePixels) {
@@ -64,9 +69,16 @@ bool loadImageChecked(tinygltf::Image* image, int imageIndex, std::string* err, 
         const char* reason = stbi_failure_reason();
         std::string problem = "cannot decode image data";
         if (reason) problem += std::string(" (") + reason + ")";
-        return reject(problem);
+        return skip(problem);
     }
     return true;
+}
+
+Image whiteImage() {
+    Image image;
+    image.width = image.height = 1;
+    image.rgba8 = {255, 255, 255, 255};
+    return image;
 }
 
 bool convertToRgba8(const tinygltf::Image& source, Image& target, std::string& problem) {

@@ -6,6 +6,7 @@
 
 #include <tiny_gltf.h>
 
+#include <map>
 #include <string>
 
 namespace sw::scene::detail {
@@ -16,11 +17,17 @@ namespace sw::scene::detail {
 struct ImageLoadState {
     const tinygltf::Model* model = nullptr; // the model being parsed: its buffers are filled before images
     std::string failure;                    // "images[i]: ..." of the first image that failed
+    // Images whose bytes no decoder here reads (a format stb_image lacks, or damaged data),
+    // by index, with the reason: the scene draws them white, as if untextured, and warns.
+    std::map<int, std::string> undecodable;
 };
 
 // Signature of tinygltf::LoadImageDataFunction; user_data is an ImageLoadState.
 bool loadImageChecked(tinygltf::Image* image, int imageIndex, std::string* err, std::string* warn, int requiredWidth,
                       int requiredHeight, const unsigned char* bytes, int size, void* userData);
+
+// The stand-in for an undecodable image: one white texel.
+Image whiteImage();
 
 // Converts a decoded tinygltf image (1-4 channels, 8 or 16 bits) to RGBA8.
 // Returns false when the pixel data does not match the declared size.

@@ -104,12 +104,18 @@ void deriveBlinnPhong(const tinygltf::Material& source, Material& material) {
 
 } // namespace
 
-std::vector<Image> convertImages(const LoadContext& context, const std::string& parseWarnings) {
+std::vector<Image> convertImages(const LoadContext& context, const std::string& parseWarnings,
+                                 const std::map<int, std::string>& undecodable) {
     std::vector<Image> images;
     images.reserve(context.model->images.size());
     for (std::size_t i = 0; i < context.model->images.size(); ++i) {
         const auto& source = context.model->images[i];
         const std::string element = elementName("images", i);
+        if (const auto skipped = undecodable.find(static_cast<int>(i)); skipped != undecodable.end()) {
+            context.warn(element, skipped->second + "; drawn white, as if untextured");
+            images.push_back(whiteImage());
+            continue;
+        }
         if (source.image.empty()) {
             // tinygltf keeps going, with only a warning, when an external image cannot be read.
             std::string problem = source.uri.empty() ? std::string("has no image data")

@@ -2,13 +2,16 @@
 // Images, samplers, textures and materials, with every cross reference checked.
 #include "load_context.hpp"
 
+#include <map>
 #include <string>
 
 namespace sw::scene::detail {
 
 // `parseWarnings` is tinygltf's warning text: it explains why an external image
 // has no pixels (tinygltf only warns when the file is missing).
-std::vector<Image> convertImages(const LoadContext& context, const std::string& parseWarnings);
+// An image in `undecodable` (index -> why) becomes one white texel, with a warning.
+std::vector<Image> convertImages(const LoadContext& context, const std::string& parseWarnings,
+                                 const std::map<int, std::string>& undecodable);
 std::vector<Sampler> convertSamplers(const LoadContext& context);
 std::vector<Texture> convertTextures(const LoadContext& context);
 std::vector<Material> convertMaterials(const LoadContext& context);

@@ -238,22 +238,6 @@ std::vector<CorruptCase> corpus() {
     cases.push_back({"MissingExternalImage",
                      mutate("BoxTextured.gltf", [](Json& d) { d["images"][0]["uri"] = "no-such-image.png"; }),
                      {"images[0]", "no-such-image.png"}});
-    cases.push_back({"CorruptImageBytes", mutate("BoxTextured.gltf", [](Json& d) {
-                         d["images"][0]["uri"] = dataUri("image/png", Bytes(64, 0x5A));
-                     }),
-                     {"images[0]", "cannot decode"}});
-    cases.push_back({"TruncatedPng", mutate("BoxTextured.gltf", [](Json& d) {
-                         Bytes png = dataUriBytes(d["images"][0]["uri"].get<std::string>());
-                         png.resize(png.size() / 2);
-                         d["images"][0]["uri"] = dataUri("image/png", png);
-                     }),
-                     {"images[0]"}});
-    cases.push_back({"CorruptExternalImageFile", [](const TempDir& dir) {
-                         writeBytes(dir.file("broken.png"), Bytes(100, 0x11));
-                         return mutatedSample(dir, "BoxTextured.gltf", "model.gltf",
-                                              [](Json& d) { d["images"][0]["uri"] = "broken.png"; });
-                     },
-                     {"images[0]", "cannot decode"}});
     cases.push_back({"ImageBufferViewPastBuffer", mutate("BoxTextured.gltf", [](Json& d) {
                          d["images"][0].erase("uri");
                          d["images"][0]["bufferView"] = 0;

@@ -9,6 +9,7 @@
 #include <meshoptimizer.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <numeric>
 
 namespace sw::scene::test {
@@ -343,6 +344,47 @@ TEST(TextureTransform, ABloodReceiverWithoutTexcoord1WhoseUvsAreMappedIsWarnedOf
     ASSERT_EQ(scene.warnings.size(), 1u);
     EXPECT_NE(scene.warnings[0].find("meshes[0].primitives[0]: takes blood but has no TEXCOORD_1"), std::string::npos)
         << scene.warnings[0];
+}
+
+TEST(SpecNotHabit, AnImageNoDecoderReadsIsDrawnWhiteWithAWarning) {
+    struct Case {
+        const char* name;
+        Bytes bytes;
+        const char* mime;
+    };
+    Bytes png = encodePng(2, 2, 4, Bytes(16, 200));
+    Bytes truncated(png.begin(), png.begin() + static_cast<std::ptrdiff_t>(png.size() / 2));
+    const Case cases[] = {{"bytes of no format stb_image knows", Bytes(64, 0x5A), "image/png"},
+                          {"a truncated PNG", truncated, "image/png"}};
+    for (const Case& c : cases) {
+        TexturedTriangle t;
+        t.builder.document()["images"][0]["uri"] = dataUri(c.mime, c.bytes);
+        t.builder.document()["materials"] = Json::array({Json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+        const Scene scene = loadDocument(t.builder.finish());
+        ASSERT_EQ(scene.images.size(), 1u) << c.name;
+        EXPECT_EQ(scene.images[0].width, 1u) << c.name;
+        EXPECT_EQ(scene.images[0].rgba8, (std::vector<uint8_t>{255, 255, 255, 255})) << c.name;
+        ASSERT_EQ(scene.warnings.size(), 1u) << c.name;
+        EXPECT_NE(scene.warnings[0].find("images[0]: cannot decode image data"), std::string::npos) << scene.warnings[0];
+        EXPECT_NE(scene.warnings[0].find("drawn white, as if untextured"), std::string::npos) << scene.warnings[0];
+    }
+}
+
+TEST(SpecNotHabit, AGltfBufferDataUriAndAGlbPaddedAfterItsChunksLoad) {
+    GltfBuilder builder;
+    builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3")}})}});
+    Json document = builder.finish();
+    const Bytes bin = dataUriBytes(document["buffers"][0]["uri"]);
+    document["buffers"][0]["uri"] = dataUri("application/gltf-buffer", bin);
+    EXPECT_EQ(loadDocument(document).meshes.at(0).primitives.size(), 1u);
+
+    TempDir dir;
+    Bytes glb = makeGlb(builder.finish());
+    glb.insert(glb.end(), 8, 0); // padding after the BIN chunk, inside the header's length
+    const uint32_t length = static_cast<uint32_t>(glb.size());
+    std::memcpy(glb.data() + 8, &length, sizeof length);
+    writeBytes(dir.file("padded.glb"), glb);
+    EXPECT_EQ(loadGltf(dir.file("padded.glb").string()).meshes.at(0).primitives.size(), 1u);
 }
 
 // --- the real gltfpack -------------------------------------------------------------------
