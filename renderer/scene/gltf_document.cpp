@@ -238,9 +238,9 @@ void giveUnbackedBuffersBytes(const std::string& path, tinygltf::Model& model,
         for (std::size_t v = 0; v < model.bufferViews.size(); ++v) {
             const auto& view = model.bufferViews[v];
             if (view.buffer != static_cast<int>(buffer.index)) continue;
-            if (!view.extensions.count("EXT_meshopt_compression")) {
+            if (!view.extensions.count(kMeshoptExtension)) {
                 failFile(path, elementName("bufferViews", v) + ": buffer " + std::to_string(buffer.index) +
-                                   " has no uri, so no data to read, and the view is not EXT_meshopt_compression");
+                                   " has no uri, so no data to read, and the view is not " + kMeshoptExtension);
             }
             const auto end = checkedAdd(view.byteOffset, view.byteLength);
             reach = std::max(reach, std::min(end.value_or(buffer.byteLength), buffer.byteLength));

@@ -63,17 +63,24 @@ std::optional<int> attributeAccessor(const tinygltf::Primitive& primitive, const
     return it->second;
 }
 
+// An attribute has one element per position; checked before it is read, so a count no
+// bytes back is never allocated.
+void requireOnePerVertex(const LoadContext& context, int accessor, const std::string& user, std::size_t vertexCount) {
+    const uint64_t count = accessorCount(context, accessor, user);
+    if (count != vertexCount) {
+        context.fail(elementName("accessors", static_cast<std::size_t>(accessor)),
+                     "count " + std::to_string(count) + " for " + user + " differs from the POSITION count " +
+                         std::to_string(vertexCount));
+    }
+}
+
 // Reads an optional attribute and checks it has one element per position.
 std::vector<float> readMatchingAttribute(const LoadContext& context, const std::string& element,
                                          std::optional<int> accessor, const char* name, int type,
                                          ComponentRule rule, std::size_t vertexCount) {
     if (!accessor) return {};
     const std::string user = element + ".attributes." + name;
-    if (accessorCount(context, *accessor, user) != vertexCount) {
-        context.fail(elementName("accessors", static_cast<std::size_t>(*accessor)),
-                     "count " + std::to_string(accessorCount(context, *accessor, user)) + " for " + user +
-                         " differs from the POSITION count " + std::to_string(vertexCount));
-    }
+    requireOnePerVertex(context, *accessor, user, vertexCount);
     return readFloatAccessor(context, *accessor, user, type, rule);
 }
 
@@ -157,11 +164,7 @@ std::optional<Primitive> convertPrimitive(const LoadContext& context, const std:
         context.fail(element, std::string("has ") + (jointsAccessor ? "JOINTS_0 without WEIGHTS_0" : "WEIGHTS_0 without JOINTS_0"));
     std::vector<uint32_t> joints;
     if (jointsAccessor) {
-        if (accessorCount(context, *jointsAccessor, element + ".attributes.JOINTS_0") != vertexCount)
-            context.fail(elementName("accessors", static_cast<std::size_t>(*jointsAccessor)),
-                         "count " + std::to_string(accessorCount(context, *jointsAccessor, element + ".attributes.JOINTS_0")) +
-                             " for " + element + ".attributes.JOINTS_0 differs from the POSITION count " +
-                             std::to_string(vertexCount));
+        requireOnePerVertex(context, *jointsAccessor, element + ".attributes.JOINTS_0", vertexCount);
         joints = readJointAccessor(context, *jointsAccessor, element + ".attributes.JOINTS_0");
     }
     const std::vector<float> weights =

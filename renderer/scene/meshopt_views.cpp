@@ -12,7 +12,6 @@
 namespace sw::scene::detail {
 namespace {
 
-constexpr const char* kExtension = "EXT_meshopt_compression";
 // meshoptimizer's vertex codec takes elements of 4 to 256 bytes in steps of 4.
 constexpr uint64_t kMaxVertexStride = 256;
 
@@ -120,9 +119,9 @@ void decodeView(const Fail& fail, tinygltf::Model& model, tinygltf::BufferView& 
 void decodeMeshoptViews(const std::string& path, tinygltf::Model& model) {
     for (std::size_t i = 0; i < model.bufferViews.size(); ++i) {
         auto& view = model.bufferViews[i];
-        const auto extension = view.extensions.find(kExtension);
+        const auto extension = view.extensions.find(kMeshoptExtension);
         if (extension == view.extensions.end()) continue;
-        decodeView(Fail{path, elementName("bufferViews", i) + ".extensions." + kExtension}, model, view,
+        decodeView(Fail{path, elementName("bufferViews", i) + ".extensions." + kMeshoptExtension}, model, view,
                    extension->second);
     }
 }

@@ -12,6 +12,8 @@ class Model;
 
 namespace sw::scene::detail {
 
+inline constexpr const char* kMeshoptExtension = "EXT_meshopt_compression";
+
 // Throws LoadError("<path>: bufferViews[i].extensions.EXT_meshopt_compression: ...")
 // for a range outside its buffer, a stride or count the mode forbids, or damaged data.
 void decodeMeshoptViews(const std::string& path, tinygltf::Model& model);
