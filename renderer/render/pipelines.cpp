@@ -61,13 +61,13 @@ VkPipeline ScenePipelines::lit(LitVariant variant) {
     variant.spotLights = variant.spotLights && variant.pointLights > 0 && tier_ == tiers::Tier::PS30;
     if (const auto it = lit_.find(variant); it != lit_.end()) return it->second.get();
     const VariantKey key{tier_, variant.features, variant.pointLights, variant.spotLights, extraPasses_};
-    const bool ramp = (variant.features & kRampShading) != 0;
-    const vk::ShaderCode vertex = shaders_.get({ramp ? "ramp.vert" : "lit.vert", shader::Stage::Vertex,
-                                                key.defines(shader::Stage::Vertex), tier_})
-                                      .code();
-    const vk::ShaderCode fragment = shaders_.get({ramp ? "ramp.frag" : "lit.frag", shader::Stage::Fragment,
-                                                  key.defines(shader::Stage::Fragment), tier_})
-                                        .code();
+    const std::string shader = (variant.features & kRampShading)    ? "ramp"
+                               : (variant.features & kUnlitShading) ? "unlit"
+                                                                    : "lit";
+    const vk::ShaderCode vertex =
+        shaders_.get({shader + ".vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier_}).code();
+    const vk::ShaderCode fragment =
+        shaders_.get({shader + ".frag", shader::Stage::Fragment, key.defines(shader::Stage::Fragment), tier_}).code();
     const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
                              (variant.doubleSided ? " double-sided" : "") + ", " + std::to_string(variant.pointLights) +
                              " point lights" + (variant.spotLights ? " with spots" : "");
@@ -90,8 +90,8 @@ ScenePipelines::ScenePipelines(vk::Context& context, ShaderLibrary& shaders, con
         const VariantKey key{tier, variant.features, 0, false, extraPasses_};
         const std::string name = "lit " + featureNames(key.featuresFor(shader::Stage::Fragment)) +
                                  (variant.doubleSided ? " double-sided" : "");
-        // ps1.1 adds point lights in passes of their own, except to ramp-shaded surfaces.
-        if (extraPasses_ && !(variant.features & kRampShading)) {
+        // ps1.1 adds point lights in passes of their own, except to ramp-shaded and unlit surfaces.
+        if (extraPasses_ && !(variant.features & (kRampShading | kUnlitShading))) {
             const vk::ShaderCode lightVertex =
                 shaders.get({"light_pass.vert", shader::Stage::Vertex, key.defines(shader::Stage::Vertex), tier}).code();
             const vk::ShaderCode lightFragment =

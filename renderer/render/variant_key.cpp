@@ -8,6 +8,7 @@ namespace sw::render {
 
 uint32_t pointLightSlots(tiers::Tier tier, uint32_t features, bool ps11Multipass) {
     if (features & kRampShading) return 0; // the ramp lights with the sun alone
+    if (features & kUnlitShading) return 0;
     switch (tier) {
     case tiers::Tier::PS11:
         // The base, shadow and normal map reads and the texkill take all four texture slots.
@@ -40,16 +41,17 @@ std::vector<shader::Define> VariantKey::defines(shader::Stage stage) const {
     const uint32_t slots = pointLightSlots(tier, features, ps11Multipass);
     if (stageSeesLights && slots > 0) result.push_back({"POINT_LIGHTS", std::to_string(std::min(pointLights, slots))});
     if (spotLights && tier == tiers::Tier::PS30 && stage == shader::Stage::Fragment && pointLights > 0 &&
-        !(features & kRampShading))
+        !(features & (kRampShading | kUnlitShading)))
         result.push_back({"SPOT_LIGHTS", "1"});
-    if (ps11Multipass && tier == tiers::Tier::PS11 && stage == shader::Stage::Vertex && !(features & kRampShading))
+    if (ps11Multipass && tier == tiers::Tier::PS11 && stage == shader::Stage::Vertex &&
+        !(features & (kRampShading | kUnlitShading)))
         result.push_back({"PS11_MULTIPASS", "1"});
     return result;
 }
 
 uint32_t VariantKey::litVertexAttributes() const {
     const uint32_t seen = featuresFor(shader::Stage::Vertex);
-    uint32_t attributes = 0x3; // position, normal
+    uint32_t attributes = (features & kUnlitShading) ? 0x1 : 0x3; // position, and the normal where it is lit
     if (seen & kNormalMap) attributes |= 0x4;
     if (seen & (kBaseColorMap | kNormalMap | kEmissiveMap | kVertexSway)) attributes |= 0x8; // sway: its weight is v
     return attributes;
@@ -68,6 +70,9 @@ uint32_t materialFeatures(const scene::Scene& scene, int material) {
     if (m.swayAmplitude > 0.0f) features |= kVertexSway;
     // The ramp shader lights the base colour alone: no normal or emissive map, no mask, no sway.
     if (m.shading == scene::Shading::Ramp) features = (features & kBaseColorMap) | kRampShading;
+    // Unlit draws the base colour alone, masked and swaying as the material says.
+    if (m.shading == scene::Shading::Unlit)
+        features = (features & (kBaseColorMap | kAlphaMask | kVertexSway)) | kUnlitShading;
     return features;
 }
 

@@ -20,6 +20,7 @@ enum Feature : uint32_t {
     kAlphaMask = 1u << 3,
     kRampShading = 1u << 4, // shaders/ramp.*: the falloff ramp instead of Blinn-Phong
     kVertexSway = 1u << 5,  // shaders/include/sway.glsl: vertices swing from a time uniform
+    kUnlitShading = 1u << 6, // shaders/unlit.*: KHR_materials_unlit, the base colour without light
 };
 
 struct FeatureInfo {
@@ -39,13 +40,14 @@ inline constexpr FeatureInfo kFeatures[] = {
     {kAlphaMask, "ALPHA_MASK", false, true},
     {kRampShading, "RAMP_SHADING", true, true},
     {kVertexSway, "VERTEX_SWAY", true, true, false}, // a vertex-stage effect: every pixel shader ignores it
+    {kUnlitShading, "UNLIT_SHADING", true, true},
 };
 
 // How many point lights the lit fragment shader of a tier adds per pixel: ps3.0 loops
 // over a fixed count, ps2.0 has slots for one, ps1.1 one from its falloff volume in its
 // one-pass lighting (none where an alpha-masked normal map leaves it no texture read) and
-// none in its multipass lighting (it adds them in passes of their own); the ramp shader
-// none. A draw's variant takes the count of lights that reach it (light_sets.hpp),
+// none in its multipass lighting (it adds them in passes of their own); the ramp and
+// unlit shaders none. A draw's variant takes the count of lights that reach it (light_sets.hpp),
 // clamped to this: the count is compiled in, not read from a uniform, because a branch on
 // a uniform value makes lavapipe recompile the shader whenever the value changes (its
 // uniform inlining).

@@ -84,7 +84,7 @@ struct Texture {
 enum class AlphaMode { Opaque, Mask, Blend };
 // How a material is lit: Blinn-Phong, or the course article's falloff ramp with its
 // outline (extras.shading = "ramp", docs/tiers.md).
-enum class Shading { Standard, Ramp };
+enum class Shading { Standard, Ramp, Unlit }; // Unlit: KHR_materials_unlit
 
 struct Material {
     std::string name;

@@ -13,7 +13,7 @@
 // TIER 30/20: the tangent frame per pixel. TIER 11: the sun in tangent space (dot3 bump).
 #define USES_TANGENT 1
 #endif
-#if TIER == 20 && !defined(POINT_LIGHTS) && !defined(RAMP_SHADING)
+#if TIER == 20 && !defined(POINT_LIGHTS) && !defined(RAMP_SHADING) && !defined(UNLIT_SHADING)
 #error "POINT_LIGHTS must be defined at ps2.0: both stages change with the per-pixel light"
 #endif
 // ps1.1's one-pass lighting with the nearest point light per pixel (POINT_LIGHTS 1): its
