@@ -33,3 +33,15 @@ foreach(area IN LISTS SW_TEST_AREAS)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Every program that links the glTF loader links Debian's tinygltf, not libdraco's copy
+# (renderer/scene/CMakeLists.txt says why).
+set(sw_loader_programs)
+foreach(program sweetwater gltf-check image-compare swbench sw_scene_tests sw_render_tests sw_vk_tests
+                sw_graph_tests sw_sims_tests sw_particle_tests sw_game_level_tests sw_level_summary
+                sw_level_replay_trace sw_game_sim_tests sw_frontend_tests sw_play_tests)
+  if(TARGET ${program})
+    list(APPEND sw_loader_programs $<TARGET_FILE:${program}>)
+  endif()
+endforeach()
+add_test(NAME build.one-tinygltf COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/scene/one_tinygltf.sh ${sw_loader_programs})

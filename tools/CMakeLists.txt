@@ -1,4 +1,4 @@
-foreach(tool tierc tier_matrix image_compare)
+foreach(tool tierc tier_matrix image_compare gltf_check)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
     add_subdirectory(${tool})
   endif()

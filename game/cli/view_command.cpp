@@ -126,7 +126,10 @@ int runView(const ViewOptions& options) {
     checkOutputFile("--screenshot", options.screenshot);
     const scene::Scene scene = scene::loadGltf(options.file);
     scene::printWarnings(scene);
-    if (!drawsSomething(scene)) throw std::runtime_error(options.file + ": its scene has no mesh to draw");
+    // A valid file may hold no mesh (lights, cameras, animations only): the view shows the
+    // empty scene, and says why it is empty.
+    if (!drawsSomething(scene))
+        std::fprintf(stderr, "warning: %s: its scene has no mesh to draw; the view is empty\n", options.file.c_str());
     const render::RenderWorld world(scene);
     const bool headless = options.headless || !options.screenshot.empty() || !render::displayAvailable();
     if (!headless) {

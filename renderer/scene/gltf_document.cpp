@@ -1,12 +1,11 @@
 #include "gltf_document.hpp"
 
+#include "draco_primitives.hpp"
 #include "image_loading.hpp"
 #include "load_context.hpp"
 #include "load_limits.hpp"
-#include "checked_math.hpp"
+#include "json_patches.hpp"
 #include "meshopt_views.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -15,7 +14,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 
 namespace sw::scene::detail {
 namespace {
@@ -76,11 +74,6 @@ std::string hex32(uint32_t value) {
     std::snprintf(text.data(), text.size(), "0x%08X", value);
     return text.data();
 }
-
-struct JsonSpan {
-    const char* data = nullptr;
-    std::size_t size = 0;
-};
 
 // tinygltf checks most of the GLB layout but not the version, and says only
 // "Invalid glTF binary." for the rest; checking here gives messages worth reading.
@@ -188,75 +181,6 @@ bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigne
     return false;
 }
 
-// glTF lets a buffer have no uri (beyond a GLB's first, which is its BIN chunk) when
-// no view reads its bytes as they stand: EXT_meshopt_compression's fallback buffers are
-// such, their views decoded from another buffer. tinygltf 2.7 refuses one in a .gltf and
-// reads a GLB's as the BIN chunk again (failing when it is longer), so each gets a
-// one-byte data URI for tinygltf here, and its declared length in zeros after.
-struct UnbackedBuffer {
-    std::size_t index = 0;
-    uint64_t byteLength = 0;
-};
-
-struct PatchedJson {
-    std::string text;
-    std::vector<UnbackedBuffer> buffers;
-};
-
-constexpr const char* kPlaceholderUri = "data:application/octet-stream;base64,AA==";
-
-std::optional<PatchedJson> patchUnbackedBuffers(JsonSpan json, bool glbWithBin) {
-    nlohmann::json document = nlohmann::json::parse(json.data, json.data + json.size, nullptr, false);
-    if (!document.is_object() || !document.contains("buffers") || !document["buffers"].is_array()) return std::nullopt;
-    PatchedJson patched;
-    auto& buffers = document["buffers"];
-    for (std::size_t i = glbWithBin ? 1 : 0; i < buffers.size(); ++i) {
-        auto& buffer = buffers[i];
-        if (!buffer.is_object() || buffer.contains("uri")) continue;
-        const auto& length = buffer.contains("byteLength") ? buffer["byteLength"] : nlohmann::json();
-        if (!length.is_number_unsigned()) continue; // tinygltf names the problem
-        patched.buffers.push_back({i, length.get<uint64_t>()});
-        buffer["uri"] = kPlaceholderUri;
-        buffer["byteLength"] = 1;
-    }
-    if (patched.buffers.empty()) return std::nullopt;
-    patched.text = document.dump();
-    return patched;
-}
-
-// A buffer with no uri has no data of its own: only EXT_meshopt_compression views may lie
-// in it (the decoder fills them). It gets zeros as far as those views reach, never past
-// what it declares, and all such buffers together no more than the file limit, so a
-// small file cannot claim gigabytes.
-void giveUnbackedBuffersBytes(const std::string& path, tinygltf::Model& model,
-                              const std::vector<UnbackedBuffer>& buffers) {
-    uint64_t total = 0;
-    std::vector<uint64_t> reaches;
-    for (const UnbackedBuffer& buffer : buffers) {
-        if (buffer.index >= model.buffers.size()) failFile(path, "tinygltf read fewer buffers than the JSON holds");
-        uint64_t reach = 0;
-        for (std::size_t v = 0; v < model.bufferViews.size(); ++v) {
-            const auto& view = model.bufferViews[v];
-            if (view.buffer != static_cast<int>(buffer.index)) continue;
-            if (!view.extensions.count(kMeshoptExtension)) {
-                failFile(path, elementName("bufferViews", v) + ": buffer " + std::to_string(buffer.index) +
-                                   " has no uri, so no data to read, and the view is not " + kMeshoptExtension);
-            }
-            const auto end = checkedAdd(view.byteOffset, view.byteLength);
-            reach = std::max(reach, std::min(end.value_or(buffer.byteLength), buffer.byteLength));
-        }
-        total += reach;
-        if (total > kMaxFileBytes) {
-            failFile(path, elementName("buffers", buffer.index) + ": the buffers without a uri need " +
-                               std::to_string(total) + " bytes for their compressed views, over the " +
-                               std::to_string(kMaxFileBytes) + "-byte limit");
-        }
-        reaches.push_back(reach);
-    }
-    for (std::size_t i = 0; i < buffers.size(); ++i)
-        model.buffers[buffers[i].index].data.assign(static_cast<std::size_t>(reaches[i]), 0);
-}
-
 void appendLe32(std::vector<unsigned char>& bytes, uint32_t value) {
     for (int shift = 0; shift < 32; shift += 8) bytes.push_back(static_cast<unsigned char>(value >> shift));
 }
@@ -294,6 +218,16 @@ ParsedDocument parseGltfDocument(const std::string& path) {
                            ", expected 'glTF'");
     }
 
+    // Bytes after the length a GLB declares are not part of it (the validator warns, and
+    // so do we); a length past the file's end is checkGlbLayout's error.
+    std::vector<std::string> warnings;
+    if (hasGlbMagic && bytes.size() >= kGlbHeaderBytes && readLe32(bytes, 8) >= kGlbHeaderBytes &&
+        readLe32(bytes, 8) < bytes.size()) {
+        warnings.push_back(path + ": " + std::to_string(bytes.size() - readLe32(bytes, 8)) +
+                           " bytes after the GLB's declared length of " + std::to_string(readLe32(bytes, 8)) +
+                           " are ignored");
+        bytes.resize(readLe32(bytes, 8));
+    }
     const JsonSpan json = hasGlbMagic ? checkGlbLayout(path, bytes)
                                       : JsonSpan{reinterpret_cast<const char*>(bytes.data()), bytes.size()};
     checkJsonNesting(path, json);
@@ -303,6 +237,7 @@ ParsedDocument parseGltfDocument(const std::string& path) {
     FileAccess access{baseDir.back() == '/' ? baseDir : baseDir + "/"};
 
     ParsedDocument document;
+    document.loaderWarnings = std::move(warnings);
     ImageLoadState imageState;
     imageState.model = &document.model;
 
@@ -311,9 +246,10 @@ ParsedDocument parseGltfDocument(const std::string& path) {
     gltf.SetImageLoader(&loadImageChecked, &imageState);
 
     const bool glbWithBin = hasGlbMagic && kGlbHeaderBytes + kGlbChunkHeaderBytes + json.size < bytes.size();
-    const std::optional<PatchedJson> patched = patchUnbackedBuffers(json, glbWithBin);
-    if (patched && hasGlbMagic) bytes = replaceGlbJson(bytes, json, patched->text);
-    const JsonSpan parsedJson = patched ? JsonSpan{patched->text.data(), patched->text.size()} : json;
+    const JsonPatches patches = patchJsonForTinygltf(path, json, glbWithBin);
+    const bool patched = !patches.text.empty();
+    if (patched && hasGlbMagic) bytes = replaceGlbJson(bytes, json, patches.text);
+    const JsonSpan parsedJson = patched ? JsonSpan{patches.text.data(), patches.text.size()} : json;
 
     std::string err;
     bool ok = false;
@@ -333,8 +269,9 @@ ParsedDocument parseGltfDocument(const std::string& path) {
         failFile(path, message);
     }
     document.undecodableImages = std::move(imageState.undecodable);
-    if (patched) giveUnbackedBuffersBytes(path, document.model, patched->buffers);
+    restoreAfterTinygltf(path, document.model, patches, document.undecodableImages, document.loaderWarnings);
     decodeMeshoptViews(path, document.model);
+    decodeDracoPrimitives(path, document.model);
     return document;
 }
 

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace sw::scene::detail {
 
@@ -14,6 +15,7 @@ struct ParsedDocument {
     tinygltf::Model model;
     std::string warnings; // tinygltf's warnings, one per line; used to explain a missing image
     std::map<int, std::string> undecodableImages; // index -> why: drawn white (ImageLoadState)
+    std::vector<std::string> loaderWarnings;      // "<path>: <element>: ...", for Scene::warnings
 };
 
 ParsedDocument parseGltfDocument(const std::string& path);

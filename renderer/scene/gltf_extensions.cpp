@@ -24,6 +24,7 @@ constexpr std::array kExtensions{
     KnownExtension{"KHR_texture_transform", Decoded,
                    "a UV offset, rotation and scale per texture, applied to the primitive's UVs on load"},
     KnownExtension{"KHR_materials_emissive_strength", Decoded, "a multiplier on emissiveFactor"},
+    KnownExtension{"KHR_materials_unlit", Decoded, "the base colour drawn without light, at every tier (shaders/unlit.*)"},
     KnownExtension{"KHR_materials_specular", Ignored, kPbrOnly},
     KnownExtension{"KHR_materials_ior", Ignored, kPbrOnly},
     KnownExtension{"KHR_materials_clearcoat", Ignored, kPbrOnly},
@@ -38,9 +39,13 @@ constexpr std::array kExtensions{
     KnownExtension{"KHR_texture_basisu", Ignored,
                    "the texture's core `source`, which the extension requires as a fallback when it is "
                    "not required itself, is drawn"},
-    KnownExtension{"EXT_texture_webp", Ignored,
-                   "the texture's core `source` is drawn; without one the texture is drawn as untextured"},
-    KnownExtension{"KHR_draco_mesh_compression", Refused, "no Draco decoder is built in yet"},
+    KnownExtension{"EXT_texture_webp", Decoded,
+                   "WebP images, decoded on load by libwebp; the texture's core `source` is drawn where the WebP "
+                   "image cannot be decoded"},
+    KnownExtension{"KHR_draco_mesh_compression", Decoded,
+                   "Draco-compressed primitives, decoded on load by libdraco into the accessors' own types"},
+    KnownExtension{"EXT_mesh_gpu_instancing", Refused,
+                   "no instancing: an instanced node would draw one instance at its own transform"},
 };
 
 const KnownExtension* find(std::string_view name) {
@@ -67,7 +72,11 @@ void checkExtensions(const LoadContext& context) {
     }
     for (std::size_t i = 0; i < model.extensionsUsed.size(); ++i) {
         const std::string& name = model.extensionsUsed[i];
-        if (!find(name)) context.warn(elementName("extensionsUsed", i), name + " is not known here; ignored");
+        const KnownExtension* known = find(name);
+        if (!known) context.warn(elementName("extensionsUsed", i), name + " is not known here; ignored");
+        else if (known->support == Refused)
+            context.warn(elementName("extensionsUsed", i), name + " is not supported (" + std::string(known->why) +
+                                                               "); the file is drawn without it");
     }
 }
 

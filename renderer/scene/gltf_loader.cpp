@@ -19,13 +19,14 @@ Scene loadGltf(const std::string& path) {
         const detail::ParsedDocument document = detail::parseGltfDocument(path);
         Scene scene;
         scene.sourcePath = path;
+        scene.warnings = document.loaderWarnings;
         detail::LoadContext context{path, &document.model, &scene.warnings};
         detail::checkExtensions(context);
         context.meshQuantization = detail::usesExtension(context, "KHR_mesh_quantization");
 
         scene.images = detail::convertImages(context, document.warnings, document.undecodableImages);
         scene.samplers = detail::convertSamplers(context);
-        scene.textures = detail::convertTextures(context);
+        scene.textures = detail::convertTextures(context, document.undecodableImages);
         scene.materials = detail::convertMaterials(context);
         scene.meshes = detail::convertMeshes(context, scene.materials);
         scene.cameras = detail::convertCameras(context);

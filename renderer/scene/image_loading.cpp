@@ -2,6 +2,7 @@
 
 #include "checked_math.hpp"
 #include "load_context.hpp"
+#include "webp_images.hpp"
 
 #include <stb/stb_image.h>
 
@@ -49,6 +50,14 @@ bool loadImageChecked(tinygltf::Image* image, int imageIndex, std::string* err, 
         state.undecodable[imageIndex] = problem;
         return true;
     };
+    if (looksLikeWebp(bytes, static_cast<std::size_t>(size))) {
+        std::string problem;
+        switch (decodeWebp(bytes, static_cast<std::size_t>(size), *image, problem)) {
+        case WebpResult::Decoded: return true;
+        case WebpResult::Undecodable: return skip(problem);
+        case WebpResult::TooLarge: return reject(problem);
+        }
+    }
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(bytes, size, &width, &height, &channels)) {
         const char* reason = stbi_failure_reason();

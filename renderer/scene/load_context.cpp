@@ -10,6 +10,10 @@ void LoadContext::warn(const std::string& element, const std::string& problem) c
     if (warnings) warnings->push_back(file + ": " + element + ": " + problem);
 }
 
+void ElementFailure::operator()(const std::string& problem) const {
+    throw LoadError(path + ": " + element + ": " + problem);
+}
+
 std::string elementName(const char* array, std::size_t index) {
     return std::string(array) + "[" + std::to_string(index) + "]";
 }

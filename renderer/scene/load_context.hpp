@@ -24,6 +24,14 @@ struct LoadContext {
     void warn(const std::string& element, const std::string& problem) const;
 };
 
+// For the steps that run on the tinygltf model before a LoadContext exists (decoding
+// compressed views and primitives): fail("problem") throws "<path>: <element>: problem".
+struct ElementFailure {
+    std::string path;
+    std::string element;
+    [[noreturn]] void operator()(const std::string& problem) const;
+};
+
 // "accessors[3]" — the element names in messages follow the glTF JSON paths.
 std::string elementName(const char* array, std::size_t index);
 

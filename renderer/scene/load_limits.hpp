@@ -22,6 +22,9 @@ inline constexpr uint64_t kMaxIndices = uint64_t{1} << 26;
 // Decoded images, as RGBA8: 16384 a side and 64 Mpixel (256 MiB).
 inline constexpr uint64_t kMaxImageSide = 16384;
 inline constexpr uint64_t kMaxImagePixels = uint64_t{1} << 26;
+// What the Draco primitives of a file decode to, all together: a small stream can stand
+// for many bytes, and many primitives can name one stream.
+inline constexpr uint64_t kMaxDecodedBytes = uint64_t{1} << 30;
 inline constexpr uint64_t kMaxNodes = uint64_t{1} << 20;
 inline constexpr uint64_t kMaxJoints = 1024; // per skin: the renderer's joint palette
 inline constexpr uint64_t kMaxAnimationKeys = uint64_t{1} << 24; // per sampler
@@ -39,6 +42,7 @@ inline constexpr std::array kLoadLimits{
     LoadLimit{"indices of a primitive", kMaxIndices},
     LoadLimit{"image pixels a side", kMaxImageSide},
     LoadLimit{"image pixels", kMaxImagePixels},
+    LoadLimit{"bytes decoded from Draco streams, all primitives together", kMaxDecodedBytes},
     LoadLimit{"nodes", kMaxNodes},
     LoadLimit{"joints of a skin", kMaxJoints},
     LoadLimit{"keys of an animation sampler", kMaxAnimationKeys},

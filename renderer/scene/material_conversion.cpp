@@ -1,6 +1,8 @@
 #include "material_conversion.hpp"
 
+#include "extension_fields.hpp"
 #include "image_loading.hpp"
+#include "webp_images.hpp"
 #include "texture_transform.hpp"
 
 #include <tiny_gltf.h>
@@ -152,22 +154,47 @@ std::vector<Sampler> convertSamplers(const LoadContext& context) {
     return samplers;
 }
 
-std::vector<Texture> convertTextures(const LoadContext& context) {
+namespace {
+
+// EXT_texture_webp names a WebP image to draw in place of the core `source`, which, when
+// present, is the fallback for a loader without WebP. We decode WebP, so its image is
+// drawn, unless it could not be decoded and a fallback exists.
+int textureImage(const LoadContext& context, const std::string& element, const tinygltf::Texture& source,
+                 const std::map<int, std::string>& undecodable) {
+    const auto webp = source.extensions.find(kWebpExtension);
+    if (webp == source.extensions.end()) return source.source;
+    const std::string webpElement = element + ".extensions." + kWebpExtension;
+    const ElementFailure fail{context.file, webpElement};
+    if (!webp->second.IsObject() || !webp->second.Has("source")) return source.source; // nothing in place of the core source
+    const uint64_t webpSource = unsignedField(webp->second, "source", std::nullopt, fail);
+    if (webpSource >= context.model->images.size())
+        fail("source " + std::to_string(webpSource) + " out of range (" + std::to_string(context.model->images.size()) +
+             " images)");
+    const int image = static_cast<int>(webpSource);
+    if (!undecodable.count(image) || source.source == -1) return image;
+    context.warn(webpElement, "image " + std::to_string(image) + " cannot be decoded; the fallback source " +
+                                  std::to_string(source.source) + " is drawn");
+    return source.source;
+}
+
+} // namespace
+
+std::vector<Texture> convertTextures(const LoadContext& context, const std::map<int, std::string>& undecodable) {
     std::vector<Texture> textures;
     for (std::size_t i = 0; i < context.model->textures.size(); ++i) {
         const auto& source = context.model->textures[i];
         const std::string element = elementName("textures", i);
         Texture texture;
         // source -1 is legal when an extension (e.g. KHR_texture_basisu) supplies the
-        // image; we support none, so the texture keeps image -1 and the renderer
-        // falls back to its default image.
+        // image; where it is not one we decode, the texture keeps image -1 and the
+        // renderer falls back to its default image.
         if (source.source != -1) {
             checkIndex(context, element, "source image", source.source, context.model->images.size(), "images");
         }
         if (source.sampler != -1) {
             checkIndex(context, element, "sampler", source.sampler, context.model->samplers.size(), "samplers");
         }
-        texture.image = source.source;
+        texture.image = textureImage(context, element, source, undecodable);
         texture.sampler = source.sampler;
         textures.push_back(texture);
     }
@@ -230,6 +257,8 @@ std::vector<Material> convertMaterials(const LoadContext& context) {
                 context.fail(element, "extras.shading must be \"standard\" or \"ramp\"" +
                                           (shading.IsString() ? ", not \"" + name + "\"" : std::string(", not a string")));
         }
+        // KHR_materials_unlit: the base colour without light, whatever the extras say.
+        if (source.extensions.count("KHR_materials_unlit")) material.shading = Shading::Unlit;
 
         if (source.extras.IsObject() && source.extras.Has("blood")) {
             // Blender's glTF exporter writes a custom boolean property back as 1 or 0.

@@ -13,7 +13,9 @@ namespace sw::scene::detail {
 std::vector<Image> convertImages(const LoadContext& context, const std::string& parseWarnings,
                                  const std::map<int, std::string>& undecodable);
 std::vector<Sampler> convertSamplers(const LoadContext& context);
-std::vector<Texture> convertTextures(const LoadContext& context);
+// A texture's image is its EXT_texture_webp source where it has one, unless that image is
+// in `undecodable` and a core source exists to fall back on.
+std::vector<Texture> convertTextures(const LoadContext& context, const std::map<int, std::string>& undecodable);
 std::vector<Material> convertMaterials(const LoadContext& context);
 
 } // namespace sw::scene::detail

@@ -1,6 +1,7 @@
 #include "meshopt_views.hpp"
 
 #include "checked_math.hpp"
+#include "extension_fields.hpp"
 #include "load_context.hpp"
 
 #include <meshoptimizer.h>
@@ -15,33 +16,7 @@ namespace {
 // meshoptimizer's vertex codec takes elements of 4 to 256 bytes in steps of 4.
 constexpr uint64_t kMaxVertexStride = 256;
 
-struct Fail {
-    std::string path;
-    std::string element;
-    [[noreturn]] void operator()(const std::string& problem) const {
-        throw LoadError(path + ": " + element + ": " + problem);
-    }
-};
-
-uint64_t unsignedField(const tinygltf::Value& object, const char* name, std::optional<uint64_t> fallback,
-                       const Fail& fail) {
-    if (!object.Has(name)) {
-        if (!fallback) fail(std::string("has no '") + name + "'");
-        return *fallback;
-    }
-    const tinygltf::Value& value = object.Get(name);
-    const double number = value.IsNumber() ? value.GetNumberAsDouble() : -1.0;
-    if (!(number >= 0.0 && number <= 9.0e15) || number != static_cast<double>(static_cast<uint64_t>(number)))
-        fail(std::string("'") + name + "' is not a non-negative integer");
-    return static_cast<uint64_t>(number);
-}
-
-std::string stringField(const tinygltf::Value& object, const char* name, const char* fallback, const Fail& fail) {
-    if (!object.Has(name)) return fallback;
-    const tinygltf::Value& value = object.Get(name);
-    if (!value.IsString()) fail(std::string("'") + name + "' is not a string");
-    return value.Get<std::string>();
-}
+using Fail = ElementFailure;
 
 void decodeView(const Fail& fail, tinygltf::Model& model, tinygltf::BufferView& view, const tinygltf::Value& extension) {
     if (!extension.IsObject()) fail("is not an object");

@@ -8,6 +8,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
+#include <optional>
 #include <set>
 
 namespace sw::scene::detail {
@@ -20,7 +21,7 @@ void checkNode(const LoadContext& context, const std::string& element, const cha
                                   " nodes)");
 }
 
-AnimationSampler convertSampler(const LoadContext& context, const tinygltf::AnimationSampler& source,
+std::optional<AnimationSampler> convertSampler(const LoadContext& context, const tinygltf::AnimationSampler& source,
                                 const std::string& element, AnimationPath path) {
     AnimationSampler sampler;
     if (source.interpolation.empty() || source.interpolation == "LINEAR") sampler.interpolation = Interpolation::Linear;
@@ -32,11 +33,22 @@ AnimationSampler convertSampler(const LoadContext& context, const tinygltf::Anim
     requireCountWithin(context, source.output, element + ".output",
                        3 * accessorCount(context, source.input, element + ".input"), "values (three a key at most)");
     sampler.times = readFloatAccessor(context, source.input, element + ".input", TINYGLTF_TYPE_SCALAR, ComponentRule::FloatOnly);
+    // Times the spec forbids (an accessor without a bufferView reads as all zeros, which
+    // the validator cannot see) leave the sampler unusable, not the file: its channels are
+    // skipped with a warning.
+    if (sampler.times.empty()) {
+        context.warn(element + ".input", "has no keys; the channels it drives are skipped");
+        return std::nullopt;
+    }
     for (std::size_t k = 0; k < sampler.times.size(); ++k) {
         const float t = sampler.times[k];
-        if (!std::isfinite(t) || t < 0.0f) context.fail(element + ".input", "key " + std::to_string(k) + " time is negative or not finite");
-        if (k > 0 && !(t > sampler.times[k - 1]))
-            context.fail(element + ".input", "key times must increase (key " + std::to_string(k) + ")");
+        std::string problem;
+        if (!std::isfinite(t) || t < 0.0f) problem = "key " + std::to_string(k) + " time is negative or not finite";
+        else if (k > 0 && !(t > sampler.times[k - 1])) problem = "key times must increase (key " + std::to_string(k) + ")";
+        if (!problem.empty()) {
+            context.warn(element + ".input", problem + "; the channels it drives are skipped");
+            return std::nullopt;
+        }
     }
     const bool rotation = path == AnimationPath::Rotation;
     const int components = rotation ? 4 : 3;
@@ -127,7 +139,8 @@ std::vector<Animation> convertAnimations(const LoadContext& context, const Scene
         const std::string element = elementName("animations", a);
         Animation animation;
         animation.name = source.name.empty() ? "animation " + std::to_string(a) : source.name;
-        std::vector<int> samplerOf(source.samplers.size(), -1); // file sampler -> ours
+        constexpr int kUnusableSampler = -2;
+        std::vector<int> samplerOf(source.samplers.size(), -1); // file sampler -> ours, or kUnusableSampler
         std::vector<bool> samplerIsRotation(source.samplers.size(), false);
         for (std::size_t c = 0; c < source.channels.size(); ++c) {
             const auto& channel = source.channels[c];
@@ -152,9 +165,15 @@ std::vector<Animation> convertAnimations(const LoadContext& context, const Scene
                 context.fail(channelElement, "shares sampler " + std::to_string(channel.sampler) +
                                                  " with a channel of another value type");
             samplerIsRotation[std::size_t(channel.sampler)] = path == AnimationPath::Rotation;
+            if (ours == kUnusableSampler) continue;
             if (ours < 0) {
                 const std::string samplerElement = element + "." + elementName("samplers", std::size_t(channel.sampler));
-                animation.samplers.push_back(convertSampler(context, source.samplers[std::size_t(channel.sampler)], samplerElement, path));
+                auto sampler = convertSampler(context, source.samplers[std::size_t(channel.sampler)], samplerElement, path);
+                if (!sampler) {
+                    ours = kUnusableSampler;
+                    continue;
+                }
+                animation.samplers.push_back(std::move(*sampler));
                 ours = static_cast<int>(animation.samplers.size() - 1);
                 animation.duration = std::max(animation.duration, animation.samplers.back().times.back());
             }

@@ -142,8 +142,8 @@ ROWS = [
         "^error: .*out-of-range.gltf"),
     Run("glTF file", "a buffer file that is missing", ["view", "{work}/no-buffer.gltf", "--headless"], 1,
         "^error: .*no-buffer.gltf"),
-    Run("glTF file", "no mesh to draw", ["view", "{work}/nothing.gltf", "--headless"], 1,
-        "^error: .*nothing.gltf: its scene has no mesh to draw",
+    Run("glTF file", "no mesh to draw", ["view", "{work}/nothing.gltf", "--headless"], 0,
+        "^warning: .*nothing.gltf: its scene has no mesh to draw; the view is empty",
         make={"nothing.gltf": GLTF_MINIMAL}),
     # Effects, colour grades, the blood field (`view` flags that read files).
     Run("--effect file", "a negative rate", BOX + ["--effect", "{work}/negative.json"], 1, "negative.json.*rate"),

@@ -1,14 +1,19 @@
 #!/usr/bin/env python3
-"""CTest cli.packed-gltf: glTF as gltfpack writes it draws like the file it packed.
+"""CTest cli.packed-gltf: glTF as the ecosystem's packers write it draws like the file
+it packed.
 
-Each model is packed by Debian's gltfpack twice (quantized, and quantized with
-EXT_meshopt_compression: `-cc`), both as .glb, each with `-ke` because our materials keep
-their Blinn-Phong values and blood flags in extras, which gltfpack drops by default. The
-Khronos validator must report no error on any packed file; then at every tier `sweetwater
-view` renders the original and each packed file headless (no warning, no validation
-message; a model with blood receivers must warn that their atlas is lost, and only
-they), and the perceptual error of a packed image against the original's
-(`image-compare --error`, the renderer's LDR-FLIP) must stay within BOUND: quantization
+Each model is packed five times, each as .glb: by Debian's gltfpack quantized, and
+quantized with EXT_meshopt_compression (`-cc`), each with `-ke` because our materials
+keep their Blinn-Phong values and blood flags in extras, which gltfpack drops by default;
+and by glTF-Transform (the pinned npm @gltf-transform/cli in tools/level): `draco`
+(KHR_draco_mesh_compression with its default quantization), `webp` lossy on the base
+colours and `webp --lossless` on every texture (EXT_texture_webp). The Khronos validator must
+report no error on any packed file; then at every tier `sweetwater view` renders the
+original and each packed file headless (no validation message, and no warning, but that
+a gltfpack-packed model with blood receivers must warn that their atlas is lost, and
+only they), and the perceptual error of a packed image against the original's
+(`image-compare --error`, the renderer's LDR-FLIP) must stay within the packing's bound
+(BOUND for the geometry packings, below for WebP): quantization
 moves a vertex by up to half a step of a 14-bit grid over the mesh, and a UV by half a
 step of a 12-bit grid over the mesh's UV range (on the level, a sixth of a texture).
 
@@ -25,11 +30,21 @@ import tempfile
 
 # gltfpack 0.18 drops a UV set no texture reads, so blood receivers lose their atlas
 # (TEXCOORD_1); the loader says so, and that is the one warning a packed file may give.
+# glTF-Transform keeps every attribute.
 BLOOD_ATLAS_LOST = "takes blood but has no TEXCOORD_1"
 BOUND = 0.025  # mean LDR-FLIP of a packed render against its original's, at any tier
+# Lossy WebP (glTF-Transform's default quality, 80) changes texels by design: its bound is
+# the codec's, not the loader's. It packs base colours only, as one would: a lossy normal
+# map moves the level's ps2.0 error to 0.047. Lossless WebP must decode exactly.
+LOSSY_WEBP_BOUND = 0.05
+LOSSLESS_BOUND = 0.0005
 TIERS = ["ps1.1", "ps2.0", "ps3.0"]
 BLOOD_MODELS = {"prison_ship", "blood_wall"}  # the models with blood receivers
-PACKINGS = {"quantized": ["-ke"], "meshopt": ["-ke", "-cc"]}
+# packing -> (the packer, its flags, whether it drops the blood atlas, the error bound)
+PACKINGS = {"quantized": ("gltfpack", ["-ke"], True, BOUND), "meshopt": ("gltfpack", ["-ke", "-cc"], True, BOUND),
+            "draco": ("gltf-transform", ["draco"], False, BOUND),
+            "webp": ("gltf-transform", ["webp", "--slots", "baseColorTexture"], False, LOSSY_WEBP_BOUND),
+            "webp-lossless": ("gltf-transform", ["webp", "--lossless", "true"], False, LOSSLESS_BOUND)}
 SIZE = ["--width", "240", "--height", "180"]
 
 
@@ -58,11 +73,20 @@ def render(sweetwater, gltf, tier, png, work):
     unexpected = [w for w in warnings if BLOOD_ATLAS_LOST not in w]
     if unexpected:
         sys.exit(f"FAIL: {gltf} at {tier} warned: {unexpected}")
-    return len(warnings) - len(unexpected)
     with open(summary) as f:
         messages = json.load(f).get("validation_messages", 0)
     if messages:
         sys.exit(f"FAIL: {gltf} at {tier}: {messages} validation messages")
+    return len(warnings) - len(unexpected)
+
+
+def pack(packers, packing, gltf, out):
+    packer, flags, _, _ = PACKINGS[packing]
+    if packer == "gltfpack":
+        command = [packers[packer], "-i", gltf, "-o", out, *flags]
+    else:
+        command = [packers[packer], *flags, gltf, out]
+    run(command, f"{packer} {' '.join(flags)} {gltf}")
 
 
 def main():
@@ -73,14 +97,18 @@ def main():
     parser.add_argument("--table", action="store_true")
     options = parser.parse_args()
     validator = os.path.join(options.source, "tools", "level", "validate_gltf.mjs")
+    packers = {"gltfpack": options.gltfpack,
+               "gltf-transform": os.path.join(options.source, "tools", "level", "node_modules", ".bin", "gltf-transform")}
+    if not os.access(packers["gltf-transform"], os.X_OK):
+        sys.exit(f"FAIL: {packers['gltf-transform']} is missing: run ci/setup (npm ci --prefix tools/level)")
     rows = []
     worst = 0.0
     with tempfile.TemporaryDirectory(prefix="sw-packed-") as work:
         for model, gltf in models(options.source, options.shared).items():
             packed = {}
-            for packing, flags in PACKINGS.items():
+            for packing in PACKINGS:
                 out = os.path.join(work, f"{model}-{packing}.glb")
-                run([options.gltfpack, "-i", gltf, "-o", out, *flags], f"gltfpack {' '.join(flags)} {gltf}")
+                pack(packers, packing, gltf, out)
                 packed[packing] = out
             run(["node", validator, *packed.values()], f"the glTF validator on {model}'s packed files")
             for tier in TIERS:
@@ -89,33 +117,36 @@ def main():
                 for packing, file in packed.items():
                     image = os.path.join(work, f"{model}-{packing}-{tier}.png")
                     lost = render(options.sweetwater, file, tier, image, work)
-                    if (lost > 0) != (model in BLOOD_MODELS):
+                    if (lost > 0) != (model in BLOOD_MODELS and PACKINGS[packing][2]):
                         sys.exit(f"FAIL: {model} {packing}: {lost} primitives said their blood atlas was lost")
                     mean, p95 = map(float, run([options.image_compare, "--error", reference, image],
                                                "image-compare --error").stdout.split()[:2])
-                    worst = max(worst, mean)
+                    bound = PACKINGS[packing][3]
+                    if bound == BOUND:
+                        worst = max(worst, mean)
                     rows.append({"model": model, "packing": packing, "tier": tier, "mean": mean, "p95": p95,
                                  "original_bytes": os.path.getsize(gltf), "packed_bytes": os.path.getsize(file)})
                     print(f"{model:13} {packing:9} {tier}: mean {mean:.4f} p95 {p95:.4f}")
-                    if mean > BOUND:
-                        sys.exit(f"FAIL: {model} {packing} at {tier}: mean error {mean:.4f} over {BOUND}")
+                    if mean > bound:
+                        sys.exit(f"FAIL: {model} {packing} at {tier}: mean error {mean:.4f} over {bound}")
     if options.report:
         with open(options.report, "w") as f:
-            json.dump({"bound": BOUND, "rows": rows}, f, indent=1)
+            json.dump({"bound": BOUND, "lossy_webp_bound": LOSSY_WEBP_BOUND, "rows": rows}, f, indent=1)
     if options.table:
         print_table(rows)
-    print(f"ok: {len(rows)} packed renders, worst mean error {worst:.4f} (bound {BOUND})")
+    print(f"ok: {len(rows)} packed renders, worst mean error of geometry packing {worst:.4f} (bound {BOUND})")
 
 
 def print_table(rows):
-    print("| model | gltfpack | file size against the original | " + " | ".join(f"error at {t}" for t in TIERS) + " |")
+    print("| model | packed by | file size against the original | " + " | ".join(f"error at {t}" for t in TIERS) + " |")
     print("|---|---|---:|" + "---:|" * len(TIERS))
     groups = {}
     for row in rows:
         groups.setdefault((row["model"], row["packing"]), []).append(row)
     for (model, packing), group in groups.items():
         errors = {row["tier"]: row["mean"] for row in group}
-        flags = " ".join(PACKINGS[packing])
+        packer, flags, _, _ = PACKINGS[packing]
+        flags = f"{packer} " + " ".join(flags)
         size = f"{group[0]['packed_bytes']:,} / {group[0]['original_bytes']:,} bytes ({group[0]['packed_bytes'] / group[0]['original_bytes']:.2f})"
         print(f"| {model} | `{flags}` | {size} | " + " | ".join(f"{errors[t]:.4f}" for t in TIERS) + " |")
 

@@ -212,4 +212,39 @@ Json GltfBuilder::finish() const {
     return document;
 }
 
+Scene loadDocument(const Json& document, const std::string& name) {
+    TempDir dir;
+    if (name.ends_with(".glb")) writeBytes(dir.file(name), makeGlb(document));
+    else writeJson(dir.file(name), document);
+    return loadGltf(dir.file(name).string());
+}
+
+std::string loadErrorOf(const Json& document, const std::string& name) {
+    try {
+        (void)loadDocument(document, name);
+    } catch (const LoadError& error) {
+        return error.what();
+    }
+    return "(loaded)";
+}
+
+void declare(Json& document, const std::string& extension, bool required) {
+    document["extensionsUsed"].push_back(extension);
+    if (required) document["extensionsRequired"].push_back(extension);
+}
+
+std::size_t triangleCount(const Scene& scene) {
+    std::size_t count = 0;
+    for (const Mesh& mesh : scene.meshes)
+        for (const Primitive& primitive : mesh.primitives) count += primitive.indices.size() / 3;
+    return count;
+}
+
+TexturedTriangle::TexturedTriangle() {
+    Json& document = builder.document();
+    document["images"] = Json::array({Json{{"uri", dataUri("image/png", encodePng(1, 1, 4, {255, 255, 255, 255}))}}});
+    document["textures"] = Json::array({Json{{"source", 0}}});
+    builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", positions}, {"TEXCOORD_0", uvs}}, -1, -1, 0)}});
+}
+
 } // namespace sw::scene::test

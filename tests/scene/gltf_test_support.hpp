@@ -1,6 +1,8 @@
 #pragma once
 // Shared helpers for the scene tests: sample paths, temp folders, base64, a GLB
 // writer and a small builder for glTF documents made in the tests.
+#include "scene.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -70,6 +72,23 @@ public:
 private:
     Json document_;
     Bytes bin_;
+};
+
+// Writes the document as NAME (a .glb through makeGlb) in a fresh folder and loads it.
+Scene loadDocument(const Json& document, const std::string& name = "scene.gltf");
+// The LoadError's message, or "(loaded)".
+std::string loadErrorOf(const Json& document, const std::string& name = "scene.gltf");
+// Adds the extension to extensionsUsed, and to extensionsRequired when `required`.
+void declare(Json& document, const std::string& extension, bool required);
+std::size_t triangleCount(const Scene& scene);
+
+// One triangle with UVs, whose material 0 (the test adds it) samples texture 0 of image 0,
+// a white 1x1 PNG.
+struct TexturedTriangle {
+    GltfBuilder builder;
+    int positions = builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    int uvs = builder.addFloats({0, 0, 1, 0, 0, 1}, "VEC2");
+    TexturedTriangle();
 };
 
 } // namespace sw::scene::test

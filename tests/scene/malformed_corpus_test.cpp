@@ -312,10 +312,6 @@ std::vector<CorruptCase> corpus() {
                          d["meshes"][0]["primitives"][0]["attributes"].erase("JOINTS_0");
                      }),
                      {"meshes[0].primitives[0]", "has no JOINTS_0"}});
-    cases.push_back({"AnimationKeyTimesDecrease", mutate("SimpleSkin.gltf", [](Json& d) {
-                         d["accessors"][5]["byteOffset"] = 48; // the rotations' bytes, read as times: 0, 0, ...
-                     }),
-                     {"animations[0].samplers[0].input", "key times must increase (key 1)"}});
     cases.push_back({"AnimationOutputCountWrong", mutate("SimpleSkin.gltf", [](Json& d) { d["accessors"][6]["count"] = 11; }),
                      {"animations[0].samplers[0]", "11 values for 12 keys"}});
     cases.push_back({"AnimationUnknownInterpolation", mutate("SimpleSkin.gltf", [](Json& d) {

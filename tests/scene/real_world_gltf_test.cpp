@@ -8,33 +8,13 @@
 #include <gtest/gtest.h>
 #include <meshoptimizer.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <numeric>
 
 namespace sw::scene::test {
 namespace {
-
-Scene loadDocument(const Json& document, const std::string& name = "scene.gltf") {
-    TempDir dir;
-    if (name.ends_with(".glb")) writeBytes(dir.file(name), makeGlb(document));
-    else writeJson(dir.file(name), document);
-    return loadGltf(dir.file(name).string());
-}
-
-std::string loadErrorOf(const Json& document, const std::string& name = "scene.gltf") {
-    try {
-        (void)loadDocument(document, name);
-    } catch (const LoadError& error) {
-        return error.what();
-    }
-    return "(loaded)";
-}
-
-void declare(Json& document, const std::string& extension, bool required) {
-    document["extensionsUsed"].push_back(extension);
-    if (required) document["extensionsRequired"].push_back(extension);
-}
 
 // One triangle as gltfpack quantizes it: unnormalized unsigned short positions scaled back
 // by the node, normalized byte normals, normalized unsigned short UVs.
@@ -81,10 +61,11 @@ TEST(Extensions, ARequiredExtensionThatIsNotDecodedIsRefusedByName) {
     EXPECT_NE(loadErrorOf(unknown).find("extensionsRequired[1]: EXT_made_up is required and not known here"),
               std::string::npos)
         << loadErrorOf(unknown);
-    Json draco = quantizedTriangle(true);
-    declare(draco, "KHR_draco_mesh_compression", true);
-    EXPECT_NE(loadErrorOf(draco).find("KHR_draco_mesh_compression is required and not supported"), std::string::npos)
-        << loadErrorOf(draco);
+    Json instanced = quantizedTriangle(true);
+    declare(instanced, "EXT_mesh_gpu_instancing", true);
+    EXPECT_NE(loadErrorOf(instanced).find("EXT_mesh_gpu_instancing is required and not supported: no instancing"),
+              std::string::npos)
+        << loadErrorOf(instanced);
     Json basis = quantizedTriangle(true);
     declare(basis, "KHR_texture_basisu", true);
     EXPECT_NE(loadErrorOf(basis).find("KHR_texture_basisu is required and only ignored here"), std::string::npos)
@@ -101,18 +82,6 @@ TEST(Extensions, AnUnknownUsedExtensionIsAWarningAndAKnownIgnoredOneIsNot) {
               std::string::npos)
         << scene.warnings[0];
 }
-
-struct TexturedTriangle {
-    GltfBuilder builder;
-    int positions = builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
-    int uvs = builder.addFloats({0, 0, 1, 0, 0, 1}, "VEC2");
-    TexturedTriangle() {
-        Json& document = builder.document();
-        document["images"] = Json::array({Json{{"uri", dataUri("image/png", encodePng(1, 1, 4, {255, 255, 255, 255}))}}});
-        document["textures"] = Json::array({Json{{"source", 0}}});
-        builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", positions}, {"TEXCOORD_0", uvs}}, -1, -1, 0)}});
-    }
-};
 
 TEST(TextureTransform, TheSpecsExampleMapsTheUvsOntoTheLowerLeftQuadrantTurned) {
     TexturedTriangle t;
@@ -240,18 +209,21 @@ TEST_P(MeshoptFile, FallbackBuffersReachingPastTheLimitTogetherAreRefusedBeforeA
         view["byteLength"] = big;
         document["bufferViews"].push_back(view);
     }
-    EXPECT_NE(loadErrorOf(document, GetParam()).find("buffers[3]: the buffers without a uri need 1258291242 bytes"),
+    EXPECT_NE(loadErrorOf(document, GetParam()).find("buffers[3]: the buffers without data need 1258291242 bytes"),
               std::string::npos)
         << loadErrorOf(document, GetParam());
 }
 
-TEST_P(MeshoptFile, AnUncompressedViewIntoABufferWithoutAUriIsRefusedNamingIt) {
+// The validator cannot see that such a buffer's data is missing, and reports no error.
+TEST_P(MeshoptFile, AnUncompressedViewIntoABufferWithoutAUriReadsZerosWithAWarning) {
     Json document = meshoptTriangle();
     document["bufferViews"][1].erase("extensions");
-    EXPECT_NE(loadErrorOf(document, GetParam()).find("bufferViews[1]: buffer 1 has no uri, so no data to read, and the "
-                                                     "view is not EXT_meshopt_compression"),
+    const Scene scene = loadDocument(document, GetParam());
+    EXPECT_EQ(scene.meshes.at(0).primitives.at(0).indices.size(), 3u);
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("buffers[1]: no uri, and no extension provides its data; its views read zeros"),
               std::string::npos)
-        << loadErrorOf(document, GetParam());
+        << scene.warnings[0];
 }
 
 TEST_P(MeshoptFile, OctahedralNormalsDecodeToTheDirectionsEncoded) {
@@ -284,6 +256,28 @@ TEST_P(MeshoptFile, OctahedralNormalsDecodeToTheDirectionsEncoded) {
 
 INSTANTIATE_TEST_SUITE_P(GltfAndGlb, MeshoptFile, ::testing::Values("scene.gltf", "scene.glb"),
                          [](const auto& testCase) { return std::string(testCase.param).ends_with(".glb") ? "Glb" : "Gltf"; });
+
+TEST(Extensions, ARefusedExtensionThatIsOnlyUsedIsAWarning) {
+    Json document = quantizedTriangle(true);
+    declare(document, "EXT_mesh_gpu_instancing", false);
+    const Scene scene = loadDocument(document);
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("extensionsUsed[1]: EXT_mesh_gpu_instancing is not supported (no instancing"),
+              std::string::npos)
+        << scene.warnings[0];
+}
+
+TEST(Unlit, KhrMaterialsUnlitDrawsTheMaterialUnlitWhateverItsExtrasSay) {
+    TexturedTriangle t;
+    t.builder.document()["materials"] = Json::array(
+        {Json{{"extras", {{"shading", "ramp"}}}, {"extensions", {{"KHR_materials_unlit", Json::object()}}}}, Json::object()});
+    Json document = t.builder.finish();
+    declare(document, "KHR_materials_unlit", true);
+    const Scene scene = loadDocument(document);
+    EXPECT_EQ(scene.materials.at(0).shading, Shading::Unlit);
+    EXPECT_EQ(scene.materials.at(1).shading, Shading::Standard);
+    EXPECT_TRUE(scene.warnings.empty());
+}
 
 TEST(SpecNotHabit, WhatCannotBeUsedIsSkippedOrTrimmedWithAWarningAndTheRestLoads) {
     GltfBuilder builder;
@@ -387,14 +381,99 @@ TEST(SpecNotHabit, AGltfBufferDataUriAndAGlbPaddedAfterItsChunksLoad) {
     EXPECT_EQ(loadGltf(dir.file("padded.glb").string()).meshes.at(0).primitives.size(), 1u);
 }
 
-// --- the real gltfpack -------------------------------------------------------------------
-
-std::size_t triangles(const Scene& scene) {
-    std::size_t count = 0;
-    for (const Mesh& mesh : scene.meshes)
-        for (const Primitive& primitive : mesh.primitives) count += primitive.indices.size() / 3;
-    return count;
+TEST(SpecNotHabit, AnAnimationSamplerWhoseTimesDoNotIncreaseIsSkippedWithAWarning) {
+    struct Case {
+        const char* what;
+        void (*damage)(Json&);
+        const char* warning;
+    };
+    const Case cases[] = {
+        {"times read from the rotations' bytes: 0, 0, ...", [](Json& d) { d["accessors"][5]["byteOffset"] = 48; },
+         "animations[0].samplers[0].input: key times must increase (key 1); the channels it drives are skipped"},
+        {"times from an accessor without a bufferView: all zeros", [](Json& d) { d["accessors"][5].erase("bufferView"); },
+         "animations[0].samplers[0].input: key times must increase (key 1)"},
+    };
+    for (const Case& c : cases) {
+        Json document = readJson(samplePath("SimpleSkin.gltf"));
+        c.damage(document);
+        const Scene scene = loadDocument(document, "skin.gltf");
+        ASSERT_EQ(scene.animations.size(), 1u) << c.what;
+        EXPECT_TRUE(scene.animations[0].channels.empty()) << c.what;
+        ASSERT_EQ(scene.warnings.size(), 1u) << c.what;
+        EXPECT_NE(scene.warnings[0].find(c.warning), std::string::npos) << scene.warnings[0];
+    }
 }
+
+TEST(SpecNotHabit, AnIndexAccessorWithoutABufferViewIsZerosAndLoads) {
+    GltfBuilder builder;
+    const int positions = builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    builder.document()["accessors"].push_back(Json{{"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
+    const int indices = static_cast<int>(builder.document()["accessors"].size() - 1);
+    builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", positions}}, indices)}});
+    for (const char* name : {"scene.gltf", "scene.glb"}) {
+        const Scene scene = loadDocument(builder.finish(), name);
+        const Primitive& primitive = scene.meshes.at(0).primitives.at(0);
+        ASSERT_EQ(primitive.indices.size(), 3u) << name;
+        for (uint32_t index : primitive.indices) // every corner is vertex 0 (flat normals unweld the corners)
+            EXPECT_EQ(primitive.vertices.at(index).position, glm::vec3(0)) << name;
+    }
+}
+
+TEST(SpecNotHabit, ADataUriOfAnyMediaTypeOrPercentEncodedIsRead) {
+    GltfBuilder builder;
+    builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3")}})}});
+    Json document = builder.finish();
+    const Bytes bin = dataUriBytes(document["buffers"][0]["uri"]);
+    for (const char* mime : {"application/x-custom", "application/octet-stream;name=mesh.bin"}) {
+        document["buffers"][0]["uri"] = dataUri(mime, bin);
+        EXPECT_EQ(loadDocument(document).meshes.at(0).primitives.size(), 1u) << mime;
+    }
+    std::string percent = "data:application/gltf-buffer,";
+    for (uint8_t byte : bin) {
+        char escaped[4];
+        std::snprintf(escaped, sizeof escaped, "%%%02X", byte);
+        percent += escaped;
+    }
+    document["buffers"][0]["uri"] = percent;
+    const Scene scene = loadDocument(document);
+    EXPECT_EQ(scene.meshes.at(0).primitives.at(0).vertices.at(1).position, glm::vec3(1, 0, 0)) << "RFC 2397's %XX form";
+    document["buffers"][0]["uri"] = "data:application/octet-stream,%0";
+    EXPECT_NE(loadErrorOf(document).find("buffers[0].uri: a data URI with a '%' not followed by two hex digits"),
+              std::string::npos)
+        << loadErrorOf(document);
+}
+
+TEST(SpecNotHabit, WhatTheValidatorAcceptsAndTinygltfRefusedLoads) {
+    GltfBuilder builder;
+    const int positions = builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", positions}})}});
+    Json document = builder.finish();
+    document["buffers"][0]["byteLength"] = document["buffers"][0]["byteLength"].get<double>(); // 36.0
+    document["accessors"].push_back(Json{{"componentType", 5126}, {"count", 1}, {"type", "NotAType"}});
+    document["buffers"].push_back(Json{{"byteLength", 4}, {"uri", "https://example.com/more.bin"}});
+    document["images"] = Json::array({Json{{"uri", "http://example.com/texture.png"}}});
+    const Scene scene = loadDocument(document);
+    EXPECT_EQ(scene.meshes.at(0).primitives.size(), 1u);
+    EXPECT_EQ(scene.images.at(0).rgba8, (std::vector<uint8_t>{255, 255, 255, 255}));
+    ASSERT_EQ(scene.warnings.size(), 2u);
+    EXPECT_NE(scene.warnings[0].find("buffers[1]: uri 'https://example.com/more.bin' is not read"), std::string::npos)
+        << scene.warnings[0];
+    EXPECT_NE(scene.warnings[1].find("images[0]: uri 'http://example.com/texture.png' is not read"), std::string::npos)
+        << scene.warnings[1];
+    // The accessor of unknown type is unusable, not the file: a primitive that reads it fails.
+    document["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = 1;
+    EXPECT_NE(loadErrorOf(document).find("accessors[1]"), std::string::npos) << loadErrorOf(document);
+
+    Bytes glb = makeGlb(builder.finish());
+    glb.push_back(0); // one byte past the GLB's declared length
+    TempDir dir;
+    writeBytes(dir.file("extra.glb"), glb);
+    const Scene extra = loadGltf(dir.file("extra.glb").string());
+    ASSERT_EQ(extra.warnings.size(), 1u);
+    EXPECT_NE(extra.warnings[0].find("1 bytes after the GLB's declared length"), std::string::npos) << extra.warnings[0];
+}
+
+// --- the real gltfpack -------------------------------------------------------------------
 
 struct PackCase {
     std::string name;
@@ -437,7 +516,7 @@ TEST_P(GltfpackOutput, LoadsWithTheSameTrianglesInTheSamePlace) {
     const Scene original = loadGltf(pack.source.string());
     Scene packed;
     ASSERT_NO_THROW(packed = loadGltf(output.string())) << pack.name;
-    EXPECT_EQ(triangles(packed), triangles(original));
+    EXPECT_EQ(triangleCount(packed), triangleCount(original));
     const Bounds a = original.worldBounds(), b = packed.worldBounds();
     const float extent = glm::length(a.max - a.min);
     EXPECT_LT(glm::length(a.min - b.min), 1e-3f * extent) << pack.name;

@@ -9,12 +9,6 @@
 namespace sw::scene::test {
 namespace {
 
-Scene loadDocument(const Json& document, const std::string& name = "scene.gltf") {
-    TempDir dir;
-    writeJson(dir.file(name), document);
-    return loadGltf(dir.file(name).string());
-}
-
 // One triangle; callers add to the document before finishing.
 struct TriangleBuilder {
     GltfBuilder builder;
