@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -89,14 +90,9 @@ TierChoice chooseSettings(const ViewOptions& options, vk::Context& context, rend
 
 // Whether a node of the default scene, or one below it, holds a mesh: a viewer of a model
 // with nothing in it would render an empty frame and say nothing.
+// The renderer draws every node with a mesh, in whichever scene of the file it is.
 bool drawsSomething(const scene::Scene& scene) {
-    std::vector<int> nodes = scene.roots;
-    for (size_t i = 0; i < nodes.size(); ++i) {
-        const scene::Node& node = scene.nodes.at(static_cast<size_t>(nodes[i]));
-        if (node.mesh >= 0) return true;
-        nodes.insert(nodes.end(), node.children.begin(), node.children.end());
-    }
-    return false;
+    return std::any_of(scene.nodes.begin(), scene.nodes.end(), [](const scene::Node& node) { return node.mesh >= 0; });
 }
 
 } // namespace

@@ -2,8 +2,8 @@
 
 #include "key_names.hpp"
 
-#include "post_effect.hpp"
-#include "render_settings.hpp"
+#include "post_effect_names.hpp"
+#include "ps11_lighting.hpp"
 
 #include <GLFW/glfw3.h>
 #include <nlohmann/json.hpp>
@@ -34,8 +34,8 @@ constexpr uint32_t kMinDimension = 16, kMaxDimension = 8192;
 
 std::string switchablePostEffects() {
     std::string names;
-    for (const render::PostEffectKind& kind : render::postEffectKinds())
-        if (kind.argument.empty()) names += (names.empty() ? "\"" : ", \"") + std::string(kind.name) + "\"";
+    for (const render::PostEffectName& effect : render::kPostEffectNames)
+        if (!effect.takesFile) names += (names.empty() ? "\"" : ", \"") + std::string(effect.name) + "\"";
     return names;
 }
 
@@ -141,8 +141,7 @@ Settings parseSettings(std::string_view jsonText, const std::string& source) {
             const json& post = video["post"];
             if (!post.is_array()) fail(source, "video.post", "must be a list of post effect names");
             for (const json& name : post) {
-                const render::PostEffectKind* kind = name.is_string() ? render::findPostEffect(name.get<std::string>()) : nullptr;
-                if (!kind || !kind->argument.empty())
+                if (!name.is_string() || !render::isSwitchedPostEffect(name.get<std::string>()))
                     fail(source, "video.post", name.dump() + " is not a post effect the menu switches (" + switchablePostEffects() + ")");
                 settings.video.post.push_back(name.get<std::string>());
             }

@@ -48,7 +48,8 @@ void LitPass::declare(FrameState& frame, const ScenePassContext& scene) {
                 bound = pipeline;
             }
             bindLights(masks[i]);
-            stats->drawLights += lightCount;
+            // The ramp and unlit shaders read no point light, whatever is bound.
+            if (!(draw->features & (kRampShading | kUnlitShading))) stats->drawLights += lightCount;
             draws.draw(*draw, true);
             stats->drawsSubmitted++;
         }

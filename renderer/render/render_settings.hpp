@@ -4,6 +4,7 @@
 // share, vsync. The command line fills it (game/cli/render_flags.hpp); the pause menu
 // changes it while a game runs.
 #include "post_effect.hpp"
+#include "ps11_lighting.hpp"
 
 #include "sw/tiers/tier.hpp"
 
@@ -13,33 +14,6 @@
 #include <vector>
 
 namespace sw::render {
-
-// How ps1.1 lights a surface. In one pass (the default, as shipped DirectX 8 paths did):
-// the sun per pixel through the normal map with its shadow tap, the nearest point light
-// per pixel from its falloff volume, the other lights and the highlight per vertex. In
-// several: the normal map's highlight and the nearest point light each in an additive
-// pass of their own, the better image where a pass is cheap.
-enum class Ps11Lighting { SinglePass, Multipass };
-
-struct Ps11LightingName {
-    Ps11Lighting lighting;
-    const char* name; // as --ps11-lighting and the summary spell it
-};
-inline constexpr Ps11LightingName kPs11LightingNames[] = {{Ps11Lighting::SinglePass, "single"},
-                                                          {Ps11Lighting::Multipass, "multipass"}};
-
-// The lighting a name spells, if any.
-inline std::optional<Ps11Lighting> ps11LightingNamed(std::string_view name) {
-    for (const Ps11LightingName& entry : kPs11LightingNames)
-        if (name == entry.name) return entry.lighting;
-    return std::nullopt;
-}
-
-inline const char* ps11LightingName(Ps11Lighting lighting) {
-    for (const Ps11LightingName& entry : kPs11LightingNames)
-        if (entry.lighting == lighting) return entry.name;
-    return "?";
-}
 
 // Whether a tier lights in several passes with that lighting: ps1.1's multipass only.
 inline bool litInSeveralPasses(tiers::Tier tier, Ps11Lighting lighting) {

@@ -95,7 +95,10 @@ bool patchDataUri(const std::string& path, const std::string& element, nlohmann:
     for (std::string_view known : kTinygltfDataUris)
         if (header == known) return false;
     constexpr std::string_view kBase64 = ";base64,";
-    const bool isBase64 = header.size() >= kBase64.size() && header.substr(header.size() - kBase64.size()) == kBase64;
+    std::string ending(header.substr(header.size() >= kBase64.size() ? header.size() - kBase64.size() : 0));
+    std::transform(ending.begin(), ending.end(), ending.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const bool isBase64 = ending == kBase64; // RFC 2397's tokens are case-insensitive
     const std::string payload = isBase64 ? text.substr(comma + 1)
                                          : base64(percentDecode(path, element, std::string_view(text).substr(comma + 1)));
     uri = std::string(kOctetStream) + payload;
@@ -188,23 +191,55 @@ bool patchRemoteImages(nlohmann::json& document, JsonPatches& patches) {
     return patched;
 }
 
-// 4.0 where an integer belongs: JSON has one number type, and the validator accepts it.
-// Extras are the application's and stay as written.
+// The properties glTF 2.0 and the extensions decoded here define as integers (indices,
+// counts, enums); the values of `attributes` and `targets` objects are indices too.
+constexpr std::array<std::string_view, 32> kIntegerProperties{
+    "buffer", "bufferView", "byteLength", "byteOffset", "byteStride", "camera", "children", "componentType",
+    "count", "index", "indices", "input", "inverseBindMatrices", "joints", "light", "magFilter", "material", "mesh",
+    "minFilter", "mode", "node", "nodes", "output", "sampler", "scene", "skeleton", "skin", "source", "target",
+    "texCoord", "wrapS", "wrapT"};
+
+bool isIntegerProperty(std::string_view key) {
+    return std::find(kIntegerProperties.begin(), kIntegerProperties.end(), key) != kIntegerProperties.end();
+}
+
+// A whole-number float (4.0) becomes the integer, where it is within what tinygltf reads
+// an integer into (an int); anything else stays for tinygltf to judge.
+bool asInteger(nlohmann::json& value) {
+    if (!value.is_number_float()) return false;
+    const double number = value.get<double>();
+    if (!(number >= 0.0 && number <= 2147483647.0) || std::floor(number) != number) return false;
+    value = static_cast<uint64_t>(number);
+    return true;
+}
+
+bool asIntegers(nlohmann::json& value) {
+    bool patched = false;
+    if (value.is_array())
+        for (auto& element : value) patched |= asInteger(element);
+    else patched = asInteger(value);
+    return patched;
+}
+
+// 4.0 where an integer belongs: JSON has one number type, and the validator accepts it;
+// tinygltf refuses it. Only integer properties change, so a file without such a value is
+// passed to tinygltf as it was written. Extras are the application's and stay as written.
 bool integersWrittenAsFloats(nlohmann::json& value) {
     bool patched = false;
     if (value.is_object()) {
-        for (auto& [key, member] : value.items())
-            if (key != "extras") patched |= integersWrittenAsFloats(member);
+        for (auto& [key, member] : value.items()) {
+            if (key == "extras") continue;
+            if (isIntegerProperty(key)) patched |= asIntegers(member);
+            else if (key == "attributes" && member.is_object())
+                for (auto& [semantic, index] : member.items()) patched |= asInteger(index);
+            else if (key == "targets" && member.is_array())
+                for (auto& target : member)
+                    if (target.is_object())
+                        for (auto& [semantic, index] : target.items()) patched |= asInteger(index);
+            if (member.is_object() || member.is_array()) patched |= integersWrittenAsFloats(member);
+        }
     } else if (value.is_array()) {
         for (auto& element : value) patched |= integersWrittenAsFloats(element);
-    } else if (value.is_number_float()) {
-        const double number = value.get<double>();
-        constexpr double kExact = 9007199254740992.0; // 2^53
-        if (std::floor(number) == number && std::fabs(number) < kExact) {
-            if (number >= 0) value = static_cast<uint64_t>(number);
-            else value = static_cast<int64_t>(number);
-            patched = true;
-        }
     }
     return patched;
 }
@@ -254,15 +289,24 @@ void restoreAfterTinygltf(const std::string& path, tinygltf::Model& model, const
     std::vector<uint64_t> reaches;
     for (const auto& buffer : patches.unbackedBuffers) {
         if (buffer.index >= model.buffers.size()) failFile(path, "tinygltf read fewer buffers than the JSON holds");
-        uint64_t reach = 0;
+        uint64_t reach = 0, zerosReach = 0;
         bool readAsZeros = false;
         for (std::size_t v = 0; v < model.bufferViews.size(); ++v) {
             const auto& view = model.bufferViews[v];
             if (view.buffer != static_cast<int>(buffer.index)) continue;
-            readAsZeros |= !view.extensions.count(kMeshoptExtension);
+            const bool compressed = view.extensions.count(kMeshoptExtension) != 0;
+            readAsZeros |= !compressed;
             const auto end = checkedAdd(view.byteOffset, view.byteLength);
-            reach = std::max(reach, std::min(end.value_or(buffer.byteLength), buffer.byteLength));
+            const uint64_t viewReach = std::min(end.value_or(buffer.byteLength), buffer.byteLength);
+            reach = std::max(reach, viewReach);
+            if (!compressed) zerosReach = std::max(zerosReach, viewReach);
         }
+        // Zeros a view reads as they stand are held to the limit of an accessor without a
+        // bufferView (which reads zeros too), not to the file limit compressed views get.
+        if (zerosReach > kMaxElementsWithoutStorage)
+            failFile(path, elementName("buffers", buffer.index) + ": its views read " + std::to_string(zerosReach) +
+                               " bytes of a buffer with no data, over the limit of " +
+                               std::to_string(kMaxElementsWithoutStorage) + " (that of an accessor without a bufferView)");
         total += reach;
         if (total > kMaxFileBytes) {
             failFile(path, elementName("buffers", buffer.index) + ": the buffers without data need " +

@@ -35,7 +35,7 @@ struct LoadLimit {
 };
 
 inline constexpr std::array kLoadLimits{
-    LoadLimit{"file bytes (the .gltf or .glb, each .bin, each image, and all buffers without a uri)", kMaxFileBytes},
+    LoadLimit{"file bytes (the .gltf or .glb, each .bin, each image, and all buffers without data)", kMaxFileBytes},
     LoadLimit{"JSON nesting depth", kMaxJsonDepth},
     LoadLimit{"elements of an accessor without a bufferView", kMaxElementsWithoutStorage},
     LoadLimit{"vertices of a primitive", kMaxVertices},

@@ -249,7 +249,10 @@ std::vector<Material> convertMaterials(const LoadContext& context) {
         deriveBlinnPhong(source, material);
         if (auto strength = extrasNumber(source.extras, "specularStrength")) material.specularStrength = *strength;
         if (auto shininess = extrasNumber(source.extras, "shininess")) material.shininess = *shininess;
-        if (source.extras.IsObject() && source.extras.Has("shading")) {
+        // KHR_materials_unlit: the base colour without light, whatever the extras say.
+        const bool unlit = source.extensions.count("KHR_materials_unlit") != 0;
+        if (unlit) material.shading = Shading::Unlit;
+        else if (source.extras.IsObject() && source.extras.Has("shading")) {
             const tinygltf::Value& shading = source.extras.Get("shading");
             const std::string name = shading.IsString() ? shading.Get<std::string>() : "";
             if (name == "ramp") material.shading = Shading::Ramp;
@@ -257,8 +260,6 @@ std::vector<Material> convertMaterials(const LoadContext& context) {
                 context.fail(element, "extras.shading must be \"standard\" or \"ramp\"" +
                                           (shading.IsString() ? ", not \"" + name + "\"" : std::string(", not a string")));
         }
-        // KHR_materials_unlit: the base colour without light, whatever the extras say.
-        if (source.extensions.count("KHR_materials_unlit")) material.shading = Shading::Unlit;
 
         if (source.extras.IsObject() && source.extras.Has("blood")) {
             // Blender's glTF exporter writes a custom boolean property back as 1 or 0.

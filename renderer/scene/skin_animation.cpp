@@ -36,10 +36,6 @@ std::optional<AnimationSampler> convertSampler(const LoadContext& context, const
     // Times the spec forbids (an accessor without a bufferView reads as all zeros, which
     // the validator cannot see) leave the sampler unusable, not the file: its channels are
     // skipped with a warning.
-    if (sampler.times.empty()) {
-        context.warn(element + ".input", "has no keys; the channels it drives are skipped");
-        return std::nullopt;
-    }
     for (std::size_t k = 0; k < sampler.times.size(); ++k) {
         const float t = sampler.times[k];
         std::string problem;

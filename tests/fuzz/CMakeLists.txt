@@ -20,8 +20,12 @@ sw_fuzz_target(level SOURCES fuzz_level.cpp LIBRARIES sw_game_level)
 sw_fuzz_target(spirv SOURCES fuzz_spirv.cpp LIBRARIES sw_tiers)
 sw_fuzz_target(replay SOURCES fuzz_replay.cpp LIBRARIES sw_game_sim)
 sw_fuzz_target(weapons SOURCES fuzz_weapons.cpp LIBRARIES sw_game_sim)
-# The two parsers below live in libraries that need Vulkan; their files stand alone.
+# The three parsers below live in libraries that need Vulkan; their files stand alone.
 sw_fuzz_target(cube_lut SOURCES fuzz_cube_lut.cpp ${SW_SOURCE_ROOT}/renderer/passes/post/cube_lut.cpp
   INCLUDES ${SW_SOURCE_ROOT}/renderer)
 sw_fuzz_target(effect SOURCES fuzz_effect.cpp ${SW_SOURCE_ROOT}/renderer/sims/particle_effect.cpp
   INCLUDES ${SW_SOURCE_ROOT}/renderer/sims ${SW_SOURCE_ROOT}/shaders LIBRARIES nlohmann_json::nlohmann_json glm::glm)
+sw_fuzz_target(settings SOURCES fuzz_settings.cpp ${SW_SOURCE_ROOT}/game/settings/settings.cpp
+  ${SW_SOURCE_ROOT}/game/settings/key_names.cpp
+  INCLUDES ${SW_SOURCE_ROOT}/game/settings ${SW_SOURCE_ROOT}/renderer/passes/post ${SW_SOURCE_ROOT}/renderer/render
+  LIBRARIES nlohmann_json::nlohmann_json)

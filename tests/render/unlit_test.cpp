@@ -16,10 +16,15 @@ using sw::tiers::Tier;
 namespace {
 
 // The courtyard with every material unlit; `lights` false takes its lights and sun away.
-sw::render::Rgba8Image renderUnlitCourtyard(Tier tier, bool unlit, bool lights) {
+sw::render::Rgba8Image renderUnlitCourtyard(Tier tier, bool unlit, bool lights,
+                                            sw::render::Ps11Lighting ps11 = sw::render::Ps11Lighting::SinglePass) {
     sw::scene::Scene scene = sw::scene::loadGltf((fs::path(SW_SOURCE_DIR) / "assets/scenes/courtyard.gltf").string());
+    // Every second material masked, so the masked variants draw too.
     if (unlit)
-        for (auto& material : scene.materials) material.shading = sw::scene::Shading::Unlit;
+        for (size_t m = 0; m < scene.materials.size(); ++m) {
+            scene.materials[m].shading = sw::scene::Shading::Unlit;
+            if (m % 2 == 1) scene.materials[m].alphaMode = sw::scene::AlphaMode::Mask;
+        }
     if (!lights)
         for (auto& light : scene.lights) light.intensity = 0.0f;
     sw::render::test::TestGpu gpu;
@@ -27,6 +32,7 @@ sw::render::Rgba8Image renderUnlitCourtyard(Tier tier, bool unlit, bool lights) 
     options.width = 160;
     options.height = 120;
     options.tier = tier;
+    options.ps11Lighting = ps11;
     sw::render::RenderWorld world(scene);
     sw::render::SceneRenderer renderer(gpu.context, gpu.shaders, world, options);
     auto result = sw::render::renderHeadless(gpu.context, renderer, 1);
@@ -63,6 +69,10 @@ TEST_P(UnlitTier, TheImageIgnoresTheLightAndIsTheSameAtEveryTier) {
     const auto lit = renderUnlitCourtyard(GetParam(), false, true);
     EXPECT_LT(meanAbsoluteDifference(unlit, dark), 1e-4) << "an unlit surface ignores the lights";
     EXPECT_GT(meanAbsoluteDifference(unlit, lit), 0.01) << "the lit courtyard must differ from the unlit one";
+    if (GetParam() == Tier::PS11) {
+        const auto multipass = renderUnlitCourtyard(Tier::PS11, true, true, sw::render::Ps11Lighting::Multipass);
+        EXPECT_LT(meanAbsoluteDifference(unlit, multipass), 1e-4) << "multipass lighting adds no pass to an unlit surface";
+    }
     if (GetParam() != Tier::PS30) {
         const auto reference = renderUnlitCourtyard(Tier::PS30, true, true);
         EXPECT_LT(meanAbsoluteDifference(unlit, reference), 2e-3) << "unlit is one texture read at every tier";

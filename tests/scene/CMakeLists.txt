@@ -24,6 +24,7 @@ target_compile_definitions(sw_scene_tests PRIVATE
   SW_GLTFPACK="${SW_GLTFPACK}"
   SW_GLTF_TRANSFORM="${SW_GLTF_TRANSFORM}"
   SW_SCENE_TEST_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/inputs"
+  SW_SOURCE_ROOT_DIR="${PROJECT_SOURCE_DIR}"
   SW_GLTF_DOC="${PROJECT_SOURCE_DIR}/docs/gltf.md")
 
 # Sanitized: the corpus and random mutations run again under ASan + UBSan (ci/test).

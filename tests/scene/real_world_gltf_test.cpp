@@ -3,6 +3,7 @@
 // output of the real gltfpack run on the samples and the level.
 #include "gltf_test_support.hpp"
 
+#include "json_patches.hpp"
 #include "scene.hpp"
 
 #include <gtest/gtest.h>
@@ -443,13 +444,38 @@ TEST(SpecNotHabit, ADataUriOfAnyMediaTypeOrPercentEncodedIsRead) {
         << loadErrorOf(document);
 }
 
+TEST(SpecNotHabit, AFileTinygltfTakesAsItIsIsNotRewritten) {
+    // Whole-number floats where floats belong (a scale of 1.0) are not patched: only an
+    // integer property written as a float is, so the shipped files reach tinygltf as written.
+    for (const char* file : {"courtyard.gltf", "blood_wall.gltf"}) {
+        const Bytes bytes = readBytes(std::filesystem::path(SW_SOURCE_ROOT_DIR) / "assets" / "scenes" / file);
+        const detail::JsonSpan json{reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+        EXPECT_TRUE(detail::patchJsonForTinygltf(file, json, false).text.empty()) << file;
+    }
+    const std::string floats = R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 4.0, "uri": "a.bin"}]})";
+    const auto patched = detail::patchJsonForTinygltf("f.gltf", {floats.data(), floats.size()}, false).text;
+    EXPECT_NE(patched.find("\"byteLength\":4,"), std::string::npos) << patched;
+}
+
+TEST(SpecNotHabit, ZerosForABufferWithoutDataAreHeldToALimit) {
+    GltfBuilder builder;
+    builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3")}})}});
+    Json document = builder.finish();
+    const uint64_t big = uint64_t{1} << 25; // 32 MiB claimed by 100 bytes of JSON
+    document["buffers"].push_back(Json{{"byteLength", big}});
+    document["bufferViews"].push_back(Json{{"buffer", 1}, {"byteLength", big}});
+    EXPECT_NE(loadErrorOf(document).find("buffers[1]: its views read 33554432 bytes of a buffer with no data, over the limit"),
+              std::string::npos)
+        << loadErrorOf(document);
+}
+
 TEST(SpecNotHabit, WhatTheValidatorAcceptsAndTinygltfRefusedLoads) {
     GltfBuilder builder;
     const int positions = builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
     builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", positions}})}});
     Json document = builder.finish();
     document["buffers"][0]["byteLength"] = document["buffers"][0]["byteLength"].get<double>(); // 36.0
-    document["accessors"].push_back(Json{{"componentType", 5126}, {"count", 1}, {"type", "NotAType"}});
+    document["accessors"].push_back(Json{{"componentType", 5126}, {"count", 3}, {"type", "NotAType"}});
     document["buffers"].push_back(Json{{"byteLength", 4}, {"uri", "https://example.com/more.bin"}});
     document["images"] = Json::array({Json{{"uri", "http://example.com/texture.png"}}});
     const Scene scene = loadDocument(document);
@@ -462,7 +488,8 @@ TEST(SpecNotHabit, WhatTheValidatorAcceptsAndTinygltfRefusedLoads) {
         << scene.warnings[1];
     // The accessor of unknown type is unusable, not the file: a primitive that reads it fails.
     document["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = 1;
-    EXPECT_NE(loadErrorOf(document).find("accessors[1]"), std::string::npos) << loadErrorOf(document);
+    EXPECT_NE(loadErrorOf(document).find("accessors[1]: type"), std::string::npos) << loadErrorOf(document);
+    EXPECT_NE(loadErrorOf(document).find("is not VEC2"), std::string::npos) << loadErrorOf(document);
 
     Bytes glb = makeGlb(builder.finish());
     glb.push_back(0); // one byte past the GLB's declared length

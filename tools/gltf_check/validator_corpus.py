@@ -87,14 +87,15 @@ def main():
                 problem = judge(path, valid, code, output)
                 outcome["loads"] = code == 0
                 outcome["message"] = next((l for l in output.splitlines() if l.startswith("error:")), "") if output else ""
-                counts[f"{kind}_{'loaded' if code == 0 else 'refused'}"] += 1
                 if problem:
                     failures.append(f"{outcome['file']}: gltf-check: {problem}")
+                else:
+                    counts[f"{kind}_{'loaded' if code == 0 else 'refused'}"] += 1
             if options.sweetwater and (not options.check or outcome.get("loads")):
                 for tier in TIERS:
                     summary = os.path.join(work, "summary.json")
-                    code, output = run([options.sweetwater, "view", path, "--headless", "--tier", tier, "--width", "64",
-                                        "--height", "48", "--frames", "1", "--summary", summary])
+                    code, output = run([options.sweetwater, "view", path, "--headless", "--validation", "--tier", tier,
+                                        "--width", "64", "--height", "48", "--frames", "1", "--summary", summary])
                     problem = judge(path, valid, code, output)
                     if problem is None and code == 0:
                         counts["renders"] += 1
@@ -108,8 +109,9 @@ def main():
     for failure in failures:
         print("FAIL:", failure)
     print(f"{len(files)} files: {counts['valid']} valid ({counts['valid_loaded']} load, {counts['valid_refused']} "
-          f"refused for an extension), {counts['invalid']} with errors ({counts['invalid_loaded']} load anyway, "
-          f"{counts['invalid_refused']} refused); {counts['renders']} renders; {len(failures)} failures")
+          f"refused for an extension they require), {counts['invalid']} with errors ({counts['invalid_loaded']} load "
+          f"anyway, {counts['invalid_refused']} refused by name); {counts['renders']} renders with the validation "
+          f"layer on; {len(failures)} failures")
     if options.json:
         with open(options.json, "w") as f:
             json.dump({"counts": counts, "failures": failures, "outcomes": outcomes}, f, indent=1)

@@ -1,4 +1,5 @@
 #include "post_effect.hpp"
+#include "post_effect_names.hpp"
 
 #include "edge_pass.hpp"
 #include "glow_pass.hpp"
@@ -16,14 +17,22 @@ template <typename Effect> std::unique_ptr<PostEffect> make(const PostEffectSetu
     return std::make_unique<Effect>(setup);
 }
 
-// The post effects, in the order they apply: one line each.
-const std::array<PostEffectKind, 3> kPostEffects{{
-    {"edges", "darken the edges: a post effect through render-to-texture, per tier", "", everyTier, make<EdgePass>},
-    {"glow", "make what is bright glow: a post effect through render-to-texture (ps2.0 and ps3.0)", "", tierHasGlow,
-     make<GlowPass>},
-    {"grade", "colour-grade the frame through a .cube table (Resolve, Photoshop, OCIO): 3D at ps2.0 and ps3.0, "
-              "per-channel curves at ps1.1", "FILE", everyTier, make<GradePass>},
+// The post effects, in the order they apply (post_effect_names.hpp): one line each.
+constexpr std::array<PostEffectKind, kPostEffectNames.size()> kPostEffects{{
+    {kPostEffectNames[0].name, "darken the edges: a post effect through render-to-texture, per tier", "", everyTier,
+     make<EdgePass>},
+    {kPostEffectNames[1].name, "make what is bright glow: a post effect through render-to-texture (ps2.0 and ps3.0)", "",
+     tierHasGlow, make<GlowPass>},
+    {kPostEffectNames[2].name, "colour-grade the frame through a .cube table (Resolve, Photoshop, OCIO): 3D at ps2.0 "
+     "and ps3.0, per-channel curves at ps1.1", "FILE", everyTier, make<GradePass>},
 }};
+
+constexpr bool agreesWithTheNames() {
+    for (std::size_t i = 0; i < kPostEffectNames.size(); ++i)
+        if (kPostEffectNames[i].takesFile != !kPostEffects[i].argument.empty()) return false;
+    return true;
+}
+static_assert(agreesWithTheNames(), "a post effect takes a file here and not in post_effect_names.hpp, or the reverse");
 
 } // namespace
 

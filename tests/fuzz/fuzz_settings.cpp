@@ -1,0 +1,13 @@
+// The player's settings file (settings.json). What parses must also survive its own
+// writing: the file the game saves from it parses again to the same text.
+#include "fuzz_parser.hpp"
+#include "settings.hpp"
+
+#include <cstdlib>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+    return sw::fuzz::parsedOrRefused<sw::game::SettingsError>(data, size, [](std::string_view text) {
+        const std::string saved = sw::game::serializeSettings(sw::game::parseSettings(text, "fuzz.json"));
+        if (sw::game::serializeSettings(sw::game::parseSettings(saved, "saved.json")) != saved) std::abort();
+    });
+}
