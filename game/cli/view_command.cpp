@@ -88,8 +88,8 @@ TierChoice chooseSettings(const ViewOptions& options, vk::Context& context, rend
     return choice;
 }
 
-// Whether a node of the default scene, or one below it, holds a mesh: a viewer of a model
-// with nothing in it would render an empty frame and say nothing.
+// Whether any node holds a mesh: a viewer of a model with nothing in it would render an
+// empty frame and say nothing.
 // The renderer draws every node with a mesh, in whichever scene of the file it is.
 bool drawsSomething(const scene::Scene& scene) {
     return std::any_of(scene.nodes.begin(), scene.nodes.end(), [](const scene::Node& node) { return node.mesh >= 0; });

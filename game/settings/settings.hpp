@@ -23,7 +23,7 @@ struct VideoSettings {
     uint32_t width = 1280, height = 720;
     std::string tier = "auto"; // ps1.1 | ps2.0 | ps3.0 | auto
     bool vsync = true;
-    std::vector<std::string> post; // post effects switched on (those without a file: post_effect.hpp)
+    std::vector<std::string> post; // post effects switched on (those without a file: post_effect_names.hpp)
     std::string ps11Lighting = "single"; // how ps1.1 lights: single | multipass (render_settings.hpp)
 };
 

@@ -285,7 +285,7 @@ JsonPatches patchJsonForTinygltf(const std::string& path, JsonSpan json, bool gl
 // reads zeros, and says so.
 void restoreAfterTinygltf(const std::string& path, tinygltf::Model& model, const JsonPatches& patches,
                           std::map<int, std::string>& undecodableImages, std::vector<std::string>& warnings) {
-    uint64_t total = 0;
+    uint64_t total = 0, zeroBytes = 0;
     std::vector<uint64_t> reaches;
     for (const auto& buffer : patches.unbackedBuffers) {
         if (buffer.index >= model.buffers.size()) failFile(path, "tinygltf read fewer buffers than the JSON holds");
@@ -301,12 +301,13 @@ void restoreAfterTinygltf(const std::string& path, tinygltf::Model& model, const
             reach = std::max(reach, viewReach);
             if (!compressed) zerosReach = std::max(zerosReach, viewReach);
         }
-        // Zeros a view reads as they stand are held to the limit of an accessor without a
-        // bufferView (which reads zeros too), not to the file limit compressed views get.
-        if (zerosReach > kMaxElementsWithoutStorage)
-            failFile(path, elementName("buffers", buffer.index) + ": its views read " + std::to_string(zerosReach) +
-                               " bytes of a buffer with no data, over the limit of " +
-                               std::to_string(kMaxElementsWithoutStorage) + " (that of an accessor without a bufferView)");
+        zeroBytes += zerosReach;
+        if (zeroBytes > kMaxZeroBytes)
+            failFile(path, elementName("buffers", buffer.index) + ": " +
+                               (buffer.remoteUri.empty() ? std::string("it has no data")
+                                                         : "uri '" + buffer.remoteUri + "' is not read") +
+                               ", and the views into such buffers would read " + std::to_string(zeroBytes) +
+                               " bytes of zeros, over the " + std::to_string(kMaxZeroBytes) + "-byte limit");
         total += reach;
         if (total > kMaxFileBytes) {
             failFile(path, elementName("buffers", buffer.index) + ": the buffers without data need " +

@@ -14,8 +14,8 @@
 // - a buffer or image whose uri names another scheme (http:, https:): never fetched; a
 //   buffer reads as zeros and an image draws white, each with a warning.
 // - a buffer without a uri that no extension fills, in a .gltf: its views read zeros,
-//   with a warning (the validator cannot tell; the data is simply not there), as far as
-//   the limit of an accessor without a bufferView.
+//   with a warning (the validator cannot tell; the data is simply not there), within
+//   kMaxZeroBytes for all such buffers.
 // - an integer written as a float (4.0): tinygltf refuses it where it wants an integer.
 // - an accessor type tinygltf does not know: the accessor becomes unusable, not the
 //   file; only a primitive or animation that reads it fails.

@@ -22,6 +22,10 @@ inline constexpr uint64_t kMaxIndices = uint64_t{1} << 26;
 // Decoded images, as RGBA8: 16384 a side and 64 Mpixel (256 MiB).
 inline constexpr uint64_t kMaxImageSide = 16384;
 inline constexpr uint64_t kMaxImagePixels = uint64_t{1} << 26;
+// Zeros that uncompressed views read from buffers without data (no uri that a decoder
+// fills, or a remote one never fetched), all together: the data is not there, so a file
+// is held to what an accessor without storage may claim, not to the file limit.
+inline constexpr uint64_t kMaxZeroBytes = uint64_t{1} << 28;
 // What the Draco primitives of a file decode to, all together: a small stream can stand
 // for many bytes, and many primitives can name one stream.
 inline constexpr uint64_t kMaxDecodedBytes = uint64_t{1} << 30;
@@ -38,6 +42,7 @@ inline constexpr std::array kLoadLimits{
     LoadLimit{"file bytes (the .gltf or .glb, each .bin, each image, and all buffers without data)", kMaxFileBytes},
     LoadLimit{"JSON nesting depth", kMaxJsonDepth},
     LoadLimit{"elements of an accessor without a bufferView", kMaxElementsWithoutStorage},
+    LoadLimit{"bytes read as zeros from buffers without data, all together", kMaxZeroBytes},
     LoadLimit{"vertices of a primitive", kMaxVertices},
     LoadLimit{"indices of a primitive", kMaxIndices},
     LoadLimit{"image pixels a side", kMaxImageSide},

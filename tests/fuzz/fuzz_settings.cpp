@@ -8,6 +8,11 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     return sw::fuzz::parsedOrRefused<sw::game::SettingsError>(data, size, [](std::string_view text) {
         const std::string saved = sw::game::serializeSettings(sw::game::parseSettings(text, "fuzz.json"));
-        if (sw::game::serializeSettings(sw::game::parseSettings(saved, "saved.json")) != saved) std::abort();
+        try {
+            // A file the game saved and cannot read back would lose the player's settings.
+            if (sw::game::serializeSettings(sw::game::parseSettings(saved, "saved.json")) != saved) std::abort();
+        } catch (const sw::game::SettingsError&) {
+            std::abort();
+        }
     });
 }

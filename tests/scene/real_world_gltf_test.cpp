@@ -461,10 +461,11 @@ TEST(SpecNotHabit, ZerosForABufferWithoutDataAreHeldToALimit) {
     GltfBuilder builder;
     builder.addNode(Json{{"mesh", builder.addMesh(Json{{"POSITION", builder.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3")}})}});
     Json document = builder.finish();
-    const uint64_t big = uint64_t{1} << 25; // 32 MiB claimed by 100 bytes of JSON
+    const uint64_t big = uint64_t{1} << 29; // 512 MiB claimed by 100 bytes of JSON
     document["buffers"].push_back(Json{{"byteLength", big}});
     document["bufferViews"].push_back(Json{{"buffer", 1}, {"byteLength", big}});
-    EXPECT_NE(loadErrorOf(document).find("buffers[1]: its views read 33554432 bytes of a buffer with no data, over the limit"),
+    EXPECT_NE(loadErrorOf(document).find("buffers[1]: it has no data, and the views into such buffers would read 536870912 "
+                                         "bytes of zeros, over the 268435456-byte limit"),
               std::string::npos)
         << loadErrorOf(document);
 }

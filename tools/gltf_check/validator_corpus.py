@@ -98,11 +98,12 @@ def main():
                                         "--width", "64", "--height", "48", "--frames", "1", "--summary", summary])
                     problem = judge(path, valid, code, output)
                     if problem is None and code == 0:
-                        counts["renders"] += 1
                         with open(summary) as f:
                             messages = json.load(f).get("validation_messages", 0)
                         if messages:
                             problem = f"{messages} validation messages"
+                        else:
+                            counts["renders"] += 1
                     if problem:
                         failures.append(f"{outcome['file']}: view --tier {tier}: {problem}")
             outcomes.append(outcome)

@@ -17,22 +17,28 @@ template <typename Effect> std::unique_ptr<PostEffect> make(const PostEffectSetu
     return std::make_unique<Effect>(setup);
 }
 
-// The post effects, in the order they apply (post_effect_names.hpp): one line each.
-constexpr std::array<PostEffectKind, kPostEffectNames.size()> kPostEffects{{
-    {kPostEffectNames[0].name, "darken the edges: a post effect through render-to-texture, per tier", "", everyTier,
-     make<EdgePass>},
-    {kPostEffectNames[1].name, "make what is bright glow: a post effect through render-to-texture (ps2.0 and ps3.0)", "",
-     tierHasGlow, make<GlowPass>},
-    {kPostEffectNames[2].name, "colour-grade the frame through a .cube table (Resolve, Photoshop, OCIO): 3D at ps2.0 "
-     "and ps3.0, per-channel curves at ps1.1", "FILE", everyTier, make<GradePass>},
-}};
+// The post effects, in the order they apply: one line each, agreeing with the names that
+// the settings file reads (post_effect_names.hpp), as checked below.
+constexpr std::array kPostEffects{
+    PostEffectKind{"edges", "darken the edges: a post effect through render-to-texture, per tier", "", everyTier,
+                   make<EdgePass>},
+    PostEffectKind{"glow", "make what is bright glow: a post effect through render-to-texture (ps2.0 and ps3.0)", "",
+                   tierHasGlow, make<GlowPass>},
+    PostEffectKind{"grade", "colour-grade the frame through a .cube table (Resolve, Photoshop, OCIO): 3D at ps2.0 "
+                   "and ps3.0, per-channel curves at ps1.1", "FILE", everyTier, make<GradePass>},
+};
 
 constexpr bool agreesWithTheNames() {
-    for (std::size_t i = 0; i < kPostEffectNames.size(); ++i)
-        if (kPostEffectNames[i].takesFile != !kPostEffects[i].argument.empty()) return false;
+    if (kPostEffects.size() != kPostEffectNames.size()) return false;
+    for (std::size_t i = 0; i < kPostEffects.size(); ++i) {
+        const PostEffectKind& kind = kPostEffects[i];
+        if (kind.name != kPostEffectNames[i].name || kPostEffectNames[i].takesFile == kind.argument.empty() ||
+            !kind.availableAt || !kind.create)
+            return false;
+    }
     return true;
 }
-static_assert(agreesWithTheNames(), "a post effect takes a file here and not in post_effect_names.hpp, or the reverse");
+static_assert(agreesWithTheNames(), "post_effect_names.hpp and this table disagree on a name, its place or its file");
 
 } // namespace
 
