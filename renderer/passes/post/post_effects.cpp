@@ -32,12 +32,13 @@ constexpr bool agreesWithTheNames() {
     if (kPostEffects.size() != kPostEffectNames.size()) return false;
     for (std::size_t i = 0; i < kPostEffects.size(); ++i) {
         const PostEffectKind& kind = kPostEffects[i];
-        if (kind.name != kPostEffectNames[i].name || kPostEffectNames[i].takesFile == kind.argument.empty() ||
-            !kind.availableAt || !kind.create)
+        if (kind.name != kPostEffectNames[i].name || kPostEffectNames[i].takesFile == kind.argument.empty())
             return false;
     }
     return true;
 }
+// Every row gives its functions (the array's size follows its rows); a function pointer's
+// null test is not a constant expression under the sanitizers, so it is not checked here.
 static_assert(agreesWithTheNames(), "post_effect_names.hpp and this table disagree on a name, its place or its file");
 
 } // namespace
